@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.22)
+project(dynlift VERSION 0.1.0 LANGUAGES C CXX)
+
+# dynlift: analytical-dynamics verification of Arisumi et al., "Dynamic Lifting Motion of
+# Humanoid Robots", ICRA 2007. Every dependency is a Debian package found by find_package.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(DYNLIFT_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+if(DYNLIFT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Simbody REQUIRED CONFIG)
+find_package(SUNDIALS REQUIRED CONFIG)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(GTest REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+# Simbody's libSimTKmath exports an old copy of SUNDIALS' N_V*/dense symbols. Everything that
+# touches SUNDIALS lives in solver/ inside its own shared library (dynlift_cvode), linked
+# against the static SUNDIALS archives with --exclude-libs,ALL and -Bsymbolic.
+add_subdirectory(model)
+add_subdirectory(solver)
+add_subdirectory(verify)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,22 @@
+# The closed form and its inputs: no Simbody, no SUNDIALS.
+configure_file(${PROJECT_SOURCE_DIR}/model/default_scenario.h.in
+               ${CMAKE_CURRENT_BINARY_DIR}/generated/default_scenario.h @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${PROJECT_SOURCE_DIR}/data/hrp2_box.toml)
+
+add_library(dynlift_model STATIC
+  cam_curve.cc
+  closed_form.cc
+  constraints.cc
+  scenario.cc
+  zmp.cc)
+target_include_directories(dynlift_model PUBLIC ${PROJECT_SOURCE_DIR}
+                           PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(dynlift_model PUBLIC Eigen3::Eigen PRIVATE tomlplusplus::tomlplusplus)
+
+# Simbody models (planar: Σ's x ↦ Simbody X, Σ's z ↦ Simbody Y, rotations about +Z).
+add_library(dynlift_simbody_models STATIC
+  impact_model.cc
+  pin_pendulum_model.cc)
+target_include_directories(dynlift_simbody_models PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dynlift_simbody_models PUBLIC Eigen3::Eigen SimTKsimbody SimTKmath SimTKcommon)
