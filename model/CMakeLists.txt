@@ -1,4 +1,5 @@
 # The closed form and its inputs: no Simbody, no SUNDIALS.
+file(READ ${PROJECT_SOURCE_DIR}/data/hrp2_box.toml DYNLIFT_DEFAULT_SCENARIO_TOML)
 configure_file(${PROJECT_SOURCE_DIR}/model/default_scenario.h.in
                ${CMAKE_CURRENT_BINARY_DIR}/generated/default_scenario.h @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
@@ -9,6 +10,7 @@ add_library(dynlift_model STATIC
   closed_form.cc
   constraints.cc
   scenario.cc
+  torso_trajectory.cc
   zmp.cc)
 target_include_directories(dynlift_model PUBLIC ${PROJECT_SOURCE_DIR}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -1,1 +1,140 @@
-// stub: being written
+#include "model/closed_form.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "model/cam_curve.h"
+
+namespace dynlift {
+namespace {
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+}  // namespace
+
+const char* toString(DesignMode mode) {
+  switch (mode) {
+    case DesignMode::paper: return "paper";
+    case DesignMode::printed: return "printed";
+    case DesignMode::exact: return "exact";
+  }
+  return "?";
+}
+
+DesignMode parseDesignMode(const std::string& name) {
+  if (name == "paper") return DesignMode::paper;
+  if (name == "printed") return DesignMode::printed;
+  if (name == "exact") return DesignMode::exact;
+  throw InputError("--mode = '" + name + "': must be one of paper, printed, exact");
+}
+
+double calcL_B(double I_allB, double m_all, double g, double r_AB, double phi_A) {
+  // 1 − cos φ = 2 sin²(φ/2) keeps full relative precision for small φ_A.
+  const double s = std::sin(phi_A / 2);
+  return std::sqrt(4 * I_allB * m_all * g * r_AB * s * s);
+}
+
+double calcR_BE(const Vec2& C, double phi) {
+  return std::abs(C.x() * std::sin(phi) - C.y() * std::cos(phi));
+}
+
+double calcOmegaAllPost(double L_B, double r_BF, double m_all, double I_all) {
+  return L_B / (r_BF * r_BF * m_all + I_all);
+}
+
+double calcOmegaRobPre(double I_all, double omega_all_post, double r_ACx, double m_obj,
+                       double v_robz_pre, double I_rob) {
+  return (I_all * omega_all_post + r_ACx * m_obj * v_robz_pre) / I_rob;
+}
+
+double calcVRobzPre(double path_length, double finish_time) {
+  const CamSample half = calcCam(0.5);
+  return path_length / finish_time * half.V / half.S;
+}
+
+Design calcDesign(const Scenario& sc, DesignMode mode) {
+  Design d{};
+  d.mode = mode;
+  d.g = sc.world.gravity;
+  d.m_rob = sc.robot.mass;
+  d.I_rob = sc.robot.inertia;
+  d.m_obj = sc.object.mass;
+  d.I_obj = sc.object.inertia;
+  d.C = sc.object.grasp;
+  d.D = sc.impact.torso_com;
+  d.path_length = sc.preliminary.path_length;
+  d.torso_pitch_impact = degToRad(sc.impact.torso_pitch_deg);
+
+  // Whole system at impact.
+  d.m_all = d.m_rob + d.m_obj;
+  d.A = (d.m_rob * d.D + d.m_obj * d.C) / d.m_all;
+  d.r_AB = d.A.norm();
+  d.phi_A = std::atan2(d.A.x(), d.A.y());
+  if (!(d.phi_A > 0))
+    throw InputError("invalid scenario: impact.torso_com = [" + fmt(d.D.x()) + ", " +
+                     fmt(d.D.y()) + "]: phi_A = " + fmt(d.phi_A) +
+                     " <= 0, the whole-system CoM is not ahead of B: nothing to lift");
+  d.I_all = d.I_rob + d.I_obj + d.m_rob * (d.A - d.D).squaredNorm() +
+            d.m_obj * (d.A - d.C).squaredNorm();
+  d.I_allB = d.I_all + d.m_all * d.r_AB * d.r_AB;
+  d.L_B = calcL_B(d.I_allB, d.m_all, d.g, d.r_AB, d.phi_A);
+  d.phi_star = std::atan2(d.A.y(), d.A.x()) + kPi / 2;
+
+  // Lifting direction: given (paper, printed) or chosen so that v_D ⟂ BA (exact).
+  d.lift_angle = mode == DesignMode::exact ? d.phi_star : degToRad(sc.impact.lift_angle_deg);
+  d.lift_angle_deg = mode == DesignMode::exact ? radToDeg(d.phi_star) : sc.impact.lift_angle_deg;
+  d.e_l = liftAxisZ(d.lift_angle);
+  d.x_star = liftAxisX(d.lift_angle);
+
+  d.r_BE = calcR_BE(d.C, d.lift_angle);
+  d.r_AC = (d.C - d.A).norm();
+  d.r_ACx = (d.C - d.A).dot(d.x_star);
+  d.r_BF_printed = d.r_BE - d.r_AC;
+  d.r_BF_exact = d.A.dot(d.x_star);
+  switch (mode) {
+    case DesignMode::paper: d.r_BF = d.r_BE - d.r_ACx; break;
+    case DesignMode::printed: d.r_BF = d.r_BF_printed; break;
+    case DesignMode::exact: d.r_BF = d.r_AB; break;
+  }
+  if (!(d.r_BF > 0))
+    throw InputError("invalid scenario: impact.lift_angle_deg = " + fmt(d.lift_angle_deg) +
+                     ": eq. (6) gives |r_BF| = " + fmt(d.r_BF) + " m <= 0 in mode " +
+                     toString(mode) +
+                     " (A is not on the +*x side of B, no CoPn design exists); try --mode exact");
+
+  // Eqs. (8), (4).
+  d.omega_all_post = calcOmegaAllPost(d.L_B, d.r_BF, d.m_all, d.I_all);
+  d.v_allz_post = d.r_BF * d.omega_all_post;
+
+  const CamSample half = calcCam(0.5);
+  d.S_c_half = half.S;
+  d.V_c_half = half.V;
+  if (mode == DesignMode::exact) {
+    // Linear momentum along l1 through the impact fixes v_robz, then eq. (13) fixes t_f.
+    d.v_robz_pre = d.m_all * d.v_allz_post / d.m_rob;
+    d.finish_time = d.path_length * d.V_c_half / (d.S_c_half * d.v_robz_pre);
+  } else {
+    d.finish_time = sc.preliminary.finish_time;
+    d.v_robz_pre = calcVRobzPre(d.path_length, d.finish_time);  // eq. (13)
+  }
+  d.omega_rob_pre =
+      calcOmegaRobPre(d.I_all, d.omega_all_post, d.r_ACx, d.m_obj, d.v_robz_pre, d.I_rob);
+
+  const Vec2 v_D = rotStarToSigma(d.lift_angle, 0.0, d.v_robz_pre);
+  d.V_rob_pre = Eigen::Vector3d(v_D.x(), v_D.y(), d.omega_rob_pre);
+  d.L_B_pre = d.I_rob * d.omega_rob_pre + d.m_rob * cross(d.D, v_D);
+
+  d.alpha = d.path_length / d.S_c_half;                    // eq. (12)
+  d.beta = d.omega_rob_pre * d.finish_time / d.V_c_half;   // eq. (14)
+  d.D0 = d.D - d.path_length * d.e_l;
+  d.finish_time_consistent =
+      d.m_rob * d.path_length * d.V_c_half / (d.S_c_half * d.m_all * d.v_allz_post);
+
+  d.C_s = rotate(d.phi_A, d.C);
+  d.z_lift = d.C_s.y();
+  return d;
+}
+
+}  // namespace dynlift

@@ -1,1 +1,273 @@
-// stub: being written
+#include "model/scenario.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+#include "default_scenario.h"
+
+namespace dynlift {
+namespace {
+
+// One scenario value: its dotted key, where it lives in the struct, and how many numbers.
+struct Field {
+  std::string key;
+  double* target;
+  int count;  // 1: a number; 2: an array [x, z]
+  bool required;
+};
+
+std::vector<Field> bindFields(Scenario& s) {
+  return {
+      {"world.gravity", &s.world.gravity, 1, true},
+      {"robot.mass", &s.robot.mass, 1, true},
+      {"robot.inertia", &s.robot.inertia, 1, true},
+      {"robot.heel", &s.robot.heel, 1, true},
+      {"robot.toe", &s.robot.toe, 1, true},
+      {"robot.mu_foot", &s.robot.mu_foot, 1, true},
+      {"object.mass", &s.object.mass, 1, true},
+      {"object.inertia", &s.object.inertia, 1, false},  // default 0 (point mass)
+      {"object.grasp", s.object.grasp.data(), 2, true},
+      {"object.base_length", &s.object.base_length, 1, true},
+      {"object.com_from_edge", &s.object.com_from_edge, 1, true},
+      {"object.handle", s.object.handle.data(), 2, false},  // default [x_obj, z_c]
+      {"object.mu", &s.object.mu, 1, true},
+      {"impact.torso_com", s.impact.torso_com.data(), 2, true},
+      {"impact.torso_pitch_deg", &s.impact.torso_pitch_deg, 1, true},
+      {"impact.lift_angle_deg", &s.impact.lift_angle_deg, 1, true},
+      {"preliminary.path_length", &s.preliminary.path_length, 1, true},
+      {"preliminary.finish_time", &s.preliminary.finish_time, 1, true},
+  };
+}
+
+std::string fmt(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.15g", v);
+  return buf;
+}
+
+std::string fmt(const Vec2& v) { return "[" + fmt(v.x()) + ", " + fmt(v.y()) + "]"; }
+
+std::string fmtField(const Field& f) {
+  return f.count == 1 ? fmt(*f.target) : fmt(Vec2(f.target[0], f.target[1]));
+}
+
+std::string typeName(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::table: return "a table";
+    case toml::node_type::array: return "an array";
+    case toml::node_type::string: return "a string \"" + *n.value<std::string>() + "\"";
+    case toml::node_type::boolean: return *n.value<bool>() ? "true" : "false";
+    case toml::node_type::date:
+    case toml::node_type::time:
+    case toml::node_type::date_time: return "a date/time";
+    default: return "a number";
+  }
+}
+
+// Levenshtein distance, for "did you mean" on misspelt keys.
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string unknownKeyMessage(const std::string& where, const std::string& key,
+                              const std::vector<Field>& fields) {
+  std::string best;
+  std::size_t best_d = 3;  // suggest only close misspellings
+  for (const Field& f : fields) {
+    const std::size_t d = editDistance(key, f.key);
+    if (d < best_d) best_d = d, best = f.key;
+  }
+  std::string msg = where + "unknown key '" + key + "'";
+  if (!best.empty()) msg += " (did you mean '" + best + "'?)";
+  return msg + ": keys are not ignored, every key must be one of the schema's (see data/hrp2_box.toml)";
+}
+
+// Reads one value into a field. `shown` is how the user wrote the key (for the message).
+void assign(const Field& f, const toml::node& n, const std::string& where) {
+  if (f.count == 1) {
+    if (!n.is_number())
+      throw InputError(where + f.key + " = " + typeName(n) + ": must be a number");
+    *f.target = *n.value<double>();
+    return;
+  }
+  const toml::array* a = n.as_array();
+  if (a == nullptr || a->size() != 2 || !(*a)[0].is_number() || !(*a)[1].is_number())
+    throw InputError(where + f.key + " = " + (a ? "an array of " + std::to_string(a->size()) +
+                                                      " element(s)"
+                                                : typeName(n)) +
+                     ": must be an array of 2 numbers [x, z]");
+  f.target[0] = *(*a)[0].value<double>();
+  f.target[1] = *(*a)[1].value<double>();
+}
+
+void fail(const std::string& key, const std::string& value, const std::string& rule) {
+  throw InputError("invalid scenario: " + key + " = " + value + ": " + rule);
+}
+
+}  // namespace
+
+const std::string& defaultScenarioToml() {
+  static const std::string text = generated::kDefaultScenarioToml;
+  return text;
+}
+
+std::vector<std::string> scenarioKeys() {
+  Scenario s{};
+  std::vector<std::string> keys;
+  for (const Field& f : bindFields(s)) keys.push_back(f.key);
+  return keys;
+}
+
+Scenario parseScenario(const std::string& toml_text, const std::string& origin,
+                       const std::vector<std::string>& overrides) {
+  toml::table doc;
+  try {
+    doc = toml::parse(std::string_view(toml_text), std::string_view(origin));
+  } catch (const toml::parse_error& e) {
+    throw InputError(origin + ":" + std::to_string(e.source().begin.line) + ":" +
+                     std::to_string(e.source().begin.column) + ": TOML syntax error: " +
+                     std::string(e.description()));
+  }
+
+  Scenario s{};
+  const std::vector<Field> fields = bindFields(s);
+  std::map<std::string, const Field*> by_key;
+  for (const Field& f : fields) by_key[f.key] = &f;
+  std::set<std::string> assigned;
+  const std::string where = origin + ": ";
+
+  for (auto&& [section, node] : doc) {
+    const std::string sec(section.str());
+    const toml::table* t = node.as_table();
+    if (t == nullptr) throw InputError(unknownKeyMessage(where, sec, fields));
+    for (auto&& [name, value] : *t) {
+      const std::string key = sec + "." + std::string(name.str());
+      auto it = by_key.find(key);
+      if (it == by_key.end()) throw InputError(unknownKeyMessage(where, key, fields));
+      assign(*it->second, value, where);
+      assigned.insert(key);
+    }
+  }
+
+  for (const std::string& o : overrides) {
+    const std::size_t eq = o.find('=');
+    const std::string key = eq == std::string::npos ? "" : o.substr(0, eq);
+    if (eq == std::string::npos || key.empty() || eq + 1 == o.size())
+      throw InputError("--set '" + o + "': malformed, expected KEY=VALUE (e.g. object.mass=6)");
+    auto it = by_key.find(key);
+    if (it == by_key.end()) throw InputError(unknownKeyMessage("--set: ", key, fields));
+    toml::table v;
+    try {
+      v = toml::parse(std::string_view("v = " + o.substr(eq + 1)), std::string_view("--set"));
+    } catch (const toml::parse_error& e) {
+      throw InputError("--set '" + o + "': malformed value, expected a TOML number or [x, z] (" +
+                       std::string(e.description()) + ")");
+    }
+    if (v.size() != 1 || !v.contains("v"))
+      throw InputError("--set '" + o + "': malformed value, expected a TOML number or [x, z]");
+    assign(*it->second, *v.get("v"), "--set: ");
+    assigned.insert(key);
+  }
+
+  for (const Field& f : fields)
+    if (f.required && !assigned.count(f.key))
+      throw InputError(where + "missing key " + f.key + ": every scenario must give it");
+  if (!assigned.count("object.inertia")) s.object.inertia = 0.0;
+  if (!assigned.count("object.handle"))
+    s.object.handle = Vec2(s.object.com_from_edge, s.object.grasp.y());
+
+  validateScenario(s);
+  return s;
+}
+
+Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides) {
+  if (path.empty()) return parseScenario(defaultScenarioToml(), "built-in default", overrides);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("--scenario " + path + ": cannot read the file (missing or unreadable)");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parseScenario(text.str(), path, overrides);
+}
+
+void validateScenario(const Scenario& s) {
+  Scenario copy = s;
+  for (const Field& f : bindFields(copy))
+    for (int i = 0; i < f.count; ++i)
+      if (!std::isfinite(f.target[i])) fail(f.key, fmtField(f), "must be finite (no nan or inf)");
+
+  auto positive = [](const char* key, double v, const char* what) {
+    if (!(v > 0)) fail(key, fmt(v), std::string("must be > 0 (") + what + ")");
+  };
+  positive("world.gravity", s.world.gravity, "gravity points down, −z");
+  positive("robot.mass", s.robot.mass, "a mass");
+  positive("robot.inertia", s.robot.inertia, "an inertia about the CoM");
+  positive("robot.mu_foot", s.robot.mu_foot, "a friction coefficient");
+  positive("object.mass", s.object.mass, "a mass");
+  if (!(s.object.inertia >= 0))
+    fail("object.inertia", fmt(s.object.inertia), "must be >= 0 (0 is a point mass)");
+  positive("object.base_length", s.object.base_length, "a length");
+  positive("object.mu", s.object.mu, "a friction coefficient");
+  positive("preliminary.path_length", s.preliminary.path_length, "|r_D0D| is a length");
+  positive("preliminary.finish_time", s.preliminary.finish_time, "t_f is a duration");
+
+  if (!(s.robot.heel < s.robot.toe))
+    fail("robot.heel", fmt(s.robot.heel),
+         "the heel must be behind the toe (robot.heel < robot.toe = " + fmt(s.robot.toe) + ")");
+  if (!(s.robot.heel < 0 && s.robot.toe > 0))
+    fail(s.robot.heel < 0 ? "robot.toe" : "robot.heel",
+         fmt(s.robot.heel < 0 ? s.robot.toe : s.robot.heel),
+         "B, the origin, is the foot centre: heel < 0 < toe");
+  if (!(s.object.grasp.y() > 0))
+    fail("object.grasp", fmt(s.object.grasp), "the grasp point must be above the floor (z > 0)");
+  if (!(s.object.com_from_edge > 0 && s.object.com_from_edge < s.object.base_length))
+    fail("object.com_from_edge", fmt(s.object.com_from_edge),
+         "the CoM must lie over the base, 0 < x_obj < base_length = " +
+             fmt(s.object.base_length));
+  if (!(s.objectNearEdgeX() > s.robot.toe))
+    fail("object.grasp", fmt(s.object.grasp),
+         "the object's near edge x_c − x_obj = " + fmt(s.objectNearEdgeX()) +
+             " must be ahead of the toe (" + fmt(s.robot.toe) + ")");
+  // The closed form grasps at the object's CoM (paper §II-A), so the handle is C seen from edge 1.
+  const Vec2 handle_expected(s.object.com_from_edge, s.object.grasp.y());
+  if ((s.object.handle - handle_expected).lpNorm<Eigen::Infinity>() > 1e-12)
+    fail("object.handle", fmt(s.object.handle),
+         "must be the grasp point in the object frame, [com_from_edge, grasp z] = " +
+             fmt(handle_expected) + " (the model grasps at the object's CoM)");
+  if (!(s.impact.torso_com.y() > 0))
+    fail("impact.torso_com", fmt(s.impact.torso_com), "the torso CoM must be above the floor (z > 0)");
+  if (!(s.impact.torso_pitch_deg > -90 && s.impact.torso_pitch_deg < 90))
+    fail("impact.torso_pitch_deg", fmt(s.impact.torso_pitch_deg), "must be in (-90, 90)");
+  if (!(s.impact.lift_angle_deg > 0 && s.impact.lift_angle_deg < 180))
+    fail("impact.lift_angle_deg", fmt(s.impact.lift_angle_deg),
+         "must be in (0, 180): the box is lifted upwards (90..180 is towards the robot)");
+
+  // φ_A > 0: the whole-system CoM A must be ahead of B, otherwise there is nothing to lift.
+  const double m_all = s.robot.mass + s.object.mass;
+  const Vec2 A = (s.robot.mass * s.impact.torso_com + s.object.mass * s.object.grasp) / m_all;
+  if (!(A.x() > 0))
+    fail("impact.torso_com", fmt(s.impact.torso_com),
+         "the whole-system CoM A = " + fmt(A) +
+             " is not ahead of B (phi_A <= 0): nothing to lift, the pendulum has no way up");
+}
+
+}  // namespace dynlift

@@ -1,2 +1,212 @@
+// Scenario loading: the built-in default, overrides, and every rejection rule (each must name
+// the key, the value and the rule, and return nothing).
+#include "model/scenario.h"
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+
 #include <gtest/gtest.h>
-TEST(Stub, Stub) {}
+
+#include "model/closed_form.h"
+
+namespace dynlift {
+namespace {
+
+// Replaces `key = ...` (first occurrence at the start of a line) in the default scenario.
+std::string defaultWith(const std::string& key, const std::string& value) {
+  std::string text = defaultScenarioToml();
+  const std::regex line("(^|\n)" + key + " = [^\n#]*");
+  std::smatch m;
+  if (!std::regex_search(text, m, line)) ADD_FAILURE() << "no key " << key;
+  return std::regex_replace(text, line, "$1" + key + " = " + value, std::regex_constants::format_first_only);
+}
+
+// Expects rejection with a message containing every fragment.
+void expectRejected(const std::string& text, const std::vector<std::string>& fragments,
+                    const std::vector<std::string>& overrides = {}) {
+  try {
+    parseScenario(text, "test.toml", overrides);
+    ADD_FAILURE() << "accepted, expected rejection mentioning " << fragments.front();
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << "one line: " << msg;
+    for (const std::string& f : fragments)
+      EXPECT_NE(msg.find(f), std::string::npos) << "'" << f << "' not in: " << msg;
+  }
+}
+
+TEST(Scenario, DefaultIsTheConventionsScenario) {
+  const Scenario s = loadScenario("");
+  EXPECT_EQ(s.robot.mass, 58.0);
+  EXPECT_EQ(s.robot.inertia, 2.5);
+  EXPECT_EQ(s.object.mass, 4.5);
+  EXPECT_EQ(s.object.grasp, Vec2(0.54, 0.495));
+  EXPECT_EQ(s.impact.torso_com, Vec2(0.05, 0.72));
+  EXPECT_EQ(s.impact.lift_angle_deg, 135.0);
+  EXPECT_EQ(s.preliminary.path_length, 0.15);
+  EXPECT_EQ(s.preliminary.finish_time, 1.0);
+  EXPECT_EQ(s.robot.toe - s.robot.heel, 0.2172);
+  EXPECT_EQ(s.object.base_length, 0.3);
+  EXPECT_EQ(s.object.com_from_edge, 0.15);
+  EXPECT_EQ(s.object.mu, 0.4);
+  EXPECT_EQ(s.robot.mu_foot, 0.8);
+  // Conventions §8: the initial whole-system CoM is ahead of the toe but inside [S_h, S_b].
+  EXPECT_GT(s.objectFarEdgeX(), s.robot.toe);
+}
+
+TEST(Scenario, TheDataFileIsTheCompiledInDefault) {
+  std::ifstream in(std::string(DYNLIFT_SOURCE_DIR) + "/data/hrp2_box.toml");
+  std::ostringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str(), defaultScenarioToml());
+}
+
+TEST(Scenario, EveryValueInTheDataFileNamesItsSource) {
+  std::istringstream in(defaultScenarioToml());
+  std::string line;
+  while (std::getline(in, line))
+    if (line.find(" = ") != std::string::npos && line[0] != '#')
+      EXPECT_NE(line.find('#'), std::string::npos) << "no source comment: " << line;
+}
+
+TEST(Scenario, OverridesApplyInOrder) {
+  const Scenario s = loadScenario("", {"object.mass=6", "impact.torso_com=[0.1, 0.7]", "object.mass=7"});
+  EXPECT_EQ(s.object.mass, 7.0);
+  EXPECT_EQ(s.impact.torso_com, Vec2(0.1, 0.7));
+  EXPECT_EQ(loadScenario("", {"robot.mass=60"}).robot.mass, 60.0);  // integers are numbers
+}
+
+TEST(Scenario, OptionalKeysTakeTheirDefaults) {
+  std::string text = std::regex_replace(defaultScenarioToml(), std::regex("\ninertia = 0.0[^\n]*"), "");
+  text = std::regex_replace(text, std::regex("\nhandle = [^\n]*"), "");
+  const Scenario s = parseScenario(text, "t");
+  EXPECT_EQ(s.object.inertia, 0.0);
+  EXPECT_EQ(s.object.handle, Vec2(0.15, 0.495));
+}
+
+TEST(ScenarioRejects, MissingFile) {
+  try {
+    loadScenario("/nonexistent/dir/scenario.toml");
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/scenario.toml"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("cannot read"), std::string::npos);
+  }
+}
+
+TEST(ScenarioRejects, TomlSyntaxError) {
+  expectRejected(defaultWith("mass", "58.0 ]"), {"test.toml:", "TOML syntax error"});
+  expectRejected("[robot\nmass = 1", {"TOML syntax error"});
+}
+
+TEST(ScenarioRejects, UnknownKey) {
+  expectRejected(defaultScenarioToml() + "\n[robot2]\nmass = 1\n", {"unknown key 'robot2.mass'"});
+  expectRejected("colour = 1\n" + defaultScenarioToml(), {"unknown key 'colour'"});
+  expectRejected(std::regex_replace(defaultScenarioToml(), std::regex("\\[robot\\]"), "[robot]\nheight = 1.5"),
+                 {"unknown key 'robot.height'"});
+}
+
+TEST(ScenarioRejects, MisspeltKeySuggestsTheRightOne) {
+  expectRejected(std::regex_replace(defaultScenarioToml(), std::regex("\nmu_foot ="), "\nmu_fot ="),
+                 {"unknown key 'robot.mu_fot'", "did you mean 'robot.mu_foot'"});
+}
+
+TEST(ScenarioRejects, MissingKey) {
+  expectRejected(std::regex_replace(defaultScenarioToml(), std::regex("\nfinish_time = [^\n]*"), ""),
+                 {"missing key preliminary.finish_time"});
+}
+
+TEST(ScenarioRejects, WrongTypes) {
+  expectRejected(defaultWith("mass", "\"heavy\""), {"robot.mass", "must be a number"});
+  expectRejected(defaultWith("grasp", "[0.5, 0.4, 0.1]"), {"object.grasp", "2 numbers"});
+  expectRejected(defaultWith("grasp", "0.5"), {"object.grasp", "2 numbers"});
+}
+
+TEST(ScenarioRejects, NonPositiveMass) {
+  expectRejected(defaultWith("mass", "0"), {"robot.mass = 0", "must be > 0"});
+}
+
+TEST(ScenarioRejects, NonPositiveObjectMass) {
+  expectRejected(defaultScenarioToml(), {"object.mass = -4.5", "must be > 0"}, {"object.mass=-4.5"});
+}
+
+TEST(ScenarioRejects, NonPositiveInertia) {
+  expectRejected(defaultScenarioToml(), {"robot.inertia = 0", "must be > 0"}, {"robot.inertia=0"});
+  expectRejected(defaultScenarioToml(), {"object.inertia = -1", ">= 0"}, {"object.inertia=-1"});
+}
+
+TEST(ScenarioRejects, NonPositiveFinishTime) {
+  expectRejected(defaultScenarioToml(), {"preliminary.finish_time = -1", "must be > 0"},
+                 {"preliminary.finish_time=-1"});
+}
+
+TEST(ScenarioRejects, NonPositivePathLength) {
+  expectRejected(defaultScenarioToml(), {"preliminary.path_length = 0", "must be > 0"},
+                 {"preliminary.path_length=0"});
+}
+
+TEST(ScenarioRejects, NanOrInfinityAnywhere) {
+  for (const std::string& key : scenarioKeys()) {
+    const bool vec = key == "object.grasp" || key == "object.handle" || key == "impact.torso_com";
+    for (const char* bad : {"nan", "inf", "-inf"}) {
+      const std::string value = vec ? std::string("[0.5, ") + bad + "]" : bad;
+      expectRejected(defaultScenarioToml(), {key + " = ", "must be finite"}, {key + "=" + value});
+    }
+  }
+}
+
+TEST(ScenarioRejects, LiftAngleOutsideTheOpenHalfTurn) {
+  for (const char* bad : {"0", "180", "-10", "200"})
+    expectRejected(defaultScenarioToml(), {"impact.lift_angle_deg = ", "must be in (0, 180)"},
+                   {std::string("impact.lift_angle_deg=") + bad});
+}
+
+TEST(ScenarioRejects, HeelNotBehindToe) {
+  expectRejected(defaultScenarioToml(), {"robot.heel = 0.2", "behind the toe"}, {"robot.heel=0.2"});
+  expectRejected(defaultScenarioToml(), {"robot.heel = 0.1086", "behind the toe"}, {"robot.heel=0.1086"});
+}
+
+TEST(ScenarioRejects, GraspBelowTheFloor) {
+  expectRejected(defaultScenarioToml(), {"object.grasp = [0.54, -0.1]", "above the floor"},
+                 {"object.grasp=[0.54, -0.1]"});
+}
+
+TEST(ScenarioRejects, WholeSystemCoMNotAheadOfB) {
+  // D far enough back that A_x ≤ 0: nothing to lift.
+  expectRejected(defaultScenarioToml(), {"impact.torso_com", "not ahead of B", "phi_A <= 0"},
+                 {"impact.torso_com=[-0.1, 0.72]"});
+}
+
+TEST(ScenarioRejects, NonPositiveR_BFInTheChosenMode) {
+  // φ = 85°: paper's |r_BF| = 0.024 m, printed's = −0.006 m.
+  const Scenario s = loadScenario("", {"impact.lift_angle_deg=85"});
+  EXPECT_GT(calcDesign(s, DesignMode::paper).r_BF, 0);
+  try {
+    calcDesign(s, DesignMode::printed);
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    for (const char* f : {"impact.lift_angle_deg = 85", "eq. (6)", "<= 0", "printed", "--mode exact"})
+      EXPECT_NE(msg.find(f), std::string::npos) << f << " not in " << msg;
+  }
+  // φ = 30°: even the paper reading puts F beyond B; the exact design is still fine.
+  const Scenario s30 = loadScenario("", {"impact.lift_angle_deg=30"});
+  EXPECT_THROW(calcDesign(s30, DesignMode::paper), InputError);
+  EXPECT_GT(calcDesign(s30, DesignMode::exact).r_BF, 0);
+}
+
+TEST(ScenarioRejects, MalformedSet) {
+  for (const char* bad : {"object.mass", "=5", "object.mass=", "object.mass=[1,", "object.mass=abc"})
+    expectRejected(defaultScenarioToml(), {"--set", "malformed"}, {bad});
+  expectRejected(defaultScenarioToml(), {"--set", "unknown key 'object.colour'"}, {"object.colour=1"});
+  expectRejected(defaultScenarioToml(), {"--set", "object.mass", "must be a number"}, {"object.mass=\"x\""});
+}
+
+TEST(ScenarioRejects, HandleThatIsNotTheGrasp) {
+  expectRejected(defaultScenarioToml(), {"object.handle", "grasp point in the object frame"},
+                 {"object.handle=[0.1, 0.495]"});
+}
+
+}  // namespace
+}  // namespace dynlift

@@ -1,0 +1,75 @@
+#pragma once
+/// @file
+/// A lifting scenario: every input of the paper's design, in SI units in the frame Σ
+/// (conventions §1, §8). Scenarios are TOML files (schema in spec/cli.md); the built-in
+/// default is data/hrp2_box.toml, compiled into the library.
+
+#include <string>
+#include <vector>
+
+#include "model/input_error.h"
+#include "model/planar.h"
+
+namespace dynlift {
+
+/// The inputs of the design. Field names follow the TOML keys; comments give the paper's symbol.
+struct Scenario {
+  struct World {
+    double gravity;  ///< g [m/s²]
+  } world;
+  struct Robot {
+    double mass;     ///< m_rob [kg] (all robot mass on the torso, paper §II-A)
+    double inertia;  ///< I_rob [kg m²], torso about its CoM D
+    double heel;     ///< x of S_h [m]
+    double toe;      ///< x of S_t [m]
+    double mu_foot;  ///< μ_foot, foot–floor static friction
+  } robot;
+  struct Object {
+    double mass;           ///< m_obj [kg]
+    double inertia;        ///< I_obj [kg m²] about C (0: point mass, the paper's assumption)
+    Vec2 grasp;            ///< C = [x_c, z_c] in Σ: the object CoM and grasp point [m]
+    double base_length;    ///< d_obj [m]
+    double com_from_edge;  ///< x_obj: CoM from the near edge (edge 1) [m]
+    Vec2 handle;           ///< [x_h, z_h]: grasp point in the object frame [m]
+    double mu;             ///< μ_obj, object–floor static friction
+  } object;
+  struct Impact {
+    Vec2 torso_com;          ///< D in Σ [m]
+    double torso_pitch_deg;  ///< forward lean of the torso axis at impact [deg]
+    double lift_angle_deg;   ///< φ, direction of l1 from +x, counter-clockwise [deg]
+  } impact;
+  struct Preliminary {
+    double path_length;  ///< |r_D0D| [m]
+    double finish_time;  ///< t_f, finish time of the cam curve [s]
+  } preliminary;
+
+  /// x of the object's near edge (edge 1) in Σ: x_c − x_obj.
+  double objectNearEdgeX() const { return object.grasp.x() - object.com_from_edge; }
+  /// x of S_b, the object's far edge (edge 2) in Σ: the far end of the support area.
+  double objectFarEdgeX() const { return objectNearEdgeX() + object.base_length; }
+};
+
+/// The text of data/hrp2_box.toml, compiled in.
+const std::string& defaultScenarioToml();
+
+/// Parses and validates a scenario from TOML text, then applies `--set` overrides.
+/// @param toml_text the scenario document.
+/// @param origin name used in messages (a file path, or "built-in default").
+/// @param overrides "KEY=VALUE" strings, KEY dotted (`object.mass`), VALUE a TOML value.
+/// @throws InputError on a syntax error, an unknown or missing key, a wrong type, a
+///         non-finite value or a broken range rule; nothing is returned then.
+Scenario parseScenario(const std::string& toml_text, const std::string& origin,
+                       const std::vector<std::string>& overrides = {});
+
+/// Reads a scenario file, or the built-in default when `path` is empty.
+/// @throws InputError when the file cannot be read, and as parseScenario().
+Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// Checks every range rule of the schema (as parseScenario() does).
+/// @throws InputError naming the first key that breaks its rule.
+void validateScenario(const Scenario& scenario);
+
+/// Every scenario key in dotted form, in schema order (for documentation and --set).
+std::vector<std::string> scenarioKeys();
+
+}  // namespace dynlift

@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# The main job on a fresh Debian 12 machine: install what is missing, build in Release, run it.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+. scripts/deps.sh
+dynlift_install_deps
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build -j"$(nproc)"
+./build/verify/dynlift design
