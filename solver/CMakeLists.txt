@@ -11,7 +11,11 @@ target_link_libraries(dynlift_cvode PRIVATE
   SUNDIALS::cvode_static SUNDIALS::nvecserial_static
   SUNDIALS::sunmatrixdense_static SUNDIALS::sunlinsoldense_static
   SUNDIALS::generic_static)
-target_link_options(dynlift_cvode PRIVATE -Wl,--exclude-libs,ALL -Wl,-Bsymbolic)
+# Debian's SUNDIALSTargets.cmake lists SUNDIALS::sunmatrixdense_shared as an interface
+# dependency of sunlinsoldense_static, so the shared libsundials_sunmatrixdense.so.4 (which
+# exports N_V*/SUNContext_*) lands on this link line. Nothing references it; --as-needed
+# keeps it out of DT_NEEDED even when -fsanitize (which passes --no-as-needed) is on.
+target_link_options(dynlift_cvode PRIVATE -Wl,--exclude-libs,ALL -Wl,-Bsymbolic -Wl,--as-needed)
 
 # Impact solving on the Simbody models.
 add_library(dynlift_solver STATIC impact.cc)
