@@ -10,6 +10,7 @@
 #include "model/closed_form.h"
 #include "model/scenario.h"
 #include "verify/design_report.h"
+#include "verify/verify_report.h"
 
 namespace {
 
@@ -40,6 +41,34 @@ int runDesign(const CommonOptions& o) {
   return 0;
 }
 
+// `--test-perturb ID=REL` (hidden, for tests): shifts one simulated value so that the exit-1
+// path of a failing identity can be exercised.
+dynlift::CheckPerturbations parsePerturbations(const std::vector<std::string>& specs) {
+  dynlift::CheckPerturbations out;
+  for (const std::string& spec : specs) {
+    const std::size_t eq = spec.find('=');
+    try {
+      if (eq == std::string::npos) throw std::invalid_argument("no =");
+      out[spec.substr(0, eq)] = std::stod(spec.substr(eq + 1));
+    } catch (const std::exception&) {
+      throw dynlift::InputError("--test-perturb '" + spec + "': malformed, expected ID=REL");
+    }
+  }
+  return out;
+}
+
+int runVerify(const CommonOptions& o, const std::vector<std::string>& perturb) {
+  const dynlift::DesignMode mode = dynlift::parseDesignMode(o.mode);
+  const dynlift::CheckPerturbations perturbations = parsePerturbations(perturb);
+  const dynlift::Scenario s = dynlift::loadScenario(o.scenario_path, o.overrides);
+  const dynlift::Verification v = dynlift::calcVerification(s, mode, perturbations);
+  if (o.json)
+    std::cout << dynlift::toJson(v).dump(2) << "\n";
+  else
+    std::cout << dynlift::formatVerifyTable(v);
+  return v.allIdentitiesHold() ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -48,6 +77,11 @@ int main(int argc, char** argv) {
   CommonOptions design_opts;
   CLI::App* design = app.add_subcommand("design", "the closed-form design, eqs. (1)-(14)");
   addCommonOptions(design, design_opts);
+  CommonOptions verify_opts;
+  std::vector<std::string> perturb;
+  CLI::App* verify = app.add_subcommand("verify", "the design measured: Simbody impact, CVODE pendulum");
+  addCommonOptions(verify, verify_opts);
+  verify->add_option("--test-perturb", perturb)->group("");  // hidden: tests only
 
   try {
     app.parse(argc, argv);
@@ -62,6 +96,7 @@ int main(int argc, char** argv) {
 
   try {
     if (design->parsed()) return runDesign(design_opts);
+    if (verify->parsed()) return runVerify(verify_opts, perturb);
   } catch (const dynlift::InputError& e) {
     std::cerr << "dynlift: error: " << e.what() << "\n";
     return 2;
