@@ -7,10 +7,13 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 
 add_library(dynlift_model STATIC
   cam_curve.cc
+  articulated_kinematics.cc
   closed_form.cc
   constraints.cc
   scenario.cc
+  support_sharing.cc
   torso_trajectory.cc
+  two_link_ik.cc
   zmp.cc)
 target_include_directories(dynlift_model PUBLIC ${PROJECT_SOURCE_DIR}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -19,9 +22,10 @@ target_link_libraries(dynlift_model PUBLIC Eigen3::Eigen PRIVATE tomlplusplus::t
 # Simbody models (planar: Σ's x ↦ Simbody X, Σ's z ↦ Simbody Y, rotations about +Z).
 add_library(dynlift_simbody_models STATIC
   impact_model.cc
+  articulated_model.cc
   pin_pendulum_model.cc)
 target_include_directories(dynlift_simbody_models PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(dynlift_simbody_models PUBLIC Eigen3::Eigen SimTKsimbody SimTKmath SimTKcommon)
+target_link_libraries(dynlift_simbody_models PUBLIC dynlift_model Eigen3::Eigen SimTKsimbody SimTKmath SimTKcommon)
 # Debian's Simbody 3.7 is built without NDEBUG, and SimTKcommon's CacheEntryInfo has
 # NDEBUG-dependent members: a translation unit that includes Simbody headers with -DNDEBUG
 # (CMake's Release flags) gets another layout, its inline copies interpose on the library's,

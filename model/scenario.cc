@@ -21,6 +21,7 @@ struct Field {
   double* target;
   int count;  // 1: a number; 2: an array [x, z]
   bool required;
+  bool articulated = false;  // required only when the articulated sections are present
 };
 
 std::vector<Field> bindFields(Scenario& s) {
@@ -43,6 +44,30 @@ std::vector<Field> bindFields(Scenario& s) {
       {"impact.lift_angle_deg", &s.impact.lift_angle_deg, 1, true},
       {"preliminary.path_length", &s.preliminary.path_length, 1, true},
       {"preliminary.finish_time", &s.preliminary.finish_time, 1, true},
+      {"legs.ankle_height", &s.legs.ankle_height, 1, true, true},
+      {"legs.shank_length", &s.legs.shank_length, 1, true, true},
+      {"legs.thigh_length", &s.legs.thigh_length, 1, true, true},
+      {"legs.foot_mass", &s.legs.foot_mass, 1, true, true},
+      {"legs.shank_mass", &s.legs.shank_mass, 1, true, true},
+      {"legs.shank_inertia", &s.legs.shank_inertia, 1, true, true},
+      {"legs.shank_com", &s.legs.shank_com, 1, true, true},
+      {"legs.thigh_mass", &s.legs.thigh_mass, 1, true, true},
+      {"legs.thigh_inertia", &s.legs.thigh_inertia, 1, true, true},
+      {"legs.thigh_com", &s.legs.thigh_com, 1, true, true},
+      {"torso.inertia", &s.torso.inertia, 1, true, true},
+      {"torso.hip", s.torso.hip.data(), 2, true, true},
+      {"torso.shoulder", s.torso.shoulder.data(), 2, true, true},
+      {"torso.chest_angle_deg", &s.torso.chest_angle_deg, 1, true, true},
+      {"arms.upper_arm_length", &s.arms.upper_arm_length, 1, true, true},
+      {"arms.forearm_length", &s.arms.forearm_length, 1, true, true},
+      {"arms.hand_length", &s.arms.hand_length, 1, true, true},
+      {"arms.wrist_angle_deg", &s.arms.wrist_angle_deg, 1, true, true},
+      {"arms.upper_arm_mass", &s.arms.upper_arm_mass, 1, true, true},
+      {"arms.upper_arm_inertia", &s.arms.upper_arm_inertia, 1, true, true},
+      {"arms.upper_arm_com", &s.arms.upper_arm_com, 1, true, true},
+      {"arms.forearm_mass", &s.arms.forearm_mass, 1, true, true},
+      {"arms.forearm_inertia", &s.arms.forearm_inertia, 1, true, true},
+      {"arms.forearm_com", &s.arms.forearm_com, 1, true, true},
   };
 }
 
@@ -124,6 +149,42 @@ void fail(const std::string& key, const std::string& value, const std::string& r
   throw InputError("invalid scenario: " + key + " = " + value + ": " + rule);
 }
 
+void validateArticulated(const Scenario& s) {
+  auto positive = [](const char* key, double v, const char* what) {
+    if (!(v > 0)) fail(key, fmt(v), std::string("must be > 0 (") + what + ")");
+  };
+  auto fraction = [](const char* key, double v) {
+    if (!(v >= 0 && v <= 1)) fail(key, fmt(v), "must be in [0, 1] (a fraction of the link from its proximal joint)");
+  };
+  positive("legs.ankle_height", s.legs.ankle_height, "a length");
+  positive("legs.shank_length", s.legs.shank_length, "a link length");
+  positive("legs.thigh_length", s.legs.thigh_length, "a link length");
+  positive("arms.upper_arm_length", s.arms.upper_arm_length, "a link length");
+  positive("arms.forearm_length", s.arms.forearm_length, "a link length");
+  if (!(s.arms.hand_length >= 0)) fail("arms.hand_length", fmt(s.arms.hand_length), "must be >= 0 (a length)");
+  positive("legs.foot_mass", s.legs.foot_mass, "a mass");
+  positive("legs.shank_mass", s.legs.shank_mass, "a mass");
+  positive("legs.thigh_mass", s.legs.thigh_mass, "a mass");
+  positive("arms.upper_arm_mass", s.arms.upper_arm_mass, "a mass");
+  positive("arms.forearm_mass", s.arms.forearm_mass, "a mass");
+  positive("legs.shank_inertia", s.legs.shank_inertia, "an inertia about the CoM");
+  positive("legs.thigh_inertia", s.legs.thigh_inertia, "an inertia about the CoM");
+  positive("torso.inertia", s.torso.inertia, "an inertia about the CoM");
+  positive("arms.upper_arm_inertia", s.arms.upper_arm_inertia, "an inertia about the CoM");
+  positive("arms.forearm_inertia", s.arms.forearm_inertia, "an inertia about the CoM");
+  fraction("legs.shank_com", s.legs.shank_com);
+  fraction("legs.thigh_com", s.legs.thigh_com);
+  fraction("arms.upper_arm_com", s.arms.upper_arm_com);
+  fraction("arms.forearm_com", s.arms.forearm_com);
+  if (!(s.torsoMass() > 0))
+    fail("robot.mass", fmt(s.robot.mass),
+         "must exceed the limb masses (" + fmt(s.robot.mass - s.torsoMass()) + " kg): the torso keeps the rest");
+  if (!(s.torso.chest_angle_deg > -180 && s.torso.chest_angle_deg < 180))
+    fail("torso.chest_angle_deg", fmt(s.torso.chest_angle_deg), "must be in (-180, 180)");
+  if (!(s.arms.wrist_angle_deg > -180 && s.arms.wrist_angle_deg < 180))
+    fail("arms.wrist_angle_deg", fmt(s.arms.wrist_angle_deg), "must be in (-180, 180)");
+}
+
 }  // namespace
 
 const std::string& defaultScenarioToml() {
@@ -131,10 +192,10 @@ const std::string& defaultScenarioToml() {
   return text;
 }
 
-std::vector<std::string> scenarioKeys() {
+std::vector<ScenarioKey> scenarioSchema() {
   Scenario s{};
-  std::vector<std::string> keys;
-  for (const Field& f : bindFields(s)) keys.push_back(f.key);
+  std::vector<ScenarioKey> keys;
+  for (const Field& f : bindFields(s)) keys.push_back({f.key, f.count});
   return keys;
 }
 
@@ -189,9 +250,14 @@ Scenario parseScenario(const std::string& toml_text, const std::string& origin,
     assigned.insert(key);
   }
 
+  // The articulated sections come as a whole: any of their keys asks for all of them.
   for (const Field& f : fields)
-    if (f.required && !assigned.count(f.key))
-      throw InputError(where + "missing key " + f.key + ": every scenario must give it");
+    if (f.articulated && assigned.count(f.key)) s.has_articulated = true;
+  for (const Field& f : fields)
+    if (f.required && !assigned.count(f.key) && (!f.articulated || s.has_articulated))
+      throw InputError(where + "missing key " + f.key +
+                       (f.articulated ? ": the articulated robot ([legs], [torso], [arms]) needs it"
+                                      : ": every scenario must give it"));
   if (!assigned.count("object.inertia")) s.object.inertia = 0.0;
   if (!assigned.count("object.handle"))
     s.object.handle = Vec2(s.object.com_from_edge, s.object.grasp.y());
@@ -212,7 +278,7 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
 void validateScenario(const Scenario& s) {
   Scenario copy = s;
   for (const Field& f : bindFields(copy))
-    for (int i = 0; i < f.count; ++i)
+    for (int i = 0; i < f.count && (!f.articulated || s.has_articulated); ++i)
       if (!std::isfinite(f.target[i])) fail(f.key, fmtField(f), "must be finite (no nan or inf)");
 
   auto positive = [](const char* key, double v, const char* what) {
@@ -260,6 +326,8 @@ void validateScenario(const Scenario& s) {
   if (!(s.impact.lift_angle_deg > 0 && s.impact.lift_angle_deg < 180))
     fail("impact.lift_angle_deg", fmt(s.impact.lift_angle_deg),
          "must be in (0, 180): the box is lifted upwards (90..180 is towards the robot)");
+
+  if (s.has_articulated) validateArticulated(s);
 
   // φ_A > 0: the whole-system CoM A must be ahead of B, otherwise there is nothing to lift.
   const double m_all = s.robot.mass + s.object.mass;

@@ -43,6 +43,38 @@ struct Scenario {
     double finish_time;  ///< t_f, finish time of the cam curve [s]
   } preliminary;
 
+  /// The articulated sagittal robot of the paper's Fig. 3 (both legs lumped into one, both arms
+  /// into one). Optional as a whole: `design` and `verify` need only the reduced model above.
+  struct Legs {
+    double ankle_height;   ///< J1 above B [m]
+    double shank_length;   ///< ankle J1 to knee J2 [m]
+    double thigh_length;   ///< knee J2 to hip J3 [m]
+    double foot_mass;      ///< both feet [kg] (static on the floor)
+    double shank_mass, shank_inertia, shank_com;  ///< [kg], [kg m²] about CoM, CoM from J1 as a fraction
+    double thigh_mass, thigh_inertia, thigh_com;  ///< CoM from J2 as a fraction
+  } legs;
+  struct Torso {
+    double inertia;          ///< torso (waist + chest + head) about its CoM D [kg m²]
+    Vec2 hip;                ///< J3 from D in the torso frame (z along the torso axis) [m]
+    Vec2 shoulder;           ///< J5 from D in the torso frame [m]
+    double chest_angle_deg;  ///< J4, held constant (paper §III-C)
+  } torso;
+  struct Arms {
+    double upper_arm_length;  ///< shoulder J5 to elbow J6 [m]
+    double forearm_length;    ///< elbow J6 to wrist J7 [m]
+    double hand_length;       ///< wrist J7 to the grasp point [m]
+    double wrist_angle_deg;   ///< J7, held constant (paper §III-C)
+    double upper_arm_mass, upper_arm_inertia, upper_arm_com;  ///< CoM from J5 as a fraction
+    double forearm_mass, forearm_inertia, forearm_com;        ///< forearm + hand (rigid, J7 fixed), CoM on J6→J7 as a fraction of the forearm
+  } arms;
+  bool has_articulated = false;  ///< true when [legs], [torso] and [arms] are given
+
+  /// Torso mass: what the limbs leave of m_rob.
+  double torsoMass() const {
+    return robot.mass - legs.foot_mass - legs.shank_mass - legs.thigh_mass - arms.upper_arm_mass -
+           arms.forearm_mass;
+  }
+
   /// x of the object's near edge (edge 1) in Σ: x_c − x_obj.
   double objectNearEdgeX() const { return object.grasp.x() - object.com_from_edge; }
   /// x of S_b, the object's far edge (edge 2) in Σ: the far end of the support area.
@@ -69,7 +101,12 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
 /// @throws InputError naming the first key that breaks its rule.
 void validateScenario(const Scenario& scenario);
 
-/// Every scenario key in dotted form, in schema order (for documentation and --set).
-std::vector<std::string> scenarioKeys();
+/// One key of the schema: its dotted name and how many numbers it holds (1, or 2 for [x, z]).
+struct ScenarioKey {
+  std::string key;
+  int count;
+};
+/// Every scenario key, in schema order (for documentation and tests).
+std::vector<ScenarioKey> scenarioSchema();
 
 }  // namespace dynlift

@@ -147,8 +147,8 @@ TEST(ScenarioRejects, NonPositivePathLength) {
 }
 
 TEST(ScenarioRejects, NanOrInfinityAnywhere) {
-  for (const std::string& key : scenarioKeys()) {
-    const bool vec = key == "object.grasp" || key == "object.handle" || key == "impact.torso_com";
+  for (const auto& [key, count] : scenarioSchema()) {
+    const bool vec = count == 2;
     for (const char* bad : {"nan", "inf", "-inf"}) {
       const std::string value = vec ? std::string("[0.5, ") + bad + "]" : bad;
       expectRejected(defaultScenarioToml(), {key + " = ", "must be finite"}, {key + "=" + value});
@@ -201,6 +201,32 @@ TEST(ScenarioRejects, MalformedSet) {
     expectRejected(defaultScenarioToml(), {"--set", "malformed"}, {bad});
   expectRejected(defaultScenarioToml(), {"--set", "unknown key 'object.colour'"}, {"object.colour=1"});
   expectRejected(defaultScenarioToml(), {"--set", "object.mass", "must be a number"}, {"object.mass=\"x\""});
+}
+
+TEST(Scenario, ArticulatedSectionsAreOptionalAsAWhole) {
+  // Without [legs], [torso], [arms] the reduced model is complete.
+  const std::string text = defaultScenarioToml();
+  const std::string reduced = text.substr(0, text.find("\n[legs]"));
+  EXPECT_FALSE(parseScenario(reduced, "t").has_articulated);
+  EXPECT_TRUE(loadScenario("").has_articulated);
+  // One of their keys asks for all of them.
+  expectRejected(reduced + "\n[legs]\nankle_height = 0.105\n", {"missing key legs.shank_length", "articulated"});
+  // The light-limb file is the default with 1e-4 limbs and the torso carrying I_rob.
+  const Scenario light = loadScenario(std::string(DYNLIFT_SOURCE_DIR) + "/data/hrp2_box_light_limbs.toml");
+  const Scenario real = loadScenario("");
+  EXPECT_DOUBLE_EQ(light.legs.thigh_mass, 1e-4 * real.legs.thigh_mass);
+  EXPECT_DOUBLE_EQ(light.torso.inertia, light.robot.inertia);
+  EXPECT_NEAR(light.torsoMass(), light.robot.mass, 1e-4 * (real.robot.mass - real.torsoMass()) + 1e-12);
+  EXPECT_EQ(light.impact.torso_com, real.impact.torso_com);
+  // The realistic limbs sum with the torso to m_rob, the torso keeping the majority (§II-A).
+  EXPECT_GT(real.torsoMass(), 0.5 * real.robot.mass);
+}
+
+TEST(ScenarioRejects, BadArticulatedValues) {
+  expectRejected(defaultScenarioToml(), {"legs.shank_length = -0.3", "must be > 0"}, {"legs.shank_length=-0.3"});
+  expectRejected(defaultScenarioToml(), {"arms.forearm_com = 1.5", "[0, 1]"}, {"arms.forearm_com=1.5"});
+  expectRejected(defaultScenarioToml(), {"robot.mass", "limb masses"}, {"legs.thigh_mass=60"});
+  expectRejected(defaultScenarioToml(), {"torso.inertia = 0"}, {"torso.inertia=0"});
 }
 
 TEST(ScenarioRejects, HandleThatIsNotTheGrasp) {

@@ -10,6 +10,7 @@
 #include "model/closed_form.h"
 #include "model/scenario.h"
 #include "verify/design_report.h"
+#include "verify/simulate_report.h"
 #include "verify/verify_report.h"
 
 namespace {
@@ -69,6 +70,49 @@ int runVerify(const CommonOptions& o, const std::vector<std::string>& perturb) {
   return v.allIdentitiesHold() ? 0 : 1;
 }
 
+struct SimulateOptions {
+  std::string out_dir = "out/simulate";
+  double dt = 1e-3;
+  bool static_lift = false;
+};
+
+int runSimulate(const CommonOptions& o, const SimulateOptions& so) {
+  const dynlift::DesignMode mode = dynlift::parseDesignMode(o.mode);
+  const dynlift::Scenario s = dynlift::loadScenario(o.scenario_path, o.overrides);
+  if (!(so.dt > 0) || so.dt > 0.1)
+    throw dynlift::InputError("--dt = " + std::to_string(so.dt) + ": must be in (0, 0.1] s");
+  // Everything is computed before anything is written: a rejected input leaves no file.
+  if (so.static_lift) {
+    const dynlift::StaticLift st = dynlift::simulateStaticLift(s, mode, so.dt);
+    const nlohmann::json summary = dynlift::summarize(st, s);
+    const std::string csv = dynlift::formatMotionCsv(st.samples);
+    dynlift::writeFileAtomically(so.out_dir, "static_lift.csv", csv);
+    dynlift::writeFileAtomically(so.out_dir, "static_summary.json", summary.dump(2) + "\n");
+    if (o.json)
+      std::cout << summary.dump(2) << "\n";
+    else
+      std::cout << "dynlift simulate --static: the foot's CoP "
+                << (st.zmp_left_foot ? "leaves the foot over the toe at t = " + std::to_string(st.leave_time) +
+                                           " s, when the hand force is " + std::to_string(st.leave_hand_force) +
+                                           " N (box weight " + std::to_string(s.object.mass * s.world.gravity) +
+                                           " N): a static lift is impossible"
+                                     : "stays in the foot: a static lift is possible")
+                << " (whole-system ZMP with the box lifted: " << st.zmp_final << " m, toe at " << s.robot.toe
+                << " m)\nwrote " << so.out_dir << "/static_lift.csv, static_summary.json\n";
+    return 0;
+  }
+  const dynlift::WholeMotion w = dynlift::simulateWholeMotion(s, mode, so.dt);
+  const nlohmann::json summary = dynlift::summarize(w);
+  const std::string csv = dynlift::formatMotionCsv(w.samples);
+  dynlift::writeFileAtomically(so.out_dir, "motion.csv", csv);
+  dynlift::writeFileAtomically(so.out_dir, "summary.json", summary.dump(2) + "\n");
+  if (o.json)
+    std::cout << summary.dump(2) << "\n";
+  else
+    std::cout << dynlift::formatSimulateSummary(w, s) << "wrote " << so.out_dir << "/motion.csv, summary.json\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -82,6 +126,13 @@ int main(int argc, char** argv) {
   CLI::App* verify = app.add_subcommand("verify", "the design measured: Simbody impact, CVODE pendulum");
   addCommonOptions(verify, verify_opts);
   verify->add_option("--test-perturb", perturb)->group("");  // hidden: tests only
+  CommonOptions simulate_opts;
+  SimulateOptions sim;
+  CLI::App* simulate = app.add_subcommand("simulate", "the whole lift on the articulated Simbody model");
+  addCommonOptions(simulate, simulate_opts);
+  simulate->add_option("--out", sim.out_dir, "output folder (default out/simulate)");
+  simulate->add_option("--dt", sim.dt, "sample spacing [s] (default 0.001)");
+  simulate->add_flag("--static", sim.static_lift, "the static lift of Fig. 1(b) instead");
 
   try {
     app.parse(argc, argv);
@@ -97,6 +148,7 @@ int main(int argc, char** argv) {
   try {
     if (design->parsed()) return runDesign(design_opts);
     if (verify->parsed()) return runVerify(verify_opts, perturb);
+    if (simulate->parsed()) return runSimulate(simulate_opts, sim);
   } catch (const dynlift::InputError& e) {
     std::cerr << "dynlift: error: " << e.what() << "\n";
     return 2;

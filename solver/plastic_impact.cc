@@ -1,0 +1,67 @@
+#include "solver/plastic_impact.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Dense>
+
+namespace dynlift {
+namespace {
+
+Eigen::MatrixXd toEigen(const SimTK::Matrix& m) {
+  Eigen::MatrixXd e(m.nrow(), m.ncol());
+  for (int i = 0; i < m.nrow(); ++i)
+    for (int j = 0; j < m.ncol(); ++j) e(i, j) = m(i, j);
+  return e;
+}
+
+Eigen::VectorXd toEigen(const SimTK::Vector& v) {
+  Eigen::VectorXd e(v.size());
+  for (int i = 0; i < v.size(); ++i) e[i] = v[i];
+  return e;
+}
+
+double maxAbs(const SimTK::Vector& v) {
+  double m = 0;
+  for (int i = 0; i < v.size(); ++i) m = std::max(m, std::abs(v[i]));
+  return m;
+}
+
+}  // namespace
+
+PlasticImpactSolve applyPlasticImpact(const SimTK::MultibodySystem& system, SimTK::State& s,
+                                      bool cross_check_kkt) {
+  const SimTK::SimbodyMatterSubsystem& matter = system.getMatterSubsystem();
+  PlasticImpactSolve out;
+  const SimTK::Vector verr = matter.getUErr(s);
+  const SimTK::Vector u_pre = s.getU();
+  matter.solveForConstraintImpulses(s, verr, out.lambda);
+  SimTK::Vector f, minv_f;
+  matter.multiplyByGTranspose(s, out.lambda, f);
+  matter.multiplyByMInv(s, f, minv_f);
+  const SimTK::Vector u_post = u_pre - minv_f;
+
+  out.kkt_max_difference = std::numeric_limits<double>::quiet_NaN();
+  if (cross_check_kkt) {
+    SimTK::Matrix M_s, G_s;
+    matter.calcM(s, M_s);
+    matter.calcG(s, G_s);
+    const Eigen::MatrixXd M = toEigen(M_s), G = toEigen(G_s);
+    const Eigen::Index n = M.rows(), m = G.rows();
+    Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n + m, n + m);
+    K.topLeftCorner(n, n) = M;
+    K.topRightCorner(n, m) = G.transpose();
+    K.bottomLeftCorner(m, n) = G;
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n + m);
+    rhs.head(n) = M * toEigen(u_pre);
+    const Eigen::VectorXd x = K.completeOrthogonalDecomposition().solve(rhs);
+    out.kkt_max_difference = (x.head(n) - toEigen(u_post)).cwiseAbs().maxCoeff();
+  }
+  s.updU() = u_post;
+  system.realize(s, SimTK::Stage::Velocity);
+  out.constraint_error_post = maxAbs(matter.getUErr(s));
+  return out;
+}
+
+}  // namespace dynlift

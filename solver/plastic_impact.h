@@ -1,0 +1,34 @@
+#pragma once
+/// @file
+/// A perfectly plastic impact on any Simbody system, in the kinetic-energy metric.
+///
+/// With the impact constraints enabled (G their Jacobian, M the mass matrix), the post-impact
+/// speeds solve
+/// \f[ \begin{bmatrix} M & G^T \\ G & 0 \end{bmatrix}
+///     \begin{bmatrix} u^+ \\ \lambda \end{bmatrix} =
+///     \begin{bmatrix} M u^- \\ 0 \end{bmatrix}, \f]
+/// computed with Simbody's operators: \f$G M^{-1} G^T \lambda = G u^-\f$
+/// (solveForConstraintImpulses), then \f$u^+ = u^- - M^{-1} G^T \lambda\f$ (multiplyByGTranspose,
+/// multiplyByMInv). Not System::projectU(), which projects with unit weights.
+/// @pre the constraints are scleronomic (their velocity error is exactly G u).
+
+#include <Simbody.h>
+
+namespace dynlift {
+
+struct PlasticImpactSolve {
+  SimTK::Vector lambda;          ///< constraint-space impulses (applied impulse is −Gᵀλ)
+  double constraint_error_post;  ///< max |G u⁺|
+  double kkt_max_difference;     ///< max |u⁺ − u⁺(dense KKT from calcM, calcG)|, NaN if not asked
+};
+
+/// Applies the impact to `s`.
+/// @param system the system whose matter subsystem holds the enabled impact constraints.
+/// @param s a state realized through Stage::Velocity with the pre-impact speeds; on return it
+///        holds the post-impact speeds, realized through Stage::Velocity.
+/// @param cross_check_kkt also solve the dense KKT system (Eigen, rank-revealing) and report
+///        the largest difference.
+PlasticImpactSolve applyPlasticImpact(const SimTK::MultibodySystem& system, SimTK::State& s,
+                                      bool cross_check_kkt);
+
+}  // namespace dynlift

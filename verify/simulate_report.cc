@@ -1,0 +1,203 @@
+#include "verify/simulate_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <stdexcept>
+
+#include "verify/design_report.h"
+
+namespace dynlift {
+namespace {
+
+void appendNumber(std::string& out, double v) {
+  char buf[32];
+  if (std::isnan(v))
+    std::snprintf(buf, sizeof buf, "nan");
+  else
+    std::snprintf(buf, sizeof buf, "%.9g", v);
+  out += buf;
+}
+
+struct Range {
+  double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
+  void add(double v) {
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  nlohmann::json json() const { return nlohmann::json::array({lo, hi}); }
+};
+
+nlohmann::json minMargins(const std::vector<MotionSample>& samples) {
+  double m[6];
+  std::fill(m, m + 6, std::numeric_limits<double>::infinity());
+  for (const MotionSample& s : samples) {
+    const double v[6] = {s.margins.m15, s.margins.m16, s.margins.m17, s.margins.m18, s.margins.m19, s.margins.m20};
+    for (int i = 0; i < 6; ++i)
+      if (!std::isnan(v[i])) m[i] = std::min(m[i], v[i]);
+  }
+  nlohmann::json j;
+  for (int i = 0; i < 6; ++i) j[std::to_string(15 + i)] = std::isinf(m[i]) ? nlohmann::json(nullptr) : nlohmann::json(m[i]);
+  return j;
+}
+
+}  // namespace
+
+const std::vector<std::string>& motionCsvColumns() {
+  static const std::vector<std::string> c = {
+      "t", "phase", "torso_x", "torso_z", "torso_pitch", "q1", "q2", "q3", "q4", "q5", "q6", "q7",
+      "object_x", "object_z", "zmp_x", "foot_cop_x", "f_foot_x", "f_foot_z", "f_hand_x", "f_hand_z",
+      "margin_15", "margin_16", "margin_17", "margin_18", "margin_19", "margin_20", "support_feasible"};
+  return c;
+}
+
+std::string formatMotionCsv(const std::vector<MotionSample>& samples) {
+  std::string out;
+  for (std::size_t i = 0; i < motionCsvColumns().size(); ++i) out += (i ? "," : "") + motionCsvColumns()[i];
+  out += "\n";
+  out.reserve(samples.size() * 320);
+  for (const MotionSample& s : samples) {
+    appendNumber(out, s.t);
+    out += ',';
+    out += s.phase;
+    const double v[] = {s.torso.x(), s.torso.y(), s.torso_pitch, s.q[0], s.q[1], s.q[2], s.q[3], s.q[4], s.q[5],
+                        s.q[6], s.object.x(), s.object.y(), s.zmp_x, s.foot_cop_x, s.f_foot.x(), s.f_foot.y(),
+                        s.f_hand.x(), s.f_hand.y(), s.margins.m15, s.margins.m16, s.margins.m17, s.margins.m18,
+                        s.margins.m19, s.margins.m20};
+    for (double x : v) {
+      out += ',';
+      appendNumber(out, x);
+    }
+    out += s.support_feasible ? ",1\n" : ",0\n";
+  }
+  return out;
+}
+
+nlohmann::json summarize(const WholeMotion& w) {
+  Range pre, after;
+  int infeasible = 0;
+  for (const MotionSample& s : w.samples) {
+    (std::string(s.phase) == "preliminary" ? pre : after).add(s.zmp_x);
+    infeasible += !s.support_feasible;
+  }
+  const ArticulatedImpact& i = w.impact;
+  nlohmann::json j;
+  j["mode"] = toString(w.design.mode);
+  j["outcome"] = toString(w.outcome);
+  bool zmp_inside = true;
+  for (const MotionSample& m : w.samples) {
+    const bool on_floor = std::string(m.phase) == "preliminary";
+    zmp_inside = zmp_inside && m.zmp_x >= w.heel && m.zmp_x <= (on_floor ? w.support_front : w.toe);
+  }
+  j["zmp_inside_support"] = zmp_inside;
+  j["constraints_hold"] = infeasible == 0;
+  j["success"] = w.outcome != LiftOutcome::fell_back && zmp_inside && infeasible == 0;
+  j["rigid_during_impact"] =
+      "arms (J5, J6; J4 and J7 are always fixed), the grasp, and the torso's point at B; the leg joints follow";
+  j["zmp_range_preliminary"] = pre.json();
+  j["zmp_range_after"] = after.json();
+  j["zmp_jump_at_impact"] = w.zmp_after_impact - w.zmp_before_impact;
+  j["foot_impulse"] = toJson(i.foot_impulse);
+  j["min_margins"] = minMargins(w.samples);
+  j["arm_stretch_at_impact"] = i.arm_stretch;
+  j["samples"] = w.samples.size();
+  j["dt"] = w.dt;
+  j["samples_support_infeasible"] = infeasible;
+  j["final_angle"] = w.final_angle;
+  j["impact"] = {{"linear_momentum_pre", toJson(i.linear_momentum_pre)},
+                 {"linear_momentum_post", toJson(i.linear_momentum_post)},
+                 {"L_B_pre", i.L_B_pre},
+                 {"L_B_post", i.L_B_post},
+                 {"kinetic_energy_pre", i.kinetic_energy_pre},
+                 {"kinetic_energy_post", i.kinetic_energy_post},
+                 {"omega_post", i.omega_post},
+                 {"kkt_max_difference", i.kkt_max_difference},
+                 {"upper_body_mass", i.m_upper},
+                 {"upper_body_com", toJson(i.A_upper)},
+                 {"upper_body_I_B", i.I_upperB}};
+  j["pendulum"] = {{"outcome", toString(w.pendulum.outcome)},
+                   {"event_time", w.pendulum.event_time},
+                   {"extreme_angle", w.pendulum.extreme_angle},
+                   {"rate_at_upright", w.pendulum.rate_at_upright}};
+  j["braking"] = {{"braked", w.braking.braked},
+                  {"start_time", w.braking.start_time},
+                  {"duration", w.braking.duration},
+                  {"rate_at_upright", w.braking.rate_at_upright},
+                  {"angle_past_upright", w.braking.angle_past_upright},
+                  {"deceleration", w.braking.deceleration},
+                  {"torque", w.braking.torque}};
+  return j;
+}
+
+nlohmann::json summarize(const StaticLift& st, const Scenario& s) {
+  nlohmann::json j;
+  j["static_lift_possible"] = !st.zmp_left_foot;
+  j["zmp_leaves_foot"] = st.zmp_left_foot;
+  j["leave_time"] = std::isnan(st.leave_time) ? nlohmann::json(nullptr) : nlohmann::json(st.leave_time);
+  j["leave_hand_force_z"] = std::isnan(st.leave_hand_force) ? nlohmann::json(nullptr) : nlohmann::json(st.leave_hand_force);
+  j["start_hand_force_z"] = st.start_hand_force;
+  j["box_weight"] = s.object.mass * s.world.gravity;
+  j["toe"] = s.robot.toe;
+  j["zmp_with_box_lifted"] = st.zmp_final;
+  j["min_margins"] = minMargins(st.samples);
+  j["samples"] = st.samples.size();
+  return j;
+}
+
+std::string formatSimulateSummary(const WholeMotion& w, const Scenario& s) {
+  const nlohmann::json j = summarize(w);
+  char buf[1024];
+  std::string out = std::string("dynlift simulate (mode ") + toString(w.design.mode) + "): " + toString(w.outcome) +
+                    (j["success"].get<bool>() ? "  -- the lift succeeds\n" : "  -- THE LIFT FAILS\n");
+  if (!j["zmp_inside_support"].get<bool>()) out += "  the whole-system ZMP leaves the support area\n";
+  if (!j["constraints_hold"].get<bool>())
+    out += "  no hand force meets (15)-(20) with the foot CoP in the foot at " +
+           std::to_string(j["samples_support_infeasible"].get<int>()) + " samples\n";
+  std::snprintf(buf, sizeof buf,
+                "  ZMP, preliminary: [%.4f, %.4f] m   (support [S_h, S_b] = [%.4f, %.4f])\n"
+                "  ZMP, after impact: [%.4f, %.4f] m  (foot [S_h, S_t] = [%.4f, %.4f])\n"
+                "  ZMP jump at impact: %.3g m; foot impulse [%.4g, %.4g] N s\n"
+                "  arm stretch at impact: %.4f of full reach\n",
+                j["zmp_range_preliminary"][0].get<double>(), j["zmp_range_preliminary"][1].get<double>(),
+                s.robot.heel, s.objectFarEdgeX(), j["zmp_range_after"][0].get<double>(),
+                j["zmp_range_after"][1].get<double>(), s.robot.heel, s.robot.toe,
+                j["zmp_jump_at_impact"].get<double>(), w.impact.foot_impulse.x(), w.impact.foot_impulse.y(),
+                w.impact.arm_stretch);
+  out += buf;
+  out += "  smallest margins:";
+  for (auto& [k, v] : j["min_margins"].items()) {
+    char val[32] = "n/a";
+    if (!v.is_null()) std::snprintf(val, sizeof val, "%.4g", v.get<double>());
+    std::snprintf(buf, sizeof buf, " (%s) %s", k.c_str(), val);
+    out += buf;
+  }
+  out += "\n";
+  if (w.braking.braked) {
+    std::snprintf(buf, sizeof buf, "  crossed upright at %.4g rad/s, braked in %.3g s with %.3g N m, stopping %.3g deg behind upright\n",
+                  w.braking.rate_at_upright, w.braking.duration, w.braking.torque, radToDeg(w.braking.angle_past_upright));
+    out += buf;
+  }
+  if (w.outcome == LiftOutcome::held_short_of_upright || w.outcome == LiftOutcome::fell_back) {
+    std::snprintf(buf, sizeof buf, "  turned back %.3g deg short of upright (CoM %.4f m ahead of B)\n",
+                  radToDeg(w.final_angle), w.impact.A_upper.norm() * std::sin(w.final_angle));
+    out += buf;
+  }
+  return out;
+}
+
+void writeFileAtomically(const std::string& dir, const std::string& name, const std::string& text) {
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path final_path = std::filesystem::path(dir) / name;
+  const std::filesystem::path tmp = final_path.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  std::filesystem::rename(tmp, final_path);
+}
+
+}  // namespace dynlift
