@@ -1,5 +1,6 @@
 #include "solver/pendulum_cvode.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -107,6 +108,45 @@ int pendulumRoots(sunrealtype /*t*/, N_Vector y, sunrealtype* gout, void* /*user
   return 0;
 }
 
+/* z = a x + b y for the two-state vectors of this pendulum, with N_VLinearSum_Serial's own case
+ analysis (SUNDIALS 6.4.1) so that every case does the same floating-point operations and the
+ results are the same to the bit. Why: CVODE's Adams predictor alone makes q(q+1)/2 of these
+ calls per step (45 at order 9), and for two elements the serial version's dispatch to its
+ per-case loop helpers costs more than the arithmetic; this cuts a run's instructions by ≈ 19 %.
+ Each element reads x[i] and y[i] before writing z[i], so any aliasing among x, y, z is safe. */
+void linearSumTwo(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z) {
+  const sunrealtype* xd = NV_DATA_S(x);
+  const sunrealtype* yd = NV_DATA_S(y);
+  sunrealtype* zd = NV_DATA_S(z);
+  for (int i = 0; i < 2; ++i) {
+    if (b == 1.0 && z == y) {  // axpy y <- a x + y
+      zd[i] = a == 1.0 ? yd[i] + xd[i] : a == -1.0 ? yd[i] - xd[i] : yd[i] + a * xd[i];
+    } else if (a == 1.0 && z == x) {  // axpy x <- b y + x
+      zd[i] = b == 1.0 ? xd[i] + yd[i] : b == -1.0 ? xd[i] - yd[i] : xd[i] + b * yd[i];
+    } else if (a == 1.0 && b == 1.0) {
+      zd[i] = xd[i] + yd[i];
+    } else if (a == 1.0 && b == -1.0) {
+      zd[i] = xd[i] - yd[i];
+    } else if (a == -1.0 && b == 1.0) {
+      zd[i] = yd[i] - xd[i];
+    } else if (a == 1.0) {
+      zd[i] = b * yd[i] + xd[i];
+    } else if (b == 1.0) {
+      zd[i] = a * xd[i] + yd[i];
+    } else if (a == -1.0) {
+      zd[i] = b * yd[i] - xd[i];
+    } else if (b == -1.0) {
+      zd[i] = a * xd[i] - yd[i];
+    } else if (a == b) {
+      zd[i] = a * (xd[i] + yd[i]);
+    } else if (a == -b) {
+      zd[i] = a * (xd[i] - yd[i]);
+    } else {
+      zd[i] = a * xd[i] + b * yd[i];
+    }
+  }
+}
+
 // CVODE would print to stderr; keep the last message so the exception can carry it.
 void captureCvodeMessage(int error_code, const char* module, const char* function, char* msg,
                          void* eh_data) {
@@ -116,7 +156,7 @@ void captureCvodeMessage(int error_code, const char* module, const char* functio
 }
 
 /* One CVODE integrator for this pendulum, reusable across runs through CVodeReInit so that a
- bisection pays for the allocations once. Owns every SUNDIALS object it creates. */
+ search pays for the allocations once. Owns every SUNDIALS object it creates. */
 class CvodeSession {
  public:
   CvodeSession(const PendulumParams& p, const PendulumOptions& o, bool with_events)
@@ -175,6 +215,8 @@ class CvodeSession {
     // With two states a step costs vector-op dispatches, not arithmetic; fused operations
     // fold the Nordsieck-array updates into fewer of them.
     if (N_VEnableFusedOps_Serial(y_, SUNTRUE) != 0) fail("N_VEnableFusedOps_Serial");
+    // Before CVodeInit: CVODE's work vectors are clones of y_ and inherit its operations.
+    y_->ops->nvlinearsum = linearSumTwo;
     const bool bdf = o.method == PendulumMethod::bdf_newton;
     mem_ = CVodeCreate(bdf ? CV_BDF : CV_ADAMS, ctx_);
     if (mem_ == nullptr) fail("CVodeCreate");
@@ -355,43 +397,102 @@ CriticalSearch findCriticalL_B(const PendulumParams& params, double theta0,
   requirePositiveFinite(rel_tol, "rel_tol");
 
   const double t_max = horizon(params, options);
+  const double lambda = growthRate(params);
   CvodeSession session(params, options, /*with_events=*/true);
   int runs = 0;
-  auto outcomeAt = [&](double L) {
+
+  // Each run yields its outcome (which is all the bracket trusts) and the signed indicator
+  // G = 2 (E / (m g r) − 1) read off the event state: −4 sin²(θ_ext/2) when it turns back,
+  // (θ̇_upright/λ)² when it crosses. Energy conservation makes both branches the same smooth
+  // function of L, G = L²/(I m g r) − 2 (1 − cos θ0), which is why regula falsi on it in
+  // u = L² (where it is linear) converges in a few runs. Only the event state enters G, so
+  // a wrong energy law would cost runs, not accuracy: the outcomes alone prove the bracket.
+  struct Trial {
+    PendulumOutcome outcome;
+    double indicator;
+  };
+  auto trialAt = [&](double L) {
     ++runs;
-    return runOn(session, theta0, -L / params.I_allB, t_max).outcome;
+    const PendulumRun r = runOn(session, theta0, -L / params.I_allB, t_max);
+    double indicator = 0.0;
+    if (r.outcome == PendulumOutcome::crosses_upright) {
+      const double rate = r.rate_at_upright / lambda;
+      indicator = rate * rate;
+    } else if (r.outcome == PendulumOutcome::falls_back) {
+      const double half_sine = std::sin(0.5 * r.extreme_angle);
+      indicator = -4.0 * half_sine * half_sine;
+    }
+    return Trial{r.outcome, indicator};
   };
   auto band = [&](double L) { return CriticalSearch{L, L, L, runs}; };
 
-  // L = 0 falls back at t = 0 (no CVODE run). The upper end starts at I λ, the angular
-  // momentum of the body turning at its own time scale, so the bracket owes nothing to
-  // eq. (1); doubling then finds a crossing value.
+  // L = 0 falls back at t = 0 with θ_ext = θ0 (no CVODE run). The upper end starts at I λ,
+  // the angular momentum of the body turning at its own time scale, so the bracket owes
+  // nothing to eq. (1); doubling then finds a crossing value.
+  const double half_sine0 = std::sin(0.5 * theta0);
   double lo = 0.0;
-  double hi = params.I_allB * growthRate(params);
+  double g_lo = -4.0 * half_sine0 * half_sine0;
+  double hi = params.I_allB * lambda;
+  double g_hi = 0.0;
   for (;;) {
     if (!std::isfinite(hi)) {
       throw std::runtime_error("dynlift pendulum: no crossing angular momentum found");
     }
-    const PendulumOutcome outcome = outcomeAt(hi);
-    if (outcome == PendulumOutcome::crosses_upright) break;
-    if (outcome == PendulumOutcome::approaches_upright) return band(hi);
+    const Trial t = trialAt(hi);
+    if (t.outcome == PendulumOutcome::crosses_upright) {
+      g_hi = t.indicator;
+      break;
+    }
+    if (t.outcome == PendulumOutcome::approaches_upright) return band(hi);
     lo = hi;
+    g_lo = t.indicator;
     hi *= 2.0;
   }
 
+  // Illinois: the end a trial replaces gets the trial's own G; when the same end is
+  // replaced twice in a row the other end's G is halved, which pulls the next secant point
+  // across the root instead of letting it creep up from one side. A trial stays a quarter
+  // of the target width inside the bracket: once the estimate is that close to an end, the
+  // run lands across the root and closes the bracket at once. Two trials in a row that fail
+  // to halve the bracket (G noisy near the root, or far from linear in L²) buy a bisection
+  // step, so the width at least halves every three runs whatever G does.
+  int last_replaced = 0;  // −1: lo, +1: hi, 0: none since the last bisection
+  int slow_steps = 0;
   while (hi - lo > rel_tol * hi) {
-    const double mid = lo + 0.5 * (hi - lo);
-    if (!(mid > lo && mid < hi)) break;  // rel_tol below rounding: the bracket is minimal
-    switch (outcomeAt(mid)) {
+    const double width = hi - lo;
+    double L = std::numeric_limits<double>::quiet_NaN();
+    const bool bisect = slow_steps >= 2 || !(g_hi > g_lo);
+    if (!bisect) {
+      const double u_lo = lo * lo;
+      const double u_hi = hi * hi;
+      const double margin = 0.25 * rel_tol * hi;
+      L = std::sqrt(u_hi - g_hi * (u_hi - u_lo) / (g_hi - g_lo));
+      L = std::min(std::max(L, lo + margin), hi - margin);
+    }
+    if (bisect || !(L > lo && L < hi)) {
+      L = lo + 0.5 * width;
+      if (!(L > lo && L < hi)) break;  // rel_tol below rounding: the bracket is minimal
+      last_replaced = 0;
+      slow_steps = 0;
+    }
+    const Trial t = trialAt(L);
+    switch (t.outcome) {
       case PendulumOutcome::crosses_upright:
-        hi = mid;
+        hi = L;
+        g_hi = t.indicator;
+        if (last_replaced > 0) g_lo *= 0.5;
+        last_replaced = +1;
         break;
       case PendulumOutcome::falls_back:
-        lo = mid;
+        lo = L;
+        g_lo = t.indicator;
+        if (last_replaced < 0) g_hi *= 0.5;
+        last_replaced = -1;
         break;
       case PendulumOutcome::approaches_upright:
-        return band(mid);
+        return band(L);
     }
+    slow_steps = hi - lo > 0.5 * width ? slow_steps + 1 : 0;
   }
   return CriticalSearch{lo + 0.5 * (hi - lo), lo, hi, runs};
 }

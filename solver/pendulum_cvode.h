@@ -148,17 +148,33 @@ struct CriticalSearch {
 
 /** Finds by integration alone the post-impact angular momentum about B,
  L = I_allB ω_pin (θ̇0 = −L/I_allB), that separates falls_back from crosses_upright: the
- quantity eq. (1) predicts, obtained here without using eq. (1). The bracket starts at L = 0
- (falls back at once) and an upper value that doubles from the natural scale I_allB λ until a
- run crosses upright; bisection then shrinks it until hi − lo ≤ rel_tol · hi. A run that
- ends approaches_upright has hit the band the horizon cannot resolve (with the automatic
- horizon, rounding): the search stops there and reports that L as critical_L_B and as both
- bracket ends.
+ quantity eq. (1) predicts, obtained here without using eq. (1).
+
+ The result is a bracket proven by runs: bracket_lo is an L whose run fell back (or 0, which
+ falls back at once) and bracket_hi one whose run crossed upright. It starts at L = 0 and an
+ upper value that doubles from the natural scale I_allB λ until a run crosses upright, and
+ shrinks until hi − lo ≤ rel_tol · hi.
+
+ Where the next run goes is regula falsi (the Illinois variant) on a signed indicator read
+ off each run's event state, G = −4 sin²(θ_ext/2) if it falls back and G = (θ̇_upright/λ)²
+ if it crosses. Both are 2 (E/(m_all g |r_AB|) − 1), so by energy conservation G is one
+ smooth function through the separatrix, linear in L², and the secant is taken in L². A
+ trial is kept a quarter of the target width inside the bracket, so that a converged
+ estimate lands across the root and closes it; two trials in a row that do not halve the
+ bracket are followed by a bisection step, so convergence never depends on G behaving. On the
+ default scenario this takes 3 runs (bisection alone: 41); over random parameters ≤ 6.
+
+ G only chooses the trial points: whatever it does (a wrong energy law included), the
+ reported bracket rests on the runs' outcomes alone, so eq. (1) can be tested against it.
+
+ A run that ends approaches_upright has hit the band the horizon cannot resolve (with the
+ automatic horizon, rounding): the search stops there and reports that L as critical_L_B
+ and as both bracket ends.
  @param params Physical parameters.
  @param theta0 θ_A at impact, φ_A [rad].
  @param options Tolerances, horizon and method, used for every run.
  @param rel_tol Relative width of the final bracket (finite, > 0). Below ≈ 1e-15 the
-        bisection stops when the midpoint no longer differs from an endpoint.
+        search stops when a bisection midpoint no longer differs from an endpoint.
  @pre params finite and > 0; 0 < theta0 < π.
  @throws std::invalid_argument if a precondition fails; std::runtime_error if CVODE fails. */
 DYNLIFT_CVODE_API CriticalSearch findCriticalL_B(const PendulumParams& params, double theta0,

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "model/pin_pendulum_model.h"
@@ -168,7 +169,7 @@ TEST(PendulumCvode, ShortHorizonReportsApproachingUpright) {
   EXPECT_STREQ(toString(PendulumOutcome::approaches_upright), "approaches_upright");
 }
 
-// (d) The separatrix found by bisection over CVODE runs is eq. (1). The bracket is 1e-11 wide
+// (d) The separatrix found by bracketing over CVODE runs is eq. (1). The bracket is 1e-11 wide
 // and the integration error moves the apparent separatrix by ~1e-12 relative (measured:
 // 1.7e-12 on the default scenario), so 1e-8 is a test of eq. (1), not of the search.
 void expectCriticalMatchesEq1(const PendulumParams& p, double phi, const PendulumOptions& options) {
@@ -190,8 +191,53 @@ TEST(PendulumCvode, CriticalMomentumIsEq1OnDefaultScenario) {
     expectCriticalMatchesEq1(kDefault, kDefaultPhiA, options);
   }
   const CriticalSearch c = findCriticalL_B(kDefault, kDefaultPhiA);
-  // Each bisection halves the bracket: from [0, I λ] (I λ ≈ 8.3 L_B here) to 1e-11 relative.
+  // Bisection alone would need 41 runs from [0, I λ] (I λ ≈ 8.3 L_B here) to 1e-11 relative;
+  // the regula-falsi search must never need more than that.
   EXPECT_LE(c.runs, 45);
+}
+
+// The bracket is what the search proves, so each end is re-run on its own, in a fresh CVODE
+// session (the search reuses one through CVodeReInit, which must not leave state behind):
+// bracket_lo must fall back and bracket_hi must cross upright. rel_tol 1e-17 is below
+// rounding and exercises the stop on a minimal bracket. The run counts guard the point of
+// regula falsi: ≈ 3–6 runs where bisection takes ≈ 41.
+void expectBracketHolds(const PendulumParams& p, double phi, const PendulumOptions& options,
+                        double rel_tol, int max_runs) {
+  const CriticalSearch c = findCriticalL_B(p, phi, options, rel_tol);
+  const std::string where = "I=" + std::to_string(p.I_allB) + " m=" + std::to_string(p.m_all) +
+                            " g=" + std::to_string(p.g) + " r=" + std::to_string(p.r_AB) +
+                            " phi=" + std::to_string(phi) + " rel_tol=" + std::to_string(rel_tol);
+  ASSERT_LT(c.bracket_lo, c.bracket_hi) << where;
+  EXPECT_LE(c.bracket_hi - c.bracket_lo, std::max(rel_tol, 1e-15) * c.bracket_hi) << where;
+  EXPECT_STREQ(toString(runPendulum(p, phi, -c.bracket_lo / p.I_allB, options).outcome),
+               "falls_back")
+      << where;
+  EXPECT_STREQ(toString(runPendulum(p, phi, -c.bracket_hi / p.I_allB, options).outcome),
+               "crosses_upright")
+      << where;
+  EXPECT_LE(c.runs, max_runs) << where;
+}
+
+TEST(PendulumCvode, CriticalBracketEndsAreProvenByReruns) {
+  for (PendulumMethod method : {PendulumMethod::adams_newton, PendulumMethod::adams_fixed_point,
+                                PendulumMethod::bdf_newton}) {
+    PendulumOptions options;
+    options.method = method;
+    for (double rel_tol : {1e-6, 1e-11, 1e-17}) {
+      expectBracketHolds(kDefault, kDefaultPhiA, options, rel_tol, 12);
+    }
+  }
+  std::mt19937 rng(1607u);
+  std::uniform_real_distribution<double> mass(5.0, 150.0), radius(0.1, 1.5), gravity(1.6, 25.0),
+      spread(0.0, 3.0), angle(0.01, 2.5);
+  for (int i = 0; i < 20; ++i) {
+    PendulumParams p{};
+    p.m_all = mass(rng);
+    p.r_AB = radius(rng);
+    p.g = gravity(rng);
+    p.I_allB = p.m_all * p.r_AB * p.r_AB * (1.0 + spread(rng));
+    expectBracketHolds(p, angle(rng), PendulumOptions{}, 1e-11, 12);
+  }
 }
 
 TEST(PendulumCvode, CriticalMomentumIsEq1OnRandomParameters) {
