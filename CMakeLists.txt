@@ -25,6 +25,9 @@ find_package(GTest REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(TBB REQUIRED)
+# NLopt ships two configs (nlopt, nlopt_cxx) naming different targets; both set NLOPT_LIBRARIES.
+find_package(NLopt REQUIRED CONFIG)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 

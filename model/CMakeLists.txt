@@ -11,6 +11,7 @@ add_library(dynlift_model STATIC
   closed_form.cc
   constraints.cc
   scenario.cc
+  static_balance.cc
   support_sharing.cc
   torso_trajectory.cc
   two_link_ik.cc

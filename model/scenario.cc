@@ -199,6 +199,24 @@ std::vector<ScenarioKey> scenarioSchema() {
   return keys;
 }
 
+void setScenarioValue(Scenario& s, const std::string& key, double value) {
+  const std::vector<Field> fields = bindFields(s);
+  for (const Field& f : fields) {
+    if (f.count == 1 && key == f.key) {
+      *f.target = value;
+      return;
+    }
+    if (f.count == 2 && (key == f.key + ".x" || key == f.key + ".z")) {
+      f.target[key.back() == 'x' ? 0 : 1] = value;
+      if (f.articulated) s.has_articulated = true;
+      return;
+    }
+    if (f.count == 2 && key == f.key)
+      throw InputError("key '" + key + "' is an [x, z] pair: name one component, " + key + ".x or " + key + ".z");
+  }
+  throw InputError(unknownKeyMessage("", key, fields));
+}
+
 Scenario parseScenario(const std::string& toml_text, const std::string& origin,
                        const std::vector<std::string>& overrides) {
   toml::table doc;

@@ -101,6 +101,11 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
 /// @throws InputError naming the first key that breaks its rule.
 void validateScenario(const Scenario& scenario);
 
+/// Sets one number of a scenario by its dotted key; a component of an [x, z] key is addressed
+/// as `KEY.x` or `KEY.z` (e.g. `object.grasp.x`). Does not validate (see validateScenario()).
+/// @throws InputError for an unknown key, or an [x, z] key given without its component.
+void setScenarioValue(Scenario& scenario, const std::string& key, double value);
+
 /// One key of the schema: its dotted name and how many numbers it holds (1, or 2 for [x, z]).
 struct ScenarioKey {
   std::string key;

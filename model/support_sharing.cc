@@ -59,14 +59,18 @@ SupportSharing calcSupportSharing(const Scenario& s, const RobotLoad& L, const V
                           (H[i].a.x() * H[j].b - H[j].a.x() * H[i].b) / det));
     }
   const double tol = 1e-9 * (std::abs(L.F_rob.y()) + W + std::abs(L.M_rob));
+  // The QP's solution is the feasible candidate of smallest norm; a candidate no shorter than
+  // the best feasible one so far needs no feasibility test.
   Vec2 best(0, 0);
-  double best_norm = std::numeric_limits<double>::infinity(), best_violation = violation(best);
+  double best_norm = std::numeric_limits<double>::infinity();
+  double best_violation = std::numeric_limits<double>::infinity();
   bool found = false;
   for (const Vec2& f : cand) {
+    const double n2 = f.squaredNorm();
+    if (found && n2 >= best_norm) continue;
     const double v = violation(f);
     if (v <= tol) {
-      if (!found || f.squaredNorm() < best_norm) best = f, best_norm = f.squaredNorm(), best_violation = 0;
-      found = true;
+      best = f, best_norm = n2, best_violation = 0, found = true;
     } else if (!found && v < best_violation) {
       best = f, best_violation = v;
     }

@@ -8,11 +8,19 @@ DYNLIFT_PACKAGES=(
   libsimbody-dev libsundials-dev libeigen3-dev
   libgtest-dev libbenchmark-dev
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
+  libnlopt-cxx-dev libtbb-dev
+  gnuplot-nox libpng-dev libexpat1-dev
 )
+# gnuplot-nox draws the figures of `dynlift figures` / `report`; libpng and expat let the tests
+# decode the PNGs and parse the SVGs. Only the test suite needs a browser (it renders
+# report.html in headless Chromium), so setup.sh does not install it: test.sh asks for --tests.
+DYNLIFT_TEST_PACKAGES=(chromium)
 
 dynlift_install_deps() {
+  local wanted=("${DYNLIFT_PACKAGES[@]}")
+  [ "${1:-}" = "--tests" ] && wanted+=("${DYNLIFT_TEST_PACKAGES[@]}")
   local missing=()
-  for p in "${DYNLIFT_PACKAGES[@]}"; do
+  for p in "${wanted[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   [ ${#missing[@]} -eq 0 ] && return 0

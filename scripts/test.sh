@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 . scripts/deps.sh
-dynlift_install_deps
+dynlift_install_deps --tests
 
 build=build
 flags=(-DCMAKE_BUILD_TYPE=Release)

@@ -20,5 +20,24 @@ dynlift_test(two_integrators_test dynlift_cvode dynlift_simbody_models)
 dynlift_test(impact_test dynlift_solver)
 dynlift_test(verify_test dynlift_verify)
 add_dependencies(verify_test dynlift)
+
+# Timings of the hot paths (Google Benchmark), built by default but run by hand, not by ctest:
+#   build/tests/dynlift_benchmarks --benchmark_min_time=0.5
+find_package(benchmark REQUIRED)
+add_executable(dynlift_benchmarks benchmarks.cc)
+target_link_libraries(dynlift_benchmarks PRIVATE dynlift_verify benchmark::benchmark)
 dynlift_test(whole_motion_test dynlift_verify)
 add_dependencies(whole_motion_test dynlift)
+dynlift_test(optimize_test dynlift_verify)
+add_dependencies(optimize_test dynlift)
+dynlift_test(sweep_test dynlift_verify)
+add_dependencies(sweep_test dynlift)
+
+# `dynlift figures` and `dynlift report`: the drawn files are decoded (libpng), parsed (expat)
+# and the page rendered by headless Chromium (scripts/deps.sh installs it for the tests).
+find_package(PNG REQUIRED)
+find_package(EXPAT REQUIRED)
+dynlift_test(figures_test dynlift_verify PNG::PNG EXPAT::EXPAT nlohmann_json::nlohmann_json)
+add_dependencies(figures_test dynlift)
+dynlift_test(report_test dynlift_verify PNG::PNG EXPAT::EXPAT nlohmann_json::nlohmann_json)
+add_dependencies(report_test dynlift)

@@ -1,16 +1,26 @@
 // The `dynlift` command line (spec/cli.md). Exit status: 0 success, 1 a verification identity
-// failed (`verify`), 2 bad input, with one line on stderr naming the key, value and rule.
+// failed (`verify`), 2 bad input, with one line on stderr naming the key, value and rule, 3 an
+// external tool or the file system failed (`figures`, `report`: gnuplot's own message).
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 
 #include "model/closed_form.h"
 #include "model/scenario.h"
 #include "verify/design_report.h"
+#include "verify/figures.h"
+#include "verify/optimize.h"
+#include "verify/report.h"
 #include "verify/simulate_report.h"
+#include "verify/sweep.h"
 #include "verify/verify_report.h"
 
 namespace {
@@ -113,6 +123,113 @@ int runSimulate(const CommonOptions& o, const SimulateOptions& so) {
   return 0;
 }
 
+struct OutputOptions {
+  std::string out_dir;
+  int jobs = 0;  // 0: one gnuplot per core
+};
+
+int checkedJobs(const OutputOptions& oo) {
+  if (oo.jobs < 0 || oo.jobs > 64)
+    throw dynlift::InputError("--jobs = " + std::to_string(oo.jobs) + ": must be in [1, 64]");
+  return oo.jobs > 0 ? oo.jobs : dynlift::defaultJobs();
+}
+
+// With --json the progress lines go to stderr, so that stdout is one JSON object.
+int runFigures(const CommonOptions& o, const OutputOptions& oo) {
+  const dynlift::DesignMode mode = dynlift::parseDesignMode(o.mode);
+  const dynlift::Scenario s = dynlift::loadScenario(o.scenario_path, o.overrides);
+  const int jobs = checkedJobs(oo);
+  const std::vector<std::string> names = dynlift::writeFigures(s, mode, oo.out_dir, jobs, o.json ? std::cerr : std::cout);
+  if (o.json) std::cout << nlohmann::json({{"out", oo.out_dir}, {"figures", names}}).dump(2) << "\n";
+  return 0;
+}
+
+int runReport(const CommonOptions& o, const OutputOptions& oo) {
+  const dynlift::DesignMode mode = dynlift::parseDesignMode(o.mode);
+  const dynlift::Scenario s = dynlift::loadScenario(o.scenario_path, o.overrides);
+  const int jobs = checkedJobs(oo);
+  dynlift::RunDescription run;
+  if (!o.scenario_path.empty()) run.scenario_origin = o.scenario_path;
+  run.overrides = o.overrides;
+  dynlift::writeReport(s, mode, run, oo.out_dir, jobs, o.json ? std::cerr : std::cout);
+  if (o.json)
+    std::cout << nlohmann::json({{"out", oo.out_dir}, {"report", (std::filesystem::path(oo.out_dir) / "report.html").string()}})
+                     .dump(2)
+              << "\n";
+  return 0;
+}
+
+struct SweepOptions {
+  std::string x, y, out_dir = "out/sweep";
+  int threads = 0;
+};
+
+int runSweepCommand(const CommonOptions& o, const SweepOptions& so) {
+  const dynlift::DesignMode mode = dynlift::parseDesignMode(o.mode);
+  const dynlift::Scenario s = dynlift::loadScenario(o.scenario_path, o.overrides);
+  if (so.threads < 0) throw dynlift::InputError("--threads = " + std::to_string(so.threads) + ": must be >= 0 (0: every core)");
+  const dynlift::SweepAxis x = dynlift::parseSweepAxis(so.x, s);
+  std::optional<dynlift::SweepAxis> y;
+  if (!so.y.empty()) y = dynlift::parseSweepAxis(so.y, s);
+  if (y && y->key == x.key) throw dynlift::InputError("--y " + so.y + ": the same key as --x");
+  const bool tty = isatty(2) && !o.json;
+  const auto progress = [tty](std::size_t done, std::size_t total) {
+    if (!tty) return;
+    const int width = 40, filled = static_cast<int>(width * done / total);
+    std::fprintf(stderr, "\r[%s%s] %3d%% (%zu/%zu)", std::string(filled, '#').c_str(),
+                 std::string(width - filled, '.').c_str(), static_cast<int>(100 * done / total), done, total);
+    if (done == total) std::fprintf(stderr, "\n");
+  };
+  const dynlift::SweepResult r = dynlift::runSweep(s, mode, x, y, so.threads, progress);
+  dynlift::writeFileAtomically(so.out_dir, "sweep.csv", dynlift::formatSweepCsv(r));
+  std::size_t counts[3] = {0, 0, 0};
+  for (const dynlift::SweepPoint& p : r.points) ++counts[static_cast<int>(p.cls)];
+  nlohmann::json j = {{"points", r.points.size()},
+                      {"threads", r.threads},
+                      {"seconds", r.seconds},
+                      {"seconds_per_point", r.seconds / r.points.size()},
+                      {"dynamic_lift", counts[0]},
+                      {"static_lift", counts[1]},
+                      {"infeasible", counts[2]},
+                      {"mode", dynlift::toString(mode)},
+                      {"x", x.key},
+                      {"y", y ? y->key : ""}};
+  nlohmann::json largest = nlohmann::json::array();
+  for (const auto& [xv, yv] : dynlift::largestDynamicY(r))
+    largest.push_back({xv, std::isnan(yv) ? nlohmann::json(nullptr) : nlohmann::json(yv)});
+  if (y) j["largest_dynamic_y"] = largest;
+  dynlift::writeFileAtomically(so.out_dir, "sweep_summary.json", j.dump(2) + "\n");
+  dynlift::drawFigures({dynlift::makeSweepHeatmapFigure(r)}, so.out_dir, 1);
+  if (o.json)
+    std::cout << j.dump(2) << "\n";
+  else
+    std::printf("dynlift sweep: %zu points in %.3f s on %d threads (%.1f us/point): %zu dynamic lift, %zu static lift, %zu infeasible\nwrote %s/sweep.csv, sweep_summary.json\n",
+                r.points.size(), r.seconds, r.threads, 1e6 * r.seconds / r.points.size(), counts[0], counts[1],
+                counts[2], so.out_dir.c_str());
+  return 0;
+}
+
+struct OptimizeCliOptions {
+  std::string out_dir;  // empty: write nothing
+  dynlift::OptimizeOptions search;
+};
+
+// The posture search (paper §VI, future work): exact design only, since φ and t_f must follow
+// from the posture for the CoPn to stay at B. Exit 1 when the optimum fails a `verify` identity.
+int runOptimize(const CommonOptions& o, const OptimizeCliOptions& oo) {
+  if (dynlift::parseDesignMode(o.mode) != dynlift::DesignMode::exact)
+    throw dynlift::InputError("--mode " + o.mode + ": optimize searches the exact design only (phi and t_f follow from the posture)");
+  const dynlift::Scenario s = dynlift::loadScenario(o.scenario_path, o.overrides);
+  const dynlift::OptimizeResult r = dynlift::optimizePosture(s, oo.search);
+  if (!oo.out_dir.empty()) dynlift::writeOptimizeOutputs(r, oo.out_dir);
+  if (o.json)
+    std::cout << dynlift::toJson(r).dump(2) << "\n";
+  else
+    std::cout << dynlift::formatOptimizeTable(r)
+              << (oo.out_dir.empty() ? "" : "wrote " + oo.out_dir + "/optimized.toml, optimize.json, {default,optimum}/{motion.csv,summary.json}\n");
+  return r.verification.allIdentitiesHold() ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -126,6 +243,14 @@ int main(int argc, char** argv) {
   CLI::App* verify = app.add_subcommand("verify", "the design measured: Simbody impact, CVODE pendulum");
   addCommonOptions(verify, verify_opts);
   verify->add_option("--test-perturb", perturb)->group("");  // hidden: tests only
+  CommonOptions sweep_opts;
+  SweepOptions sw;
+  CLI::App* sweep = app.add_subcommand("sweep", "design + verification over a grid, classified");
+  addCommonOptions(sweep, sweep_opts);
+  sweep->add_option("--x", sw.x, "KEY=FROM:TO:N (KEY dotted; [x, z] keys by component, e.g. object.grasp.x)")->required();
+  sweep->add_option("--y", sw.y, "a second axis, KEY=FROM:TO:N");
+  sweep->add_option("--out", sw.out_dir, "output folder (default out/sweep)");
+  sweep->add_option("--threads", sw.threads, "worker threads (default 0: every core)");
   CommonOptions simulate_opts;
   SimulateOptions sim;
   CLI::App* simulate = app.add_subcommand("simulate", "the whole lift on the articulated Simbody model");
@@ -133,6 +258,32 @@ int main(int argc, char** argv) {
   simulate->add_option("--out", sim.out_dir, "output folder (default out/simulate)");
   simulate->add_option("--dt", sim.dt, "sample spacing [s] (default 0.001)");
   simulate->add_flag("--static", sim.static_lift, "the static lift of Fig. 1(b) instead");
+  CommonOptions figures_opts;
+  OutputOptions figures_out{"out/figures"};
+  CLI::App* figures = app.add_subcommand("figures", "every figure as SVG and PNG with its CSV, drawn by gnuplot");
+  addCommonOptions(figures, figures_opts);
+  figures->add_option("--out", figures_out.out_dir, "output folder (default out/figures); its other files are kept");
+  figures->add_option("--jobs", figures_out.jobs, "gnuplot processes at a time (default: one per core)");
+  CommonOptions report_opts;
+  OutputOptions report_out{"out/report"};
+  CLI::App* report = app.add_subcommand("report", "design, verify, simulate in every mode and the figures, as report.html");
+  addCommonOptions(report, report_opts);
+  report->add_option("--out", report_out.out_dir, "output folder (default out/report), replaced as a whole at the end");
+  report->add_option("--jobs", report_out.jobs, "gnuplot processes at a time (default: one per core)");
+
+  CommonOptions optimize_opts;
+  optimize_opts.mode = "exact";
+  OptimizeCliOptions opt;
+  CLI::App* optimize = app.add_subcommand("optimize", "posture search: the impact posture with the largest worst-case margin (NLopt)");
+  addCommonOptions(optimize, optimize_opts);
+  optimize->add_option("--out", opt.out_dir, "write optimized.toml, optimize.json and the motions of both designs here");
+  optimize->add_option("--max-evals", opt.search.max_evaluations, "simulations the search may run (default 400)");
+  optimize->add_option("--starts", opt.search.starts, "local searches from fixed start points (default 3)");
+  optimize->add_option("--search-dt", opt.search.search_dt, "sample spacing during the search [s] (default 0.005)");
+  optimize->add_option("--dt", opt.search.final_dt, "sample spacing of the final scoring [s] (default 0.001)");
+  optimize->add_option("--algorithm", opt.search.algorithm, "cobyla (default) | sbplx | bobyqa | neldermead | crs2 | direct | isres");
+  optimize->add_option("--min-box-height", opt.search.min_box_height,
+                       "the box must end at least this high [m] (default: as high as the given design lifts it)");
 
   try {
     app.parse(argc, argv);
@@ -149,9 +300,19 @@ int main(int argc, char** argv) {
     if (design->parsed()) return runDesign(design_opts);
     if (verify->parsed()) return runVerify(verify_opts, perturb);
     if (simulate->parsed()) return runSimulate(simulate_opts, sim);
+    if (sweep->parsed()) return runSweepCommand(sweep_opts, sw);
+    if (figures->parsed()) return runFigures(figures_opts, figures_out);
+    if (report->parsed()) return runReport(report_opts, report_out);
+    if (optimize->parsed()) return runOptimize(optimize_opts, opt);
   } catch (const dynlift::InputError& e) {
     std::cerr << "dynlift: error: " << e.what() << "\n";
     return 2;
+  } catch (const dynlift::ToolError& e) {
+    std::cerr << "dynlift: error: " << e.what() << "\n";
+    return 3;
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::cerr << "dynlift: error: " << e.what() << "\n";
+    return 3;
   }
   return 2;
 }

@@ -17,7 +17,7 @@ constexpr double kTolMechanics = 1e-12;
 // The foot velocity and impulse of the exact design, relative to the pre-impact momentum
 // (issue 3): they are differences of O(1) momenta.
 constexpr double kTolFoot = 1e-9;
-// critical_L_B is a bisection over CVODE runs at rtol 1e-12; its error is set by the
+// critical_L_B is a bracketed search over CVODE runs at rtol 1e-12; its error is set by the
 // integrator's energy drift, ≈ 1e-10 relative.
 constexpr double kTolCritical = 1e-8;
 // CVODE (Adams, rtol 1e-12) and Simbody's CPodes (accuracy 1e-12) at one common time [rad].

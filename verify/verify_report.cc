@@ -127,7 +127,9 @@ std::string describeSimplifications(const Verification& v) {
     s += "creeps towards upright (no event within " + num(r.event_time) + " s). ";
   // 3. Lifting direction.
   const double J = p.foot_impulse.norm();
-  if (d.mode != DesignMode::exact) {
+  // Below 1e-9 of the pre-impact momentum the impulse is rounding (a φ = φ* given by hand).
+  const bool copn_at_B = J <= 1e-9 * v.free_impact.linear_momentum_pre.norm();
+  if (d.mode != DesignMode::exact && !copn_at_B) {
     s += "Eq. (4) cancels only the foot velocity along l1; with phi = " + num(d.lift_angle_deg) +
          " deg instead of phi* = " + num(radToDeg(d.phi_star)) + " deg the free foot would move at " +
          num(v.free_impact.v_B.norm()) + " m/s, and a pinned foot must absorb an impulse of " + num(J) +

@@ -1,0 +1,310 @@
+// `dynlift figures`: every file is there and valid (SVG parsed by expat, PNG decoded by
+// libpng), every CSV has its columns, and the data is the program's own numbers.
+#include <sys/stat.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "model/cam_curve.h"
+#include "model/constraints.h"
+#include "tests/image_checks.h"
+#include "tests/run_command.h"
+#include "verify/figures.h"
+
+namespace dynlift {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::readFile;
+using testing::runDynlift;
+
+// A fresh empty folder under /tmp.
+std::string tempDir(const std::string& tag) {
+  std::string t = "/tmp/dynlift_" + tag + "_XXXXXX";
+  if (!mkdtemp(t.data())) std::abort();
+  return t;
+}
+
+struct Table {
+  std::vector<std::string> columns;
+  std::vector<std::vector<std::string>> rows;
+  int col(const std::string& name) const {
+    for (std::size_t i = 0; i < columns.size(); ++i)
+      if (columns[i] == name) return static_cast<int>(i);
+    ADD_FAILURE() << "no column " << name;
+    return 0;
+  }
+  double num(std::size_t row, const std::string& name) const { return std::stod(rows[row][col(name)]); }
+};
+
+std::vector<std::string> splitCsv(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) out.push_back(cell);
+  if (!line.empty() && line.back() == ',') out.push_back("");
+  return out;
+}
+
+Table readCsv(const std::string& path) {
+  Table t;
+  std::ifstream in(path);
+  std::string line;
+  if (std::getline(in, line)) t.columns = splitCsv(line);
+  while (std::getline(in, line)) t.rows.push_back(splitCsv(line));
+  return t;
+}
+
+// The fewest rows a figure's CSV can plausibly have (every series present), and the most.
+const std::map<std::string, std::pair<int, int>> kRows = {
+    {"fig04_ssra_free", {100, 20000}},     {"fig05_ssra_loaded", {60, 20000}},
+    {"fig10_lifting_height", {150, 400}},  {"fig11_impact_geometry", {15, 40}},
+    {"fig12_torso_path", {70, 120}},       {"fig13_cam_curve", {401, 401}},
+    {"fig14_hand_force", {400, 2000}},     {"fig15_zmp", {1000, 5000}},
+    {"fig16_snapshots", {100, 200}},       {"copn_vs_lift_angle", {80, 100}},
+    {"pendulum_phase", {600, 3000}},       {"finish_time", {300, 320}},
+    {"static_vs_dynamic_zmp", {2000, 6000}}};
+
+class FiguresCommand : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new std::string(tempDir("figures") + "/out");
+    result_ = new testing::CommandResult(runDynlift("figures --out " + *dir_));
+  }
+  static void TearDownTestSuite() {
+    std::error_code ec;
+    fs::remove_all(fs::path(*dir_).parent_path(), ec);
+    delete dir_;
+    delete result_;
+  }
+  static std::string* dir_;
+  static testing::CommandResult* result_;
+  // The checks, each on the one run of the command (ctest runs every test case in its own
+  // process, which would repeat the run per TEST_F).
+  void WritesEveryFileValid();
+  void CamCurveAtTheImpact();
+  void CopnCrossesZeroAtTheExactDesignsAngle();
+};
+std::string* FiguresCommand::dir_ = nullptr;
+testing::CommandResult* FiguresCommand::result_ = nullptr;
+
+void FiguresCommand::WritesEveryFileValid() {
+  ASSERT_EQ(result_->exit_code, 0) << result_->err;
+  EXPECT_EQ(result_->err.find("warning"), std::string::npos) << "gnuplot warned:\n" << result_->err;
+  EXPECT_NE(result_->out.find("done:"), std::string::npos) << result_->out;
+  ASSERT_EQ(figureNames().size(), kRows.size());
+  for (const std::string& name : figureNames()) {
+    SCOPED_TRACE(name);
+    const std::string base = *dir_ + "/" + name;
+    for (const char* ext : {".csv", ".gp", ".svg", ".png"})
+      EXPECT_TRUE(fs::is_regular_file(base + ext)) << base + ext << " is missing";
+
+    const std::string svg = readFile(base + ".svg");
+    const testing::XmlCheck x = testing::parseXml(svg);
+    EXPECT_TRUE(x.well_formed) << x.error;
+    EXPECT_EQ(x.root, "svg");
+    for (const std::string& h : x.hrefs)  // gnuplot's point symbols and inline images only
+      EXPECT_TRUE(h.rfind("#", 0) == 0 || h.rfind("data:", 0) == 0) << "external reference " << h;
+    EXPECT_GT(svg.size(), 5000u);
+
+    const testing::Image png = testing::decodePng(base + ".png");
+    ASSERT_TRUE(png.ok) << png.error;
+    EXPECT_GE(png.width, 600);
+    EXPECT_GE(png.height, 400);
+    EXPECT_GT(png.distinctColours(), 8) << "the PNG is (nearly) uniform";
+    EXPECT_GT(png.colouredFraction(), 0.0003) << "nothing coloured is drawn";
+
+    const Table t = readCsv(base + ".csv");
+    EXPECT_EQ(t.columns, figureColumns(name));
+    const auto [lo, hi] = kRows.at(name);
+    EXPECT_GE(static_cast<int>(t.rows.size()), lo);
+    EXPECT_LE(static_cast<int>(t.rows.size()), hi);
+    for (const auto& r : t.rows) ASSERT_EQ(r.size(), t.columns.size());
+  }
+}
+
+void FiguresCommand::CamCurveAtTheImpact() {
+  ASSERT_EQ(result_->exit_code, 0) << result_->err;
+  const Table t = readCsv(*dir_ + "/fig13_cam_curve.csv");
+  bool found = false;
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    if (t.num(i, "T") != 0.5) continue;
+    found = true;
+    EXPECT_NEAR(t.num(i, "S_c"), 0.5, 1e-9);
+    EXPECT_NEAR(t.num(i, "V_c"), camVm(), 1e-9);
+    EXPECT_NEAR(t.num(i, "V_c"), 8 * M_PI / (5 * M_PI + 4), 1e-9);
+    EXPECT_NEAR(t.num(i, "A_c"), 0.0, 1e-9);
+  }
+  EXPECT_TRUE(found) << "no row at T = 1/2";
+  EXPECT_NEAR(t.num(0, "S_c"), 0.0, 1e-12);
+  EXPECT_NEAR(t.num(t.rows.size() - 1, "S_c"), 1.0, 1e-12);
+}
+
+// The foot velocity across l1 changes sign, and foot velocity and impulse vanish, at the φ*
+// of `dynlift design --mode exact`: the CoPn is at B only there.
+void FiguresCommand::CopnCrossesZeroAtTheExactDesignsAngle() {
+  ASSERT_EQ(result_->exit_code, 0) << result_->err;
+  const testing::CommandResult design = runDynlift("design --mode exact --json");
+  ASSERT_EQ(design.exit_code, 0) << design.err;
+  const double phi_star = nlohmann::json::parse(design.out)["lift_angle_deg"].get<double>();
+  const Table t = readCsv(*dir_ + "/copn_vs_lift_angle.csv");
+  int crossings = 0;
+  for (std::size_t i = 0; i + 1 < t.rows.size(); ++i) {
+    const double a = t.num(i, "v_B_across"), b = t.num(i + 1, "v_B_across");
+    if (!(a > 0 && b <= 0) && !(a >= 0 && b < 0)) continue;
+    ++crossings;
+    const double pa = t.num(i, "phi_deg"), pb = t.num(i + 1, "phi_deg");
+    const double cross = a == b ? pa : pa + (pb - pa) * a / (a - b);
+    EXPECT_NEAR(cross, phi_star, 1e-6);
+  }
+  EXPECT_EQ(crossings, 1);
+  double min_v = 1e300, min_J = 1e300, at_v = 0;
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    if (t.num(i, "v_B") < min_v) {
+      min_v = t.num(i, "v_B");
+      at_v = t.num(i, "phi_deg");
+    }
+    min_J = std::min(min_J, t.num(i, "J_B"));
+    EXPECT_NEAR(t.num(i, "phi_star_deg"), phi_star, 1e-8);
+  }
+  EXPECT_NEAR(at_v, phi_star, 1e-8);
+  EXPECT_LT(min_v, 1e-9);
+  EXPECT_LT(min_J, 1e-9);
+}
+
+// The data is what `verify` and `simulate` compute, not a copy of their closed forms.
+TEST(FigureData, MatchesTheProgramsNumbers) {
+  const Scenario s = loadScenario("");
+  const Study st = runStudy(s, DesignMode::paper);
+  const std::vector<FigureData> figs = calcFigureData(st);
+  ASSERT_EQ(figs.size(), figureNames().size());
+  std::map<std::string, const FigureData*> by;
+  for (const FigureData& f : figs) {
+    by[f.name] = &f;
+    EXPECT_GT(f.caption.size(), 200u) << f.name;
+    // Every caption says what rests on assumed values (conventions §8).
+    if (f.name != "fig13_cam_curve") {
+      EXPECT_TRUE(f.caption.find("ssum") != std::string::npos || f.caption.find("stimate") != std::string::npos)
+          << f.name << ": " << f.caption;
+    }
+  }
+  EXPECT_NE(by["fig13_cam_curve"]->caption.find("no scenario value"), std::string::npos);
+
+  // Fig. 14: every vertex of the region satisfies (15)-(18) as the model computes them, and
+  // some vertex is on each boundary it clips.
+  std::stringstream r(by["fig14_hand_force"]->csv);
+  std::string line;
+  std::getline(r, line);
+  int vertices = 0, curve = 0;
+  while (std::getline(r, line)) {
+    const auto c = splitCsv(line);
+    const Vec2 f(std::stod(c[2]), std::stod(c[3]));
+    if (c[0] == "region") {
+      ++vertices;
+      const ConstraintMargins m = calcConstraintMargins(s, f, 0, Vec2(0, -500));
+      EXPECT_GE(std::min({m.m15, m.m16, m.m17, m.m18}), -1e-7) << line;  // 15 printed digits
+    }
+    curve += c[0] == "curve";
+  }
+  EXPECT_GE(vertices, 4);
+  int pre = 0;
+  for (const MotionSample& m : st.motion().samples) pre += std::string(m.phase) == "preliminary";
+  EXPECT_EQ(curve, pre);
+
+  // Fig. 15 is the motion's ZMP, sample by sample.
+  const Table z = [&] {
+    const std::string p = "/tmp/dynlift_fig15_" + std::to_string(getpid()) + ".csv";
+    std::ofstream(p) << by["fig15_zmp"]->csv;
+    Table t = readCsv(p);
+    std::remove(p.c_str());
+    return t;
+  }();
+  ASSERT_EQ(z.rows.size(), st.motion().samples.size());
+  for (std::size_t i = 0; i < z.rows.size(); i += 97)
+    EXPECT_NEAR(z.num(i, "zmp_x"), st.motion().samples[i].zmp_x, 1e-9 * (1 + std::abs(st.motion().samples[i].zmp_x)));
+  EXPECT_DOUBLE_EQ(z.num(0, "t_impact"), st.verification().design.finish_time / 2);
+
+  // The sweep's row at the scenario's own φ and t_f is what `verify` measured.
+  std::stringstream c(by["copn_vs_lift_angle"]->csv);
+  std::getline(c, line);
+  bool at_scenario = false;
+  while (std::getline(c, line)) {
+    const auto r = splitCsv(line);
+    if (std::stod(r[0]) != s.impact.lift_angle_deg) continue;
+    at_scenario = true;
+    EXPECT_NEAR(std::stod(r[4]), st.verification().free_impact.v_B.norm(), 1e-12);
+    EXPECT_NEAR(std::stod(r[5]), st.verification().pinned_impact.foot_impulse.norm(), 1e-11);
+  }
+  EXPECT_TRUE(at_scenario);
+}
+
+// The compiled-in scripts are the source tree's (CMake regenerates them when one changes), and
+// DYNLIFT_FIGURES_DIR replaces them.
+TEST(FigureData, ScriptsAreTheSourceTrees) {
+  for (const std::string& name : figureNames()) {
+    const std::string src = readFile(std::string(DYNLIFT_SOURCE_DIR) + "/paper-figures/" + name + ".gp");
+    ASSERT_FALSE(src.empty()) << name;
+    EXPECT_EQ(figureScript(name), src) << name << ": rebuild (cmake) to pick up the edited script";
+    EXPECT_NE(src.find("# canvas: "), std::string::npos) << name;
+  }
+}
+
+TEST(FiguresCommandErrors, GnuplotErrorFailsWithItsMessage) {
+  const std::string scripts = tempDir("scripts");
+  // Every script replaces its compiled-in twin, the sweep's and the feasibility map's included.
+  for (const auto& entry : fs::directory_iterator(std::string(DYNLIFT_SOURCE_DIR) + "/paper-figures")) {
+    if (entry.path().extension() != ".gp") continue;
+    const std::string name = entry.path().stem().string();
+    std::string text = readFile(entry.path().string());
+    if (name == "fig13_cam_curve") text += "\nplot datafile using 1:no_such_variable\n";
+    std::ofstream(scripts + "/" + name + ".gp") << text;
+  }
+  const std::string parent = tempDir("figerr");
+  setenv("DYNLIFT_FIGURES_DIR", scripts.c_str(), 1);  // inherited by the command
+  const testing::CommandResult r = runDynlift("figures --out " + parent + "/out");
+  unsetenv("DYNLIFT_FIGURES_DIR");
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_EQ(r.errLines(), 1) << r.err;
+  EXPECT_NE(r.err.find("gnuplot failed on fig13_cam_curve"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("no_such_variable"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::is_empty(parent)) << "a failed run left files in " << parent;
+  std::error_code ec;
+  fs::remove_all(scripts, ec);
+  fs::remove_all(parent, ec);
+}
+
+TEST(FiguresCommandErrors, BadInputWritesNothing) {
+  const std::string parent = tempDir("figbad");
+  const testing::CommandResult r = runDynlift("figures --set object.mass=-1 --out " + parent + "/out");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.errLines(), 1) << r.err;
+  EXPECT_NE(r.err.find("object.mass"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_TRUE(fs::is_empty(parent));
+  std::error_code ec;
+  fs::remove_all(parent, ec);
+}
+
+TEST_F(FiguresCommand, WritesEveryFigureFromTheProgramsNumbers) {
+  {
+    SCOPED_TRACE("WritesEveryFileValid");
+    WritesEveryFileValid();
+  }
+  {
+    SCOPED_TRACE("CamCurveAtTheImpact");
+    CamCurveAtTheImpact();
+  }
+  {
+    SCOPED_TRACE("CopnCrossesZeroAtTheExactDesignsAngle");
+    CopnCrossesZeroAtTheExactDesignsAngle();
+  }
+}
+
+}  // namespace
+}  // namespace dynlift

@@ -1,0 +1,136 @@
+#pragma once
+/// @file
+/// `dynlift figures`: the data behind every figure of the paper that the model can reproduce,
+/// plus the figures the paper should have had, drawn by gnuplot.
+///
+/// The split is strict: this C++ side computes numbers and writes one CSV per figure; each
+/// figure's look (axes, labels, colours) lives in its gnuplot script `paper-figures/<name>.gp`.
+/// The scripts are compiled into the executable (so a built `dynlift` draws figures from any
+/// working directory, moved or installed), and the environment variable `DYNLIFT_FIGURES_DIR`
+/// names a folder whose scripts replace the compiled-in ones, for editing a figure without a
+/// rebuild. The script is written beside its CSV, so `gnuplot NAME.gp` in the output folder
+/// redraws a figure (it reads `NAME.csv` unless `datafile` is set).
+///
+/// Every figure carries a caption that says what in it is exact (follows from the paper's
+/// equations and given values) and what depends on values the paper does not give
+/// (conventions §8: I_rob, D, φ, |r_D0D|, t_f, μ_foot, the torso pitch, all limb masses).
+
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "model/closed_form.h"
+#include "model/scenario.h"
+#include "solver/whole_motion.h"
+#include "verify/verification.h"
+
+namespace dynlift {
+
+/// An external tool failed or is missing (gnuplot). Exit status 3: neither a verification
+/// failure (1) nor bad input (2). The message is one line, gnuplot's own where it gave one.
+class ToolError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Everything the figures and the report are computed from, computed once.
+struct Study {
+  /// One design mode, measured. A mode whose design or motion is infeasible for this scenario
+  /// keeps the InputError's message instead (e.g. `printed` when its |r_BF| ≤ 0).
+  struct ModeRun {
+    DesignMode mode;
+    std::optional<Verification> verification;  ///< empty when the design is infeasible
+    std::string error;                         ///< why, when it is
+    std::optional<WholeMotion> motion;         ///< simulateWholeMotion; empty when infeasible
+    std::string motion_error;
+  };
+  Scenario scenario;
+  DesignMode mode;               ///< the design that the paper's own figures show
+  std::vector<ModeRun> modes;    ///< paper, printed, exact, in that order
+  std::optional<StaticLift> static_lift;  ///< simulateStaticLift in `mode`
+  double dt = 1e-3;              ///< sample spacing of the motions [s]
+
+  const ModeRun& run(DesignMode m) const;
+  /// The verification of `mode` (never empty: runStudy() throws first).
+  const Verification& verification() const { return *run(mode).verification; }
+  /// The motion of `mode` (never empty: runStudy() throws first).
+  const WholeMotion& motion() const { return *run(mode).motion; }
+};
+
+/// Runs design + verify and simulate in every mode, and the static attempt.
+/// @param progress called with a stage name after each stage (may be empty).
+/// @throws InputError when `mode` itself is infeasible (design or motion), or the scenario
+///         has no articulated robot: the figures need both.
+Study runStudy(const Scenario& scenario, DesignMode mode,
+               const std::function<void(const std::string&)>& progress = {});
+
+/// One figure: its CSV and what the report says about it.
+struct FigureData {
+  std::string name;     ///< file stem, and the script paper-figures/<name>.gp
+  std::string title;    ///< one line, e.g. "Fig. 13: the cam curve"
+  std::string caption;  ///< what it shows, what is exact, what rests on assumed values
+  std::string csv;      ///< header line + rows; "nan" where a value does not apply
+  bool from_paper;      ///< a figure of the paper (true) or one beyond it
+};
+
+/// The figure names, in report order.
+const std::vector<std::string>& figureNames();
+
+/// The CSV columns of each figure, in order (the first line of FigureData::csv).
+const std::vector<std::string>& figureColumns(const std::string& name);
+
+/// Computes every figure's data from a study.
+std::vector<FigureData> calcFigureData(const Study& study);
+
+/// The gnuplot script of a figure: from `$DYNLIFT_FIGURES_DIR/<name>.gp` when that variable is
+/// set, else the copy compiled in from paper-figures/.
+/// @throws ToolError when the variable is set and the file cannot be read.
+std::string figureScript(const std::string& name);
+
+/// Writes NAME.csv and NAME.gp of every figure into `dir` (which must exist) and runs gnuplot
+/// there, `jobs` processes at a time, to make NAME.svg and NAME.png.
+/// @throws ToolError when gnuplot is missing or fails (its message, one line).
+/// @return gnuplot's warnings, one line each (empty when it gave none).
+std::vector<std::string> drawFigures(const std::vector<FigureData>& figures, const std::string& dir,
+                                     int jobs);
+
+/// A folder that is written off to the side and only appears under its final name when done.
+///
+/// It is created as `<parent>/.<name>.partial-<pid>` next to the target, so the final rename
+/// stays on one file system. A watchdog process removes it if this process dies before
+/// commit() (SIGKILL included: it waits on a pipe that the kernel closes when we die), so an
+/// interrupted run never leaves a half-written folder behind; stale partial folders of dead
+/// runs are removed on the next run as well.
+class StagingDir {
+ public:
+  /// @param target the final folder.
+  explicit StagingDir(const std::string& target);
+  ~StagingDir();
+  StagingDir(const StagingDir&) = delete;
+  StagingDir& operator=(const StagingDir&) = delete;
+
+  const std::string& path() const { return path_; }
+
+  /// Replaces `target` by the staging folder as a whole: an atomic rename, or an atomic
+  /// exchange when the target exists (the old folder is then deleted).
+  /// @pre checkReplaceable(target, ...) passed.
+  void commitReplace();
+  /// Moves every file of the staging folder into `target` (created if needed), one atomic
+  /// rename per file, keeping what else the target holds.
+  void commitMerge();
+
+  /// Throws InputError unless `target` is absent, an empty folder, or a folder holding the
+  /// file `marker` (one that this command wrote): replacing anything else could destroy a
+  /// user's files. Call it before any work, so bad input writes nothing.
+  static void checkReplaceable(const std::string& target, const std::string& marker);
+
+ private:
+  void finish();
+  std::string target_, path_;
+  int watchdog_fd_ = -1;
+  int watchdog_pid_ = -1;
+};
+
+}  // namespace dynlift
