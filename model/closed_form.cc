@@ -79,16 +79,21 @@ Design calcDesign(const Scenario& sc, DesignMode mode) {
   d.I_all = d.I_rob + d.I_obj + d.m_rob * (d.A - d.D).squaredNorm() +
             d.m_obj * (d.A - d.C).squaredNorm();
   d.I_allB = d.I_all + d.m_all * d.r_AB * d.r_AB;
-  d.L_B = calcL_B(d.I_allB, d.m_all, d.g, d.r_AB, d.phi_A);
-  d.phi_star = std::atan2(d.A.y(), d.A.x()) + kPi / 2;
+  // Eq. (1) without trigonometry (this runs in every sweep point): with cos φ_A = A_z/|AB|,
+  // 1 − cos φ_A = A_x² / (|AB| (|AB| + A_z)), free of the cancellation at small φ_A.
+  const double one_minus_cos = d.A.x() * d.A.x() / (d.r_AB * (d.r_AB + d.A.y()));
+  d.L_B = std::sqrt(2 * d.I_allB * d.m_all * d.g * d.r_AB * one_minus_cos);
+  // atan2(A_z, A_x) + π/2 = π − φ_A since A_x > 0.
+  d.phi_star = kPi - d.phi_A;
 
   // Lifting direction: given (paper, printed) or chosen so that v_D ⟂ BA (exact).
   d.lift_angle = mode == DesignMode::exact ? d.phi_star : degToRad(sc.impact.lift_angle_deg);
   d.lift_angle_deg = mode == DesignMode::exact ? radToDeg(d.phi_star) : sc.impact.lift_angle_deg;
-  d.e_l = liftAxisZ(d.lift_angle);
-  d.x_star = liftAxisX(d.lift_angle);
+  const double cos_phi = std::cos(d.lift_angle), sin_phi = std::sin(d.lift_angle);
+  d.e_l = Vec2(cos_phi, sin_phi);      // *z
+  d.x_star = Vec2(sin_phi, -cos_phi);  // *x
 
-  d.r_BE = calcR_BE(d.C, d.lift_angle);
+  d.r_BE = std::abs(d.C.x() * sin_phi - d.C.y() * cos_phi);  // eq. (5), as calcR_BE()
   d.r_AC = (d.C - d.A).norm();
   d.r_ACx = (d.C - d.A).dot(d.x_star);
   d.r_BF_printed = d.r_BE - d.r_AC;
@@ -117,12 +122,12 @@ Design calcDesign(const Scenario& sc, DesignMode mode) {
     d.finish_time = d.path_length * d.V_c_half / (d.S_c_half * d.v_robz_pre);
   } else {
     d.finish_time = sc.preliminary.finish_time;
-    d.v_robz_pre = calcVRobzPre(d.path_length, d.finish_time);  // eq. (13)
+    d.v_robz_pre = d.path_length / d.finish_time * d.V_c_half / d.S_c_half;  // eq. (13), as calcVRobzPre()
   }
   d.omega_rob_pre =
       calcOmegaRobPre(d.I_all, d.omega_all_post, d.r_ACx, d.m_obj, d.v_robz_pre, d.I_rob);
 
-  const Vec2 v_D = rotStarToSigma(d.lift_angle, 0.0, d.v_robz_pre);
+  const Vec2 v_D = d.v_robz_pre * d.e_l;  // Rot(φ)[0, v_robz]
   d.V_rob_pre = Eigen::Vector3d(v_D.x(), v_D.y(), d.omega_rob_pre);
   d.L_B_pre = d.I_rob * d.omega_rob_pre + d.m_rob * cross(d.D, v_D);
 
@@ -132,7 +137,9 @@ Design calcDesign(const Scenario& sc, DesignMode mode) {
   d.finish_time_consistent =
       d.m_rob * d.path_length * d.V_c_half / (d.S_c_half * d.m_all * d.v_allz_post);
 
-  d.C_s = rotate(d.phi_A, d.C);
+  // Rot(φ_A) C, with cos φ_A = A_z/|AB| and sin φ_A = A_x/|AB|.
+  const double c_A = d.A.y() / d.r_AB, s_A = d.A.x() / d.r_AB;
+  d.C_s = Vec2(c_A * d.C.x() - s_A * d.C.y(), s_A * d.C.x() + c_A * d.C.y());
   d.z_lift = d.C_s.y();
   return d;
 }

@@ -1,7 +1,8 @@
 # The feasibility map: object mass against object distance, exact design (`dynlift report`).
 # canvas: 820x600
-# Data: feasibility_map.csv: columns x_c [m], m_obj [kg], class, then (rows with series
-# "largest") the largest mass the dynamic lift handles at each distance.
+# Data: feasibility_map.csv, columns x_c [m], m_obj [kg], class, in three blocks two blank
+# lines apart: the grid (class per point), the largest mass the dynamic lift handles at each
+# distance, the paper's own box.
 if (!exists("datafile")) datafile = "feasibility_map.csv"
 set encoding utf8
 set datafile separator ","
@@ -15,6 +16,6 @@ set xlabel "object distance x_c  (grasp point ahead of B)  [m]"
 set ylabel "object mass m_{obj}  [kg]"
 set key top right box opaque
 set autoscale fix
-plot datafile skip 1 using 1:2:(cls(strcol(3))) with image pixels notitle, \
-     '' skip 1 using 1:(strcol(3) eq "largest" ? $2 : NaN) with linespoints lw 2 pt 7 ps 0.6 lc rgb "#000000" title "largest liftable mass (dynamic)", \
-     '' skip 1 using 1:(strcol(3) eq "paper" ? $2 : NaN) with points pt 3 ps 2.5 lw 2 lc rgb "#d62728" title "the paper's box (4.5 kg at 0.54 m)"
+plot datafile index 0 using 1:2:(cls(strcol(3))) with image pixels notitle, \
+     '' index 1 using 1:2 with linespoints lw 2 pt 7 ps 0.6 lc rgb "#000000" title "largest liftable mass (dynamic)", \
+     '' index 2 using 1:2 with points pt 3 ps 2.5 lw 2 lc rgb "#d62728" title "the paper's box (4.5 kg at 0.54 m)"

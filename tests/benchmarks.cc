@@ -16,7 +16,13 @@
 #include "model/scenario.h"
 #include "solver/impact.h"
 #include "solver/pendulum_cvode.h"
+#include "solver/whole_motion.h"
+#include "verify/report.h"
+#include "verify/sweep.h"
 #include "verify/verification.h"
+
+#include <filesystem>
+#include <sstream>
 
 namespace dynlift {
 namespace {
@@ -55,7 +61,9 @@ BENCHMARK_CAPTURE(BM_Design, exact, DesignMode::exact)->Unit(benchmark::kNanosec
 
 // Alternating between two scenarios exposes the per-scenario (topology) cost that a solve on
 // an unchanged scenario does not pay.
-enum class ImpactInputs { same, alternating };
+// same_reused: the same scenario with the solver keeping its factorization of G M⁻¹ Gᵀ
+// (ImpactSolverOptions::reuse_factorization, the same numbers to the bit).
+enum class ImpactInputs { same, same_reused, alternating };
 
 std::vector<ImpactInput> impactInputs(ImpactInputs which) {
   std::vector<ImpactInput> inputs{
@@ -69,7 +77,9 @@ std::vector<ImpactInput> impactInputs(ImpactInputs which) {
 template <typename Solve>
 void runImpactBenchmark(benchmark::State& state, ImpactInputs which, Solve solve) {
   const std::vector<ImpactInput> inputs = impactInputs(which);
-  ImpactSolver solver(benchmarkImpactOptions());
+  ImpactSolverOptions options = benchmarkImpactOptions();
+  options.reuse_factorization = which == ImpactInputs::same_reused;
+  ImpactSolver solver(options);
   std::size_t next = 0;
   for (auto _ : state) {
     auto result = solve(solver, inputs[next]);
@@ -85,6 +95,7 @@ void BM_ImpactFree(benchmark::State& state, ImpactInputs which) {
   });
 }
 BENCHMARK_CAPTURE(BM_ImpactFree, same_scenario, ImpactInputs::same)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ImpactFree, same_scenario_reused, ImpactInputs::same_reused)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ImpactFree, alternating_scenarios, ImpactInputs::alternating)
     ->Unit(benchmark::kMicrosecond);
 
@@ -93,6 +104,8 @@ void BM_ImpactPinned(benchmark::State& state, ImpactInputs which) {
     return solver.calcPinnedImpact(in);
   });
 }
+BENCHMARK_CAPTURE(BM_ImpactPinned, same_scenario_reused, ImpactInputs::same_reused)
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ImpactPinned, same_scenario, ImpactInputs::same)
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ImpactPinned, alternating_scenarios, ImpactInputs::alternating)
@@ -146,6 +159,39 @@ void BM_Verify(benchmark::State& state) {
   state.SetLabel("target <= 50 ms");
 }
 BENCHMARK(BM_Verify)->Unit(benchmark::kMillisecond);
+
+// The whole lift on the articulated model at the default 1 ms sampling.
+void BM_Simulate(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(simulateWholeMotion(defaultScenario(), DesignMode::paper));
+  state.SetLabel("target <= 1 s");
+}
+BENCHMARK(BM_Simulate)->Unit(benchmark::kMillisecond);
+
+// `dynlift report`: every mode, the figures (gnuplot included) and the feasibility map, wall time.
+void BM_Report(benchmark::State& state) {
+  const std::string dir = (std::filesystem::temp_directory_path() / "dynlift_bench_report").string();
+  for (auto _ : state) {
+    std::ostringstream progress;
+    writeReport(defaultScenario(), DesignMode::paper, RunDescription{}, dir, 2, progress);
+  }
+  std::filesystem::remove_all(dir);
+  state.SetLabel("target <= 10 s wall");
+}
+BENCHMARK(BM_Report)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+
+// The sweep's cost per point must stay flat as the grid grows: 10², 10³, 10⁴ points on every
+// core, object mass against distance in exact mode (the feasibility map's grid).
+void BM_Sweep(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const SweepAxis x{"object.grasp.x", 0.3, 0.9, n};
+  const SweepAxis y{"object.mass", 0.5, 30, n};
+  for (auto _ : state) benchmark::DoNotOptimize(runSweep(defaultScenario(), DesignMode::exact, x, y, 0));
+  state.counters["points"] = n * n;
+  state.counters["us_per_point"] =
+      benchmark::Counter(n * n * 1e-6, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.SetLabel(n == 100 ? "target <= 10 s for 10^4 points" : "");
+}
+BENCHMARK(BM_Sweep)->Arg(10)->Arg(32)->Arg(100)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 }  // namespace
 }  // namespace dynlift

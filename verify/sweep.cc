@@ -288,16 +288,20 @@ SweepResult runFeasibilityMap(const Scenario& base, int nx, int ny, int threads)
 }
 
 FigureData makeFeasibilityMapFigure(const SweepResult& r, const Scenario& base) {
-  std::string csv = "x_c,m_obj,class\n";
+  // Three gnuplot data blocks (two blank lines apart): the grid, the largest-mass line, the
+  // paper's box. The image needs a block that is exactly the grid.
+  std::string csv = "# x_c,m_obj,class\n";
   char buf[96];
   for (const SweepPoint& p : r.points) {
     std::snprintf(buf, sizeof buf, "%.6g,%.6g,%s\n", p.x, p.y, toString(p.cls));
     csv += buf;
   }
+  csv += "\n\n";
   for (const auto& [xv, yv] : largestDynamicY(r)) {
     std::snprintf(buf, sizeof buf, "%.6g,%.6g,largest\n", xv, yv);
     csv += buf;
   }
+  csv += "\n\n";
   std::snprintf(buf, sizeof buf, "%.6g,%.6g,paper\n", base.object.grasp.x(), base.object.mass);
   csv += buf;
   const std::string caption =
