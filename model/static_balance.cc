@@ -24,8 +24,6 @@ StaticPostures::StaticPostures(const Scenario& s) : heel_(s.robot.heel), toe_(s.
   reach_max_ = s.arms.upper_arm_length + l_e;
   reach_min_ = std::abs(s.arms.upper_arm_length - l_e);
   if (!s.has_articulated) return;
-  const double leg_max = s.legs.shank_length + s.legs.thigh_length;
-  const double leg_min = std::abs(s.legs.shank_length - s.legs.thigh_length);
   m_arm_ = s.arms.upper_arm_mass + s.arms.forearm_mass;
   m_body_ = s.robot.mass;
   const Vec2 ankle(0, s.legs.ankle_height);

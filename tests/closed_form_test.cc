@@ -211,7 +211,9 @@ TEST(ClosedFormRandomPaper, PaperReadingIsTheDistanceToL2) {
     const Scenario s = randomScenario(rng, DesignMode::paper);
     const Design d = calcDesign(s, DesignMode::paper);
     // When B and A lie on the same side of l1 as *x points away from, |r_BE| − r_ACx = A·*x.
-    if (d.C.dot(d.x_star) > 0) EXPECT_NEAR(d.r_BF, d.r_BF_exact, 1e-14) << "draw " << i;
+    if (d.C.dot(d.x_star) > 0) {
+      EXPECT_NEAR(d.r_BF, d.r_BF_exact, 1e-14) << "draw " << i;
+    }
   }
 }
 

@@ -66,8 +66,9 @@ TEST(Scenario, EveryValueInTheDataFileNamesItsSource) {
   std::istringstream in(defaultScenarioToml());
   std::string line;
   while (std::getline(in, line))
-    if (line.find(" = ") != std::string::npos && line[0] != '#')
+    if (line.find(" = ") != std::string::npos && line[0] != '#') {
       EXPECT_NE(line.find('#'), std::string::npos) << "no source comment: " << line;
+    }
 }
 
 TEST(Scenario, OverridesApplyInOrder) {

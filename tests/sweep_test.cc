@@ -39,9 +39,12 @@ TEST(Sweep, GridPointsAreTheIndividualRuns) {
         EXPECT_NEAR(p.foot_impulse_x, v.pinned_impact.foot_impulse.x(), 1e-12 * v.free_impact.linear_momentum_pre.norm());
         EXPECT_NEAR(p.foot_impulse_z, v.pinned_impact.foot_impulse.y(), 1e-12 * v.free_impact.linear_momentum_pre.norm());
         EXPECT_NEAR(p.L_B_pre_ratio, v.pinned_impact.L_B_pre / d.L_B, 1e-12);
-        if (mode == DesignMode::paper) EXPECT_EQ(p.pendulum, toString(v.pendulum.outcome));
-        if (mode == DesignMode::paper && v.pendulum.outcome == PendulumOutcome::falls_back && p.dynamic_ok)
+        if (mode == DesignMode::paper) {
+          EXPECT_EQ(p.pendulum, toString(v.pendulum.outcome));
+        }
+        if (mode == DesignMode::paper && v.pendulum.outcome == PendulumOutcome::falls_back && p.dynamic_ok) {
           EXPECT_NEAR(p.final_angle, v.pendulum.extreme_angle, 1e-8);
+        }
       }
   }
 }
@@ -74,7 +77,9 @@ TEST(Sweep, LargestLiftableMassAgreesWithBisection) {
     };
     double lo = m_grid, hi = m_grid + dy;
     ASSERT_TRUE(ok(lo));
-    if (hi <= y.to) ASSERT_FALSE(ok(hi)) << "x = " << xv;
+    if (hi <= y.to) {
+      ASSERT_FALSE(ok(hi)) << "x = " << xv;
+    }
     for (int i = 0; i < 30; ++i) (ok(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
     EXPECT_GE(lo, m_grid - 1e-9);
     EXPECT_LT(lo, m_grid + dy);

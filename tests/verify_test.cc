@@ -21,9 +21,10 @@ using testing::runDynlift;
 
 void expectIdentitiesHold(const Verification& v, const std::string& context) {
   for (const Check& c : v.checks)
-    if (c.kind == CheckKind::identity)
+    if (c.kind == CheckKind::identity) {
       EXPECT_LE(c.residual, c.tolerance) << context << ": " << c.id << " (" << c.quantity << ") "
                                          << c.closed_form << " vs " << c.simulated;
+    }
   EXPECT_TRUE(v.allIdentitiesHold()) << context;
 }
 

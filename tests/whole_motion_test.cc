@@ -53,8 +53,9 @@ TEST_P(LightLimbs, PreliminaryZmpIsTheReducedModels) {
 TEST_P(LightLimbs, ZmpStaysAtBAfterTheImpact) {
   const WholeMotion w = simulateWholeMotion(lightLimbs(), GetParam());
   for (const MotionSample& m : w.samples)
-    if (std::string(m.phase) == "pendulum" && !(w.braking.braked && m.t > w.braking.start_time))
+    if (std::string(m.phase) == "pendulum" && !(w.braking.braked && m.t > w.braking.start_time)) {
       EXPECT_NEAR(m.zmp_x, 0.0, 1e-4) << "t = " << m.t;
+    }
 }
 
 TEST_P(LightLimbs, ImpactIsTheReducedPinnedImpact) {
