@@ -1,5 +1,7 @@
 #include "solver/impact.h"
 
+#include "solver/plastic_impact.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -70,24 +72,6 @@ Eigen::Vector2d xz(const SimTK::Vec3& v) { return {v[0], v[1]}; }
 // Simbody's Z component of a cross product is the planar cross of conventions §1.
 double planarCross(const SimTK::Vec3& a, const SimTK::Vec3& b) { return (a % b)[2]; }
 
-Eigen::MatrixXd toEigen(const SimTK::Matrix& m) {
-  Eigen::MatrixXd e(m.nrow(), m.ncol());
-  for (int i = 0; i < m.nrow(); ++i)
-    for (int j = 0; j < m.ncol(); ++j) e(i, j) = m(i, j);
-  return e;
-}
-
-Eigen::VectorXd toEigen(const SimTK::Vector& v) {
-  Eigen::VectorXd e(v.size());
-  for (int i = 0; i < v.size(); ++i) e[i] = v[i];
-  return e;
-}
-
-double maxAbs(const SimTK::Vector& v) {
-  double m = 0;
-  for (int i = 0; i < v.size(); ++i) m = std::max(m, std::abs(v[i]));
-  return m;
-}
 
 // Momentum and energy of a state realized through Velocity.
 struct Measurement {
@@ -162,23 +146,7 @@ ImpactSolver::ImpulseSolution ImpactSolver::solvePlasticImpact(Entry& entry,
   const SimTK::Vector u_post = u_pre - minv_f;
 
   out.kkt_max_difference = std::numeric_limits<double>::quiet_NaN();
-  if (options_.cross_check_kkt) {
-    // Independent route to the same u⁺: one dense KKT system from Simbody's M and G. The
-    // redundant (identically zero) rows of G make it singular, hence the rank-revealing COD.
-    SimTK::Matrix M_s, G_s;
-    matter.calcM(s, M_s);
-    matter.calcG(s, G_s);
-    const Eigen::MatrixXd M = toEigen(M_s), G = toEigen(G_s);
-    const Eigen::Index n = M.rows(), m = G.rows();
-    Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n + m, n + m);
-    K.topLeftCorner(n, n) = M;
-    K.topRightCorner(n, m) = G.transpose();
-    K.bottomLeftCorner(m, n) = G;
-    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n + m);
-    rhs.head(n) = M * toEigen(u_pre);
-    const Eigen::VectorXd x = K.completeOrthogonalDecomposition().solve(rhs);
-    out.kkt_max_difference = (x.head(n) - toEigen(u_post)).cwiseAbs().maxCoeff();
-  }
+  if (options_.cross_check_kkt) out.kkt_max_difference = calcDenseKktDifference(matter, s, u_pre, u_post);
 
   s.updU() = u_post;
   model.system().realize(s, SimTK::Stage::Velocity);

@@ -22,13 +22,30 @@ Eigen::VectorXd toEigen(const SimTK::Vector& v) {
   return e;
 }
 
+}  // namespace
+
 double maxAbs(const SimTK::Vector& v) {
   double m = 0;
   for (int i = 0; i < v.size(); ++i) m = std::max(m, std::abs(v[i]));
   return m;
 }
 
-}  // namespace
+double calcDenseKktDifference(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s,
+                              const SimTK::Vector& u_pre, const SimTK::Vector& u_post) {
+  SimTK::Matrix M_s, G_s;
+  matter.calcM(s, M_s);
+  matter.calcG(s, G_s);
+  const Eigen::MatrixXd M = toEigen(M_s), G = toEigen(G_s);
+  const Eigen::Index n = M.rows(), m = G.rows();
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n + m, n + m);
+  K.topLeftCorner(n, n) = M;
+  K.topRightCorner(n, m) = G.transpose();
+  K.bottomLeftCorner(m, n) = G;
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n + m);
+  rhs.head(n) = M * toEigen(u_pre);
+  const Eigen::VectorXd x = K.completeOrthogonalDecomposition().solve(rhs);
+  return (x.head(n) - toEigen(u_post)).cwiseAbs().maxCoeff();
+}
 
 PlasticImpactSolve applyPlasticImpact(const SimTK::MultibodySystem& system, SimTK::State& s,
                                       bool cross_check_kkt) {
@@ -43,21 +60,7 @@ PlasticImpactSolve applyPlasticImpact(const SimTK::MultibodySystem& system, SimT
   const SimTK::Vector u_post = u_pre - minv_f;
 
   out.kkt_max_difference = std::numeric_limits<double>::quiet_NaN();
-  if (cross_check_kkt) {
-    SimTK::Matrix M_s, G_s;
-    matter.calcM(s, M_s);
-    matter.calcG(s, G_s);
-    const Eigen::MatrixXd M = toEigen(M_s), G = toEigen(G_s);
-    const Eigen::Index n = M.rows(), m = G.rows();
-    Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n + m, n + m);
-    K.topLeftCorner(n, n) = M;
-    K.topRightCorner(n, m) = G.transpose();
-    K.bottomLeftCorner(m, n) = G;
-    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n + m);
-    rhs.head(n) = M * toEigen(u_pre);
-    const Eigen::VectorXd x = K.completeOrthogonalDecomposition().solve(rhs);
-    out.kkt_max_difference = (x.head(n) - toEigen(u_post)).cwiseAbs().maxCoeff();
-  }
+  if (cross_check_kkt) out.kkt_max_difference = calcDenseKktDifference(matter, s, u_pre, u_post);
   s.updU() = u_post;
   system.realize(s, SimTK::Stage::Velocity);
   out.constraint_error_post = maxAbs(matter.getUErr(s));

@@ -22,6 +22,16 @@ struct PlasticImpactSolve {
   double kkt_max_difference;     ///< max |u⁺ − u⁺(dense KKT from calcM, calcG)|, NaN if not asked
 };
 
+/// The independent route to u⁺: one dense KKT system from Simbody's calcM and calcG, solved
+/// with a rank-revealing complete orthogonal decomposition (redundant constraint rows of G are
+/// identically zero for planar mobilizers). Returns max |u⁺(dense) − u_post|.
+/// @pre `s` realized through Stage::Position with the impact constraints enabled.
+double calcDenseKktDifference(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s,
+                              const SimTK::Vector& u_pre, const SimTK::Vector& u_post);
+
+/// max |v_i|.
+double maxAbs(const SimTK::Vector& v);
+
 /// Applies the impact to `s`.
 /// @param system the system whose matter subsystem holds the enabled impact constraints.
 /// @param s a state realized through Stage::Velocity with the pre-impact speeds; on return it
