@@ -140,10 +140,7 @@ ImpactSolver::ImpulseSolution ImpactSolver::solvePlasticImpact(Entry& entry,
   } else {
     matter.solveForConstraintImpulses(s, verr, out.lambda);
   }
-  SimTK::Vector f, minv_f;
-  matter.multiplyByGTranspose(s, out.lambda, f);
-  matter.multiplyByMInv(s, f, minv_f);
-  const SimTK::Vector u_post = u_pre - minv_f;
+  const SimTK::Vector u_post = calcPostImpactU(matter, s, u_pre, out.lambda);
 
   out.kkt_max_difference = std::numeric_limits<double>::quiet_NaN();
   if (options_.cross_check_kkt) out.kkt_max_difference = calcDenseKktDifference(matter, s, u_pre, u_post);

@@ -47,6 +47,14 @@ double calcDenseKktDifference(const SimTK::SimbodyMatterSubsystem& matter, const
   return (x.head(n) - toEigen(u_post)).cwiseAbs().maxCoeff();
 }
 
+SimTK::Vector calcPostImpactU(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s,
+                              const SimTK::Vector& u_pre, const SimTK::Vector& lambda) {
+  SimTK::Vector f, minv_f;
+  matter.multiplyByGTranspose(s, lambda, f);
+  matter.multiplyByMInv(s, f, minv_f);
+  return u_pre - minv_f;
+}
+
 PlasticImpactSolve applyPlasticImpact(const SimTK::MultibodySystem& system, SimTK::State& s,
                                       bool cross_check_kkt) {
   const SimTK::SimbodyMatterSubsystem& matter = system.getMatterSubsystem();
@@ -54,10 +62,7 @@ PlasticImpactSolve applyPlasticImpact(const SimTK::MultibodySystem& system, SimT
   const SimTK::Vector verr = matter.getUErr(s);
   const SimTK::Vector u_pre = s.getU();
   matter.solveForConstraintImpulses(s, verr, out.lambda);
-  SimTK::Vector f, minv_f;
-  matter.multiplyByGTranspose(s, out.lambda, f);
-  matter.multiplyByMInv(s, f, minv_f);
-  const SimTK::Vector u_post = u_pre - minv_f;
+  const SimTK::Vector u_post = calcPostImpactU(matter, s, u_pre, out.lambda);
 
   out.kkt_max_difference = std::numeric_limits<double>::quiet_NaN();
   if (cross_check_kkt) out.kkt_max_difference = calcDenseKktDifference(matter, s, u_pre, u_post);

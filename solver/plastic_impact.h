@@ -29,6 +29,11 @@ struct PlasticImpactSolve {
 double calcDenseKktDifference(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s,
                               const SimTK::Vector& u_pre, const SimTK::Vector& u_post);
 
+/// u⁺ = u⁻ − M⁻¹ Gᵀ λ: the speeds after the impulses λ (Simbody's sign: applied = −Gᵀλ).
+/// @pre `s` realized through Stage::Position with the impact constraints enabled.
+SimTK::Vector calcPostImpactU(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s,
+                              const SimTK::Vector& u_pre, const SimTK::Vector& lambda);
+
 /// max |v_i|.
 double maxAbs(const SimTK::Vector& v);
 

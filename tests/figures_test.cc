@@ -23,13 +23,8 @@ namespace {
 namespace fs = std::filesystem;
 using testing::readFile;
 using testing::runDynlift;
+using testing::tempDir;
 
-// A fresh empty folder under /tmp.
-std::string tempDir(const std::string& tag) {
-  std::string t = "/tmp/dynlift_" + tag + "_XXXXXX";
-  if (!mkdtemp(t.data())) std::abort();
-  return t;
-}
 
 struct Table {
   std::vector<std::string> columns;

@@ -27,12 +27,8 @@ namespace {
 namespace fs = std::filesystem;
 using testing::readFile;
 using testing::runDynlift;
+using testing::tempDir;
 
-std::string tempDir(const std::string& tag) {
-  std::string t = "/tmp/dynlift_" + tag + "_XXXXXX";
-  if (!mkdtemp(t.data())) std::abort();
-  return t;
-}
 
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;

@@ -44,6 +44,13 @@ inline CommandResult runDynlift(const std::string& args) {
   return r;
 }
 
+/// A fresh empty folder under /tmp.
+inline std::string tempDir(const std::string& tag) {
+  std::string t = "/tmp/dynlift_" + tag + "_XXXXXX";
+  if (!mkdtemp(t.data())) std::abort();
+  return t;
+}
+
 /// Writes text to a fresh temporary file and returns its path.
 inline std::string writeTempFile(const std::string& text, const std::string& suffix = ".toml") {
   std::string tmpl = "/tmp/dynlift_scn_XXXXXX" + suffix;
