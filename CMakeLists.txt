@@ -30,6 +30,10 @@ find_package(TBB REQUIRED)
 find_package(NLopt REQUIRED CONFIG)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# Position-independent code (needed by the shared dynlift_cvode) otherwise lets GCC assume any
+# default-visibility function may be interposed at load time, and it then refuses to inline
+# even a one-line function into its own translation unit. dynlift interposes nothing.
+add_compile_options(-fno-semantic-interposition)
 
 # Simbody's libSimTKmath exports an old copy of SUNDIALS' N_V*/dense symbols. Everything that
 # touches SUNDIALS lives in solver/ inside its own shared library (dynlift_cvode), linked

@@ -55,7 +55,8 @@ double calcVRobzPre(double path_length, double finish_time) {
 }
 
 Design calcDesign(const Scenario& sc, DesignMode mode) {
-  Design d{};
+  // Every field is assigned below; value-initializing ~70 doubles first cost a tenth of the call.
+  Design d;
   d.mode = mode;
   d.g = sc.world.gravity;
   d.m_rob = sc.robot.mass;
@@ -66,6 +67,15 @@ Design calcDesign(const Scenario& sc, DesignMode mode) {
   d.D = sc.impact.torso_com;
   d.path_length = sc.preliminary.path_length;
   d.torso_pitch_impact = degToRad(sc.impact.torso_pitch_deg);
+  // The given lift direction's sincos is issued first: it depends on the input only, and the
+  // whole impact chain (eqs. (5), (6), (8), (3)) waits on it, so its latency then overlaps
+  // the mass properties instead of adding to them (~20 ns of a ~75 ns call).
+  double cos_phi = 0, sin_phi = 0;
+  if (mode != DesignMode::exact) {
+    const double phi = degToRad(sc.impact.lift_angle_deg);
+    cos_phi = std::cos(phi);
+    sin_phi = std::sin(phi);
+  }
 
   // Whole system at impact.
   d.m_all = d.m_rob + d.m_obj;
@@ -89,7 +99,11 @@ Design calcDesign(const Scenario& sc, DesignMode mode) {
   // Lifting direction: given (paper, printed) or chosen so that v_D ⟂ BA (exact).
   d.lift_angle = mode == DesignMode::exact ? d.phi_star : degToRad(sc.impact.lift_angle_deg);
   d.lift_angle_deg = mode == DesignMode::exact ? radToDeg(d.phi_star) : sc.impact.lift_angle_deg;
-  const double cos_phi = std::cos(d.lift_angle), sin_phi = std::sin(d.lift_angle);
+  if (mode == DesignMode::exact) {
+    // φ* = π − φ_A: cos φ* = −A_z/|AB|, sin φ* = A_x/|AB|, no sincos.
+    cos_phi = -d.A.y() / d.r_AB;
+    sin_phi = d.A.x() / d.r_AB;
+  }
   d.e_l = Vec2(cos_phi, sin_phi);      // *z
   d.x_star = Vec2(sin_phi, -cos_phi);  // *x
 
