@@ -82,14 +82,17 @@ struct ImpactSolverOptions {
    calcG (reported as kkt_max_difference). Costs about as much as the solve; benchmarks turn
    it off. */
   bool cross_check_kkt = true;
-  /** false: every solve calls SimbodyMatterSubsystem::solveForConstraintImpulses, which forms
-   W = G M⁻¹ Gᵀ (m columns of O(n) operators, most of the cost) and factors it. true: form W
-   with calcProjectedMInv and factor it with SimTK::FactorQTZ at the same rank tolerance —
-   the two steps solveForConstraintImpulses takes — once per scenario and constraint set, and
-   only back-substitute per solve. W depends on q and the mass properties only (holonomic,
-   scleronomic constraints), which are fixed per scenario, so the result is the same to the
-   bit (tests/impact_test.cc checks it). */
-  bool reuse_factorization = false;
+  /** How W = G M⁻¹ Gᵀ (the Schur complement of the impact's KKT system) is factored.
+   true (default): form W with calcProjectedMInv and factor it with SimTK::FactorQTZ at the
+   rank tolerance solveForConstraintImpulses uses (impulseRankTolerance()) — the two steps
+   that function takes — once per scenario and constraint set, then only back-substitute per
+   solve. W depends on q and the mass properties only (holonomic, scleronomic constraints),
+   which configure() fixes per scenario, not on the pre-impact speeds. false: every solve
+   calls SimbodyMatterSubsystem::solveForConstraintImpulses, which forms W again (m columns
+   of O(n) operators, ~2/3 of a solve) and factors it. Both give the same numbers to the bit
+   (tests/impact_test.cc checks it on random scenarios and velocities); `false` is the
+   reference path. */
+  bool reuse_factorization = true;
   /** How many scenarios keep a System of their own (least recently used is re-placed when
    full; ≥ 1). A scenario change on a kept System costs a topology realization (~0.1 ms,
    Simbody 3.7 keeps mass properties at Stage::Topology); coming back to a scenario that
@@ -148,7 +151,9 @@ struct ImpactSolverOptions {
  first call and kept for the next ones (up to ImpactSolverOptions::max_scenarios; then the
  least recently used one is re-placed, which re-realizes its topology because Simbody 3.7
  keeps mass properties and Weld frames at Stage::Topology). A call on a kept scenario only
- sets the speeds and re-realizes Stage::Velocity. */
+ sets the speeds, re-realizes Stage::Velocity and back-substitutes with the scenario's
+ factorization of W (ImpactSolverOptions::reuse_factorization). tests/benchmarks.cc measures
+ each of these costs. */
 class ImpactSolver {
  public:
   /** @throws std::invalid_argument if options.max_scenarios < 1. */

@@ -21,6 +21,7 @@
 #include "verify/sweep.h"
 #include "verify/verification.h"
 
+#include <chrono>
 #include <filesystem>
 #include <sstream>
 
@@ -59,26 +60,41 @@ void BM_Design(benchmark::State& state, DesignMode mode) {
 BENCHMARK_CAPTURE(BM_Design, paper, DesignMode::paper)->Unit(benchmark::kNanosecond);
 BENCHMARK_CAPTURE(BM_Design, exact, DesignMode::exact)->Unit(benchmark::kNanosecond);
 
-// Alternating between two scenarios exposes the per-scenario (topology) cost that a solve on
-// an unchanged scenario does not pay.
-// same_reused: the same scenario with the solver keeping its factorization of G M⁻¹ Gᵀ
-// (ImpactSolverOptions::reuse_factorization, the same numbers to the bit).
-enum class ImpactInputs { same, same_reused, alternating };
+// The impact benchmarks. "System built once, solved per scenario": an ImpactSolver keeps a
+// System per scenario (masses, inertias, D, C: Simbody 3.7 holds mass properties at
+// Stage::Topology) with its factorization of W = G M⁻¹ Gᵀ, which depends on the configuration
+// and the masses only; a solve then sets the pre-impact speeds, realizes Stage::Velocity,
+// back-substitutes and measures. The target variant cycles through the three designs of the
+// default scenario (paper, printed, exact: same bodies and configuration, three different
+// pre-impact velocities), so nothing that depends on the speeds can be carried over between
+// iterations. The other variants put numbers on what the target leaves out:
+//   refactor_each_solve  the reference path, solveForConstraintImpulses forming and factoring W
+//                        on every call (ImpactSolverOptions::reuse_factorization = false);
+//   kept_scenarios       alternating between two scenarios that both keep their System;
+//   new_scenario         every call on a scenario the solver no longer holds (max_scenarios =
+//                        1, two scenarios alternating): a topology realization, a State and
+//                        the factorization, i.e. what one sweep point pays once.
+enum class ImpactVariant { design_velocities, refactor_each_solve, kept_scenarios, new_scenario };
 
-std::vector<ImpactInput> impactInputs(ImpactInputs which) {
-  std::vector<ImpactInput> inputs{
-      makeImpactInput(calcDesign(defaultScenario(), DesignMode::paper))};
-  if (which == ImpactInputs::alternating) {
+std::vector<ImpactInput> impactInputs(ImpactVariant which) {
+  std::vector<ImpactInput> inputs;
+  if (which == ImpactVariant::design_velocities || which == ImpactVariant::refactor_each_solve) {
+    for (DesignMode m : {DesignMode::paper, DesignMode::printed, DesignMode::exact}) {
+      inputs.push_back(makeImpactInput(calcDesign(defaultScenario(), m)));
+    }
+  } else {
+    inputs.push_back(makeImpactInput(calcDesign(defaultScenario(), DesignMode::paper)));
     inputs.push_back(makeImpactInput(calcDesign(heavierBoxScenario(), DesignMode::paper)));
   }
   return inputs;
 }
 
 template <typename Solve>
-void runImpactBenchmark(benchmark::State& state, ImpactInputs which, Solve solve) {
+void runImpactBenchmark(benchmark::State& state, ImpactVariant which, Solve solve) {
   const std::vector<ImpactInput> inputs = impactInputs(which);
   ImpactSolverOptions options = benchmarkImpactOptions();
-  options.reuse_factorization = which == ImpactInputs::same_reused;
+  options.reuse_factorization = which != ImpactVariant::refactor_each_solve;
+  if (which == ImpactVariant::new_scenario) options.max_scenarios = 1;
   ImpactSolver solver(options);
   std::size_t next = 0;
   for (auto _ : state) {
@@ -86,30 +102,29 @@ void runImpactBenchmark(benchmark::State& state, ImpactInputs which, Solve solve
     benchmark::DoNotOptimize(result);
     next = next + 1 == inputs.size() ? 0 : next + 1;
   }
-  state.SetLabel("target <= 20 us");
+  state.SetLabel(which == ImpactVariant::design_velocities ? "target <= 20 us" : "reference, no target");
 }
 
-void BM_ImpactFree(benchmark::State& state, ImpactInputs which) {
+void BM_ImpactFree(benchmark::State& state, ImpactVariant which) {
   runImpactBenchmark(state, which, [](ImpactSolver& solver, const ImpactInput& in) {
     return solver.calcFreeImpact(in);
   });
 }
-BENCHMARK_CAPTURE(BM_ImpactFree, same_scenario, ImpactInputs::same)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_ImpactFree, same_scenario_reused, ImpactInputs::same_reused)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_ImpactFree, alternating_scenarios, ImpactInputs::alternating)
-    ->Unit(benchmark::kMicrosecond);
-
-void BM_ImpactPinned(benchmark::State& state, ImpactInputs which) {
+void BM_ImpactPinned(benchmark::State& state, ImpactVariant which) {
   runImpactBenchmark(state, which, [](ImpactSolver& solver, const ImpactInput& in) {
     return solver.calcPinnedImpact(in);
   });
 }
-BENCHMARK_CAPTURE(BM_ImpactPinned, same_scenario_reused, ImpactInputs::same_reused)
-    ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_ImpactPinned, same_scenario, ImpactInputs::same)
-    ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_ImpactPinned, alternating_scenarios, ImpactInputs::alternating)
-    ->Unit(benchmark::kMicrosecond);
+#define DYNLIFT_IMPACT_BENCHMARKS(fn)                                                        \
+  BENCHMARK_CAPTURE(fn, design_velocities, ImpactVariant::design_velocities)                 \
+      ->Unit(benchmark::kMicrosecond);                                                       \
+  BENCHMARK_CAPTURE(fn, refactor_each_solve, ImpactVariant::refactor_each_solve)             \
+      ->Unit(benchmark::kMicrosecond);                                                       \
+  BENCHMARK_CAPTURE(fn, kept_scenarios, ImpactVariant::kept_scenarios)                       \
+      ->Unit(benchmark::kMicrosecond);                                                       \
+  BENCHMARK_CAPTURE(fn, new_scenario, ImpactVariant::new_scenario)->Unit(benchmark::kMicrosecond)
+DYNLIFT_IMPACT_BENCHMARKS(BM_ImpactFree);
+DYNLIFT_IMPACT_BENCHMARKS(BM_ImpactPinned);
 
 // The post-impact pendulum of the default paper design, started from the pinned post-impact
 // state: the pinned impact conserves angular momentum about B, so ω_pin = L_B_pre / I_allB.
@@ -185,10 +200,15 @@ void BM_Sweep(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const SweepAxis x{"object.grasp.x", 0.3, 0.9, n};
   const SweepAxis y{"object.mass", 0.5, 30, n};
-  for (auto _ : state) benchmark::DoNotOptimize(runSweep(defaultScenario(), DesignMode::exact, x, y, 0));
+  double wall_s = 0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(runSweep(defaultScenario(), DesignMode::exact, x, y, 0));
+    wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
   state.counters["points"] = n * n;
-  state.counters["us_per_point"] =
-      benchmark::Counter(n * n * 1e-6, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  // A plain number: Google Benchmark's inverted rates print as seconds whatever the scale.
+  state.counters["us_per_point"] = wall_s * 1e6 / (static_cast<double>(state.iterations()) * n * n);
   state.SetLabel(n == 100 ? "target <= 10 s for 10^4 points" : "");
 }
 BENCHMARK(BM_Sweep)->Arg(10)->Arg(32)->Arg(100)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);

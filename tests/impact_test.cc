@@ -463,10 +463,11 @@ TEST(ImpactModelState, AFullCacheRePlacesTheLeastRecentlyUsedSystem) {
 // The per-scenario factorization takes the same two steps as solveForConstraintImpulses and
 // the same rank tolerance, so it must agree to the bit.
 TEST(ImpactSolverOptions, ReusedFactorizationIsBitIdentical) {
-  ImpactSolverOptions fast_options;
-  fast_options.reuse_factorization = true;
+  ImpactSolverOptions fast_options, reference_options;
   fast_options.cross_check_kkt = false;
-  ImpactSolver fast(fast_options), reference;
+  ASSERT_TRUE(fast_options.reuse_factorization);  // the default
+  reference_options.reuse_factorization = false;  // solveForConstraintImpulses per solve
+  ImpactSolver fast(fast_options), reference(reference_options);
   std::mt19937 rng(42);
   for (int i = 0; i < 100; ++i) {
     ImpactInput in = randomInput(rng, i % 2 == 0);
