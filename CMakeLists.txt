@@ -16,6 +16,9 @@ option(DYNLIFT_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitize
 if(DYNLIFT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # GCC 12's flow warnings misfire on sanitizer-instrumented code (Simbody's Rotation rows,
+  # libstdc++'s <regex>); the Release build keeps them on and is warning-free.
+  add_compile_options(-Wno-array-bounds -Wno-maybe-uninitialized)
 endif()
 
 find_package(Simbody REQUIRED CONFIG)
