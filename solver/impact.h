@@ -116,7 +116,9 @@ struct ImpactSolverOptions {
      \begin{bmatrix} u^+ \\ \lambda \end{bmatrix} =
      \begin{bmatrix} M u^- \\ 0 \end{bmatrix}, \f]
  solved with Simbody's own operators as
- \f$ G M^{-1} G^T \lambda = G u^- \f$ (SimbodyMatterSubsystem::solveForConstraintImpulses),
+ \f$ G M^{-1} G^T \lambda = G u^- \f$ (the two steps of
+ SimbodyMatterSubsystem::solveForConstraintImpulses, calcProjectedMInv and SimTK::FactorQTZ,
+ kept per scenario; see ImpactSolverOptions::reuse_factorization),
  \f$ u^+ = u^- - M^{-1} G^T \lambda \f$ (multiplyByGTranspose, multiplyByMInv). The
  constraints are scleronomic, so the velocity error of the pre-impact state is exactly
  \f$G u^-\f$. Simbody's sign convention is \f$M\dot u + G^T\lambda = f\f$, so the impulse the
