@@ -72,9 +72,10 @@ Design calcDesign(const Scenario& sc, DesignMode mode) {
   // the mass properties instead of adding to them (~20 ns of a ~75 ns call).
   double cos_phi = 0, sin_phi = 0;
   if (mode != DesignMode::exact) {
-    const double phi = degToRad(sc.impact.lift_angle_deg);
-    cos_phi = std::cos(phi);
-    sin_phi = std::sin(phi);
+    d.lift_angle_deg = sc.impact.lift_angle_deg;
+    d.lift_angle = degToRad(d.lift_angle_deg);
+    cos_phi = std::cos(d.lift_angle);
+    sin_phi = std::sin(d.lift_angle);
   }
 
   // Whole system at impact.
@@ -96,10 +97,10 @@ Design calcDesign(const Scenario& sc, DesignMode mode) {
   // atan2(A_z, A_x) + π/2 = π − φ_A since A_x > 0.
   d.phi_star = kPi - d.phi_A;
 
-  // Lifting direction: given (paper, printed) or chosen so that v_D ⟂ BA (exact).
-  d.lift_angle = mode == DesignMode::exact ? d.phi_star : degToRad(sc.impact.lift_angle_deg);
-  d.lift_angle_deg = mode == DesignMode::exact ? radToDeg(d.phi_star) : sc.impact.lift_angle_deg;
+  // Lifting direction: given (paper, printed: set above) or chosen so that v_D ⟂ BA (exact).
   if (mode == DesignMode::exact) {
+    d.lift_angle = d.phi_star;
+    d.lift_angle_deg = radToDeg(d.phi_star);
     // φ* = π − φ_A: cos φ* = −A_z/|AB|, sin φ* = A_x/|AB|, no sincos.
     cos_phi = -d.A.y() / d.r_AB;
     sin_phi = d.A.x() / d.r_AB;
