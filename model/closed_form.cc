@@ -46,7 +46,8 @@ double calcOmegaAllPost(double L_B, double r_BF, double m_all, double I_all) {
 
 double calcOmegaRobPre(double I_all, double omega_all_post, double r_ACx, double m_obj,
                        double v_robz_pre, double I_rob) {
-  return (I_all * omega_all_post + r_ACx * m_obj * v_robz_pre) / I_rob;
+  // The reciprocal does not wait for ω_all: it leaves the design's critical path.
+  return (I_all * omega_all_post + r_ACx * m_obj * v_robz_pre) * (1 / I_rob);
 }
 
 double calcVRobzPre(double path_length, double finish_time) {
@@ -147,7 +148,7 @@ Design calcDesign(const Scenario& sc, DesignMode mode) {
   d.L_B_pre = d.I_rob * d.omega_rob_pre + d.m_rob * cross(d.D, v_D);
 
   d.alpha = d.path_length / d.S_c_half;                    // eq. (12)
-  d.beta = d.omega_rob_pre * d.finish_time / d.V_c_half;   // eq. (14)
+  d.beta = d.omega_rob_pre * (d.finish_time / d.V_c_half);  // eq. (14)
   d.D0 = d.D - d.path_length * d.e_l;
   d.finish_time_consistent =
       d.m_rob * d.path_length * d.V_c_half / (d.S_c_half * d.m_all * d.v_allz_post);
