@@ -199,6 +199,15 @@ std::vector<ScenarioKey> scenarioSchema() {
   return keys;
 }
 
+std::vector<ScenarioValue> scenarioValues(const Scenario& scenario) {
+  Scenario s = scenario;  // bindFields() hands out writable pointers
+  std::vector<ScenarioValue> values;
+  for (const Field& f : bindFields(s)) {
+    values.push_back({f.key, f.count, f.articulated, {f.target[0], f.count == 2 ? f.target[1] : 0.0}});
+  }
+  return values;
+}
+
 void setScenarioValue(Scenario& s, const std::string& key, double value) {
   const std::vector<Field> fields = bindFields(s);
   for (const Field& f : fields) {

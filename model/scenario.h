@@ -4,6 +4,7 @@
 /// (conventions §1, §8). Scenarios are TOML files (schema in spec/cli.md); the built-in
 /// default is data/hrp2_box.toml, compiled into the library.
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -113,5 +114,15 @@ struct ScenarioKey {
 };
 /// Every scenario key, in schema order (for documentation and tests).
 std::vector<ScenarioKey> scenarioSchema();
+
+/// One key of the schema with its value in a scenario.
+struct ScenarioValue {
+  std::string key;
+  int count;                  ///< 1, or 2 for [x, z]
+  bool articulated;           ///< belongs to the optional [legs], [torso], [arms] sections
+  std::array<double, 2> value;  ///< value[1] is used only when count == 2
+};
+/// Every key of `scenario` with its value, in schema order (for writing a scenario back out).
+std::vector<ScenarioValue> scenarioValues(const Scenario& scenario);
 
 }  // namespace dynlift

@@ -235,5 +235,36 @@ TEST(ScenarioRejects, HandleThatIsNotTheGrasp) {
                  {"object.handle=[0.1, 0.495]"});
 }
 
+// scenarioValues() reads back, key by key, what setScenarioValue() wrote: a distinct number per
+// component, so a key bound to the wrong member or component cannot pass.
+TEST(ScenarioValues, ReadBackWhatSetScenarioValueWrote) {
+  Scenario s = loadScenario("");
+  const std::vector<ScenarioKey> schema = scenarioSchema();
+  double next = 1.0;
+  for (const ScenarioKey& k : schema) {
+    if (k.count == 1) {
+      setScenarioValue(s, k.key, next++);
+    } else {
+      setScenarioValue(s, k.key + ".x", next++);
+      setScenarioValue(s, k.key + ".z", next++);
+    }
+  }
+  const std::vector<ScenarioValue> values = scenarioValues(s);
+  ASSERT_EQ(values.size(), schema.size());
+  next = 1.0;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    SCOPED_TRACE(values[i].key);
+    EXPECT_EQ(values[i].key, schema[i].key);
+    EXPECT_EQ(values[i].count, schema[i].count);
+    EXPECT_EQ(values[i].articulated, values[i].key.rfind("legs.", 0) == 0 ||
+                                         values[i].key.rfind("torso.", 0) == 0 ||
+                                         values[i].key.rfind("arms.", 0) == 0);
+    EXPECT_EQ(values[i].value[0], next++);
+    if (values[i].count == 2) {
+      EXPECT_EQ(values[i].value[1], next++);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace dynlift

@@ -636,59 +636,18 @@ std::string formatScenarioToml(const Scenario& s, const std::string& header) {
     if (nl == std::string::npos) break;
     pos = nl + 1;
   }
-  auto num = [&](const char* key, double v) { out += std::string(key) + " = " + exactNumber(v) + "\n"; };
-  auto pair = [&](const char* key, const Vec2& v) { out += std::string(key) + " = " + exactPair(v) + "\n"; };
-  out += "\n[world]\n";
-  num("gravity", s.world.gravity);
-  out += "\n[robot]\n";
-  num("mass", s.robot.mass);
-  num("inertia", s.robot.inertia);
-  num("heel", s.robot.heel);
-  num("toe", s.robot.toe);
-  num("mu_foot", s.robot.mu_foot);
-  out += "\n[object]\n";
-  num("mass", s.object.mass);
-  num("inertia", s.object.inertia);
-  pair("grasp", s.object.grasp);
-  num("base_length", s.object.base_length);
-  num("com_from_edge", s.object.com_from_edge);
-  pair("handle", s.object.handle);
-  num("mu", s.object.mu);
-  out += "\n[impact]\n";
-  pair("torso_com", s.impact.torso_com);
-  num("torso_pitch_deg", s.impact.torso_pitch_deg);
-  num("lift_angle_deg", s.impact.lift_angle_deg);
-  out += "\n[preliminary]\n";
-  num("path_length", s.preliminary.path_length);
-  num("finish_time", s.preliminary.finish_time);
-  if (!s.has_articulated) return out;
-  out += "\n[legs]\n";
-  num("ankle_height", s.legs.ankle_height);
-  num("shank_length", s.legs.shank_length);
-  num("thigh_length", s.legs.thigh_length);
-  num("foot_mass", s.legs.foot_mass);
-  num("shank_mass", s.legs.shank_mass);
-  num("shank_inertia", s.legs.shank_inertia);
-  num("shank_com", s.legs.shank_com);
-  num("thigh_mass", s.legs.thigh_mass);
-  num("thigh_inertia", s.legs.thigh_inertia);
-  num("thigh_com", s.legs.thigh_com);
-  out += "\n[torso]\n";
-  num("inertia", s.torso.inertia);
-  pair("hip", s.torso.hip);
-  pair("shoulder", s.torso.shoulder);
-  num("chest_angle_deg", s.torso.chest_angle_deg);
-  out += "\n[arms]\n";
-  num("upper_arm_length", s.arms.upper_arm_length);
-  num("forearm_length", s.arms.forearm_length);
-  num("hand_length", s.arms.hand_length);
-  num("wrist_angle_deg", s.arms.wrist_angle_deg);
-  num("upper_arm_mass", s.arms.upper_arm_mass);
-  num("upper_arm_inertia", s.arms.upper_arm_inertia);
-  num("upper_arm_com", s.arms.upper_arm_com);
-  num("forearm_mass", s.arms.forearm_mass);
-  num("forearm_inertia", s.arms.forearm_inertia);
-  num("forearm_com", s.arms.forearm_com);
+  // The schema's order is the sections' order; the articulated sections come last.
+  std::string section;
+  for (const ScenarioValue& v : scenarioValues(s)) {
+    if (v.articulated && !s.has_articulated) continue;
+    const std::size_t dot = v.key.find('.');
+    if (v.key.substr(0, dot) != section) {
+      section = v.key.substr(0, dot);
+      out += "\n[" + section + "]\n";
+    }
+    out += v.key.substr(dot + 1) + " = " +
+           (v.count == 1 ? exactNumber(v.value[0]) : exactPair(Vec2(v.value[0], v.value[1]))) + "\n";
+  }
   return out;
 }
 
