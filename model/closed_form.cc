@@ -30,14 +30,26 @@ DesignMode parseDesignMode(const std::string& name) {
   throw InputError("--mode = '" + name + "': must be one of paper, printed, exact");
 }
 
-double calcL_B(double I_allB, double m_all, double g, double r_AB, double phi_A) {
-  // 1 − cos φ = 2 sin²(φ/2) keeps full relative precision for small φ_A.
-  const double s = std::sin(phi_A / 2);
-  return std::sqrt(4 * I_allB * m_all * g * r_AB * s * s);
+double calcL_B(double I_allB, double m_all, double g, double r_AB, double one_minus_cos_phi_A) {
+  return std::sqrt(2 * I_allB * m_all * g * r_AB * one_minus_cos_phi_A);
 }
 
-double calcR_BE(const Vec2& C, double phi) {
-  return std::abs(C.x() * std::sin(phi) - C.y() * std::cos(phi));
+double calcOneMinusCosPhiA(const Vec2& A, double r_AB) {
+  // cos φ_A = A_z/|AB|, so 1 − cos φ_A = (|AB| − A_z)/|AB| = A_x² / (|AB| (|AB| + A_z)).
+  return A.x() * A.x() / (r_AB * (r_AB + A.y()));
+}
+
+double calcR_BE(const Vec2& C, double sin_phi, double cos_phi) {
+  return std::abs(C.x() * sin_phi - C.y() * cos_phi);
+}
+
+double calcR_BF(DesignMode mode, double r_BE, double r_ACx, double r_AC, double r_AB) {
+  switch (mode) {
+    case DesignMode::paper: return r_BE - r_ACx;
+    case DesignMode::printed: return r_BE - r_AC;
+    case DesignMode::exact: return r_AB;
+  }
+  return r_BE - r_ACx;
 }
 
 double calcOmegaAllPost(double L_B, double r_BF, double m_all, double I_all) {
@@ -50,13 +62,12 @@ double calcOmegaRobPre(double I_all, double omega_all_post, double r_ACx, double
   return (I_all * omega_all_post + r_ACx * m_obj * v_robz_pre) * (1 / I_rob);
 }
 
-double calcVRobzPre(double path_length, double finish_time) {
-  const CamSample half = calcCam(0.5);
-  return path_length / finish_time * half.V / half.S;
+double calcVRobzPre(double path_length, double finish_time, double S_c_half, double V_c_half) {
+  return path_length / finish_time * V_c_half / S_c_half;
 }
 
 Design calcDesign(const Scenario& sc, DesignMode mode) {
-  // Every field is assigned below; value-initializing ~70 doubles first cost a tenth of the call.
+  // Every field is assigned below, so the struct is not value-initialized first.
   Design d;
   d.mode = mode;
   d.g = sc.world.gravity;
@@ -70,7 +81,7 @@ Design calcDesign(const Scenario& sc, DesignMode mode) {
   d.torso_pitch_impact = degToRad(sc.impact.torso_pitch_deg);
   // The given lift direction's sincos is issued first: it depends on the input only, and the
   // whole impact chain (eqs. (5), (6), (8), (3)) waits on it, so its latency then overlaps
-  // the mass properties instead of adding to them (~20 ns of a ~75 ns call).
+  // the mass properties instead of adding to them.
   double cos_phi = 0, sin_phi = 0;
   if (mode != DesignMode::exact) {
     d.lift_angle_deg = sc.impact.lift_angle_deg;
@@ -91,10 +102,7 @@ Design calcDesign(const Scenario& sc, DesignMode mode) {
   d.I_all = d.I_rob + d.I_obj + d.m_rob * (d.A - d.D).squaredNorm() +
             d.m_obj * (d.A - d.C).squaredNorm();
   d.I_allB = d.I_all + d.m_all * d.r_AB * d.r_AB;
-  // Eq. (1) without trigonometry (this runs in every sweep point): with cos φ_A = A_z/|AB|,
-  // 1 − cos φ_A = A_x² / (|AB| (|AB| + A_z)), free of the cancellation at small φ_A.
-  const double one_minus_cos = d.A.x() * d.A.x() / (d.r_AB * (d.r_AB + d.A.y()));
-  d.L_B = std::sqrt(2 * d.I_allB * d.m_all * d.g * d.r_AB * one_minus_cos);
+  d.L_B = calcL_B(d.I_allB, d.m_all, d.g, d.r_AB, calcOneMinusCosPhiA(d.A, d.r_AB));
   // atan2(A_z, A_x) + π/2 = π − φ_A since A_x > 0.
   d.phi_star = kPi - d.phi_A;
 
@@ -109,16 +117,12 @@ Design calcDesign(const Scenario& sc, DesignMode mode) {
   d.e_l = Vec2(cos_phi, sin_phi);      // *z
   d.x_star = Vec2(sin_phi, -cos_phi);  // *x
 
-  d.r_BE = std::abs(d.C.x() * sin_phi - d.C.y() * cos_phi);  // eq. (5), as calcR_BE()
+  d.r_BE = calcR_BE(d.C, sin_phi, cos_phi);
   d.r_AC = (d.C - d.A).norm();
   d.r_ACx = (d.C - d.A).dot(d.x_star);
   d.r_BF_printed = d.r_BE - d.r_AC;
   d.r_BF_exact = d.A.dot(d.x_star);
-  switch (mode) {
-    case DesignMode::paper: d.r_BF = d.r_BE - d.r_ACx; break;
-    case DesignMode::printed: d.r_BF = d.r_BF_printed; break;
-    case DesignMode::exact: d.r_BF = d.r_AB; break;
-  }
+  d.r_BF = calcR_BF(mode, d.r_BE, d.r_ACx, d.r_AC, d.r_AB);
   if (!(d.r_BF > 0))
     throw InputError("invalid scenario: impact.lift_angle_deg = " + fmt(d.lift_angle_deg) +
                      ": eq. (6) gives |r_BF| = " + fmt(d.r_BF) + " m <= 0 in mode " +
@@ -138,7 +142,7 @@ Design calcDesign(const Scenario& sc, DesignMode mode) {
     d.finish_time = d.path_length * d.V_c_half / (d.S_c_half * d.v_robz_pre);
   } else {
     d.finish_time = sc.preliminary.finish_time;
-    d.v_robz_pre = d.path_length / d.finish_time * d.V_c_half / d.S_c_half;  // eq. (13), as calcVRobzPre()
+    d.v_robz_pre = calcVRobzPre(d.path_length, d.finish_time, d.S_c_half, d.V_c_half);
   }
   d.omega_rob_pre =
       calcOmegaRobPre(d.I_all, d.omega_all_post, d.r_ACx, d.m_obj, d.v_robz_pre, d.I_rob);

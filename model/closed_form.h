@@ -88,23 +88,61 @@ struct Design {
 };
 
 /// Eq. (1): \f$L_B = \sqrt{2 I_{allB} m_{all} g |r_{AB}| (1-\cos\phi_A)}\f$.
-/// @pre all arguments finite, I_allB, m_all, g, r_AB > 0.
-double calcL_B(double I_allB, double m_all, double g, double r_AB, double phi_A);
+/// @param I_allB inertia of the whole system about B [kg m²].
+/// @param m_all whole-system mass [kg].
+/// @param g gravity [m/s²].
+/// @param r_AB |r_AB| [m].
+/// @param one_minus_cos_phi_A \f$1-\cos\phi_A\f$, from calcOneMinusCosPhiA().
+/// @pre all arguments finite and > 0.
+double calcL_B(double I_allB, double m_all, double g, double r_AB, double one_minus_cos_phi_A);
+
+/// \f$1-\cos\phi_A = A_x^2 / (|r_{AB}|(|r_{AB}| + A_z))\f$, from A itself: no trigonometry, and
+/// no cancellation at small φ_A (where \f$1-\cos\f$ of a computed angle loses its digits).
+/// @param A whole-system CoM in Σ [m].
+/// @param r_AB |A| [m].
+/// @pre r_AB = |A| > 0.
+double calcOneMinusCosPhiA(const Vec2& A, double r_AB);
 
 /// Eq. (5), evaluated as \f$|x_c \sin\varphi - z_c \cos\varphi|\f$ (the printed form divides
 /// by \f$\sqrt{\tan^2\varphi+1}\f$ and breaks at φ = 90°; elsewhere it is the same number).
-double calcR_BE(const Vec2& C, double phi);
+/// @param C grasp point in Σ [m].
+/// @param sin_phi sin φ.
+/// @param cos_phi cos φ.
+double calcR_BE(const Vec2& C, double sin_phi, double cos_phi);
+
+/// Eq. (6) as `mode` reads it: paper \f$|r_{BE}| - r_{ACx}\f$, printed
+/// \f$|r_{BE}| - |r_{AC}|\f$, exact \f$|r_{AB}|\f$ (l2 through A with φ = φ*).
+/// @param mode how eq. (6) is read.
+/// @param r_BE eq. (5) [m].
+/// @param r_ACx *x component of C − A [m].
+/// @param r_AC |AC| [m].
+/// @param r_AB |AB| [m].
+double calcR_BF(DesignMode mode, double r_BE, double r_ACx, double r_AC, double r_AB);
 
 /// Eq. (8): \f${}^*\omega_{all} = L_B / (|r_{BF}|^2 m_{all} + I_{all})\f$.
+/// @param L_B eq. (1) [kg m²/s].
+/// @param r_BF eq. (6) [m].
+/// @param m_all whole-system mass [kg].
+/// @param I_all whole-system inertia about A [kg m²].
 double calcOmegaAllPost(double L_B, double r_BF, double m_all, double I_all);
 
 /// Eq. (3): \f${}^*\omega_{rob} = (I_{all}\,{}^*\omega_{all} + r_{ACx} m_{obj}\,{}^*v_{robz}) / I_{rob}\f$,
 /// angular momentum about A conserved through a plastic impact with no external impulse.
+/// @param I_all whole-system inertia about A [kg m²].
+/// @param omega_all_post eq. (8) [rad/s].
+/// @param r_ACx *x component of C − A [m].
+/// @param m_obj object mass [kg].
+/// @param v_robz_pre eq. (13) [m/s].
+/// @param I_rob robot inertia about D [kg m²].
 double calcOmegaRobPre(double I_all, double omega_all_post, double r_ACx, double m_obj,
                        double v_robz_pre, double I_rob);
 
 /// Eq. (13): \f${}^*v_{robz} = |r_{D0D}| V_c(1/2) / (t_f S_c(1/2))\f$.
-double calcVRobzPre(double path_length, double finish_time);
+/// @param path_length |r_D0D| [m].
+/// @param finish_time t_f [s].
+/// @param S_c_half S_c(1/2) of the cam curve.
+/// @param V_c_half V_c(1/2) of the cam curve.
+double calcVRobzPre(double path_length, double finish_time, double S_c_half, double V_c_half);
 
 /// The closed-form design.
 /// @param scenario a validated scenario (see validateScenario()).

@@ -201,7 +201,8 @@ TEST(ClosedFormRandomExact, ConservesLinearMomentumAndCarriesL_B) {
     // v_D ⟂ BA.
     EXPECT_NEAR(v_D.dot(d.A), 0, kRel * v_D.norm() * d.A.norm()) << "draw " << i;
     // Eq. (13) gives back the v_robz the design chose.
-    EXPECT_TRUE(RelNear(calcVRobzPre(d.path_length, d.finish_time), d.v_robz_pre, kRel));
+    const CamSample half = calcCam(0.5);
+    EXPECT_TRUE(RelNear(calcVRobzPre(d.path_length, d.finish_time, half.S, half.V), d.v_robz_pre, kRel));
   }
 }
 
@@ -252,6 +253,39 @@ TEST(Zmp, HorizontalAccelerationAndPitchMoveItAsTheMomentBalanceSays) {
   EXPECT_NEAR(calcZmpX({{10, 3, Vec2(0.1, 0.8), Vec2(0, 0), 1.5}}, g), 0.1 + 3 * 1.5 / (10 * g),
               1e-15);
   EXPECT_THROW(calcZmpX({{10, 0, Vec2(0, 1), Vec2(0, -g), 0}}, g), std::domain_error);
+}
+
+}  // namespace
+}  // namespace dynlift
+
+namespace dynlift {
+namespace {
+
+// The per-equation functions are what calcDesign runs; here each is set against the paper's
+// own form, evaluated independently with trigonometry, on random designs. 1 − cos φ_A from a
+// computed angle loses log10(1/φ_A²) digits, so the comparison uses 2 sin²(φ_A/2) instead.
+TEST(ClosedFormEquations, PerEquationFunctionsAreThePapersForms) {
+  std::mt19937 rng(1405);
+  for (int i = 0; i < 500; ++i) {
+    const DesignMode mode = static_cast<DesignMode>(i % 3);
+    const Scenario s = randomScenario(rng, mode);
+    const Design d = calcDesign(s, mode);
+    const double phi_A = std::atan2(d.A.x(), d.A.y());
+    const double one_minus_cos = 2 * std::sin(phi_A / 2) * std::sin(phi_A / 2);
+    EXPECT_TRUE(RelNear(calcOneMinusCosPhiA(d.A, d.r_AB), one_minus_cos, 1e-13)) << "draw " << i;
+    EXPECT_TRUE(RelNear(d.L_B, std::sqrt(2 * d.I_allB * d.m_all * d.g * d.r_AB * one_minus_cos), 1e-13))
+        << "draw " << i;
+    // Eq. (5) as printed, |x_c tan φ − z_c| / √(tan²φ + 1), away from φ = 90° where it breaks.
+    const double tan_phi = std::tan(d.lift_angle);
+    if (std::abs(std::cos(d.lift_angle)) > 1e-3) {
+      const double printed5 = std::abs(d.C.x() * tan_phi - d.C.y()) / std::sqrt(tan_phi * tan_phi + 1);
+      // tan φ has condition number ~ φ (1 + tan²φ)/|tan φ| ≤ 1e3 φ here: 1e-11 of the terms' size.
+      const double scale = (std::abs(d.C.x() * tan_phi) + std::abs(d.C.y())) / std::sqrt(tan_phi * tan_phi + 1);
+      EXPECT_NEAR(d.r_BE, printed5, 1e-11 * scale) << "draw " << i;
+    }
+    EXPECT_EQ(d.r_BF, calcR_BF(mode, d.r_BE, d.r_ACx, d.r_AC, d.r_AB)) << "draw " << i;
+    EXPECT_EQ(d.r_BF_printed, calcR_BF(DesignMode::printed, d.r_BE, d.r_ACx, d.r_AC, d.r_AB)) << "draw " << i;
+  }
 }
 
 }  // namespace
