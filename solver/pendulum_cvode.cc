@@ -109,11 +109,12 @@ int pendulumRoots(sunrealtype /*t*/, N_Vector y, sunrealtype* gout, void* /*user
 }
 
 /* z = a x + b y for the two-state vectors of this pendulum, with N_VLinearSum_Serial's own case
- analysis (SUNDIALS 6.4.1) so that every case does the same floating-point operations and the
- results are the same to the bit. Why: CVODE's Adams predictor alone makes q(q+1)/2 of these
- calls per step (45 at order 9), and for two elements the serial version's dispatch to its
- per-case loop helpers costs more than the arithmetic; this cuts a run's instructions by ≈ 19 %.
- Each element reads x[i] and y[i] before writing z[i], so any aliasing among x, y, z is safe. */
+ analysis so that every case does the same floating-point operations and the results are the
+ same to the bit (PendulumOptions::sundials_linear_sum selects SUNDIALS' own, and a test
+ compares the two). Why: CVODE's Adams predictor alone makes q(q+1)/2 of these calls per step,
+ and for two elements the serial version's dispatch to its per-case loop helpers costs more
+ than the arithmetic. Each element reads x[i] and y[i] before writing z[i], so any aliasing
+ among x, y, z is safe. */
 void linearSumTwo(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z) {
   const sunrealtype* xd = NV_DATA_S(x);
   const sunrealtype* yd = NV_DATA_S(y);
@@ -216,7 +217,7 @@ class CvodeSession {
     // fold the Nordsieck-array updates into fewer of them.
     if (N_VEnableFusedOps_Serial(y_, SUNTRUE) != 0) fail("N_VEnableFusedOps_Serial");
     // Before CVodeInit: CVODE's work vectors are clones of y_ and inherit its operations.
-    y_->ops->nvlinearsum = linearSumTwo;
+    if (!o.sundials_linear_sum) y_->ops->nvlinearsum = linearSumTwo;
     const bool bdf = o.method == PendulumMethod::bdf_newton;
     mem_ = CVodeCreate(bdf ? CV_BDF : CV_ADAMS, ctx_);
     if (mem_ == nullptr) fail("CVodeCreate");

@@ -95,6 +95,12 @@ struct PendulumOptions {
    "approaches_upright" means "on the separatrix to rounding". Must be finite and ≥ 0. */
   double t_max = 0.0;
   PendulumMethod method = PendulumMethod::adams_newton;  ///< See PendulumMethod.
+  /** The N_VLinearSum used on the two-element state: false (default) takes dynlift's own,
+   which repeats the case analysis of SUNDIALS' N_VLinearSum_Serial operation for operation
+   without its per-case dispatch; true takes SUNDIALS' own, the reference. The two must give
+   the same runs to the bit (tests/pendulum_test.cc), which catches a SUNDIALS release whose
+   N_VLinearSum_Serial computes differently. */
+  bool sundials_linear_sum = false;
 };
 
 /** Result of one post-impact run. */

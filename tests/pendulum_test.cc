@@ -254,6 +254,47 @@ TEST(PendulumCvode, CriticalMomentumIsEq1OnRandomParameters) {
   }
 }
 
+// dynlift's two-element N_VLinearSum repeats SUNDIALS' own case analysis; if a SUNDIALS
+// release computed it differently, runs would stop being bit-identical. Every method, runs that
+// cross, turn back and approach upright, and dense output through both branches of an event.
+TEST(PendulumCvode, OwnLinearSumIsSundialsToTheBit) {
+  std::mt19937 rng(20070411u);
+  std::uniform_real_distribution<double> mass(5.0, 150.0), radius(0.1, 1.5), gravity(1.6, 25.0),
+      spread(0.0, 3.0), angle(0.01, 2.5), factor(0.8, 1.2);
+  const PendulumMethod methods[] = {PendulumMethod::adams_newton, PendulumMethod::adams_fixed_point,
+                                    PendulumMethod::bdf_newton};
+  long steps = 0;
+  for (int i = 0; i < 40; ++i) {
+    PendulumParams p{};
+    p.m_all = mass(rng);
+    p.r_AB = radius(rng);
+    p.g = gravity(rng);
+    p.I_allB = p.m_all * p.r_AB * p.r_AB * (1.0 + spread(rng));
+    const double theta0 = angle(rng);
+    const double thetadot0 = -factor(rng) * eq1(p, theta0) / p.I_allB;
+    for (PendulumMethod m : methods) {
+      PendulumOptions own, reference;
+      own.method = reference.method = m;
+      reference.sundials_linear_sum = true;
+      const PendulumRun a = runPendulum(p, theta0, thetadot0, own);
+      const PendulumRun b = runPendulum(p, theta0, thetadot0, reference);
+      ASSERT_EQ(a.outcome, b.outcome) << "case " << i;
+      EXPECT_EQ(a.event_time, b.event_time) << "case " << i;
+      EXPECT_EQ(a.extreme_angle, b.extreme_angle) << "case " << i;
+      EXPECT_EQ(a.rate_at_upright, b.rate_at_upright) << "case " << i;
+      EXPECT_EQ(a.theta_end, b.theta_end) << "case " << i;
+      EXPECT_EQ(a.thetadot_end, b.thetadot_end) << "case " << i;
+      EXPECT_EQ(a.steps, b.steps) << "case " << i;
+      steps += a.steps;
+      const std::vector<double> t = grid(2.0 / lambda(p), 16);
+      EXPECT_EQ(integratePendulum(p, theta0, thetadot0, t, own),
+                integratePendulum(p, theta0, thetadot0, t, reference))
+          << "case " << i;
+    }
+  }
+  EXPECT_GT(steps, 40 * 3 * 20);  // the comparison ran through real integrations
+}
+
 // (e)
 TEST(PendulumCvode, RejectsInvalidInputs) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
