@@ -15,10 +15,6 @@ namespace {
 
 using ConstraintSet = ImpactModel::ConstraintSet;
 
-// Post-impact constraint residual, relative to the pre-impact violation, above which the
-// solve is refused: far above rounding (~1e-16) and far below a dropped constraint (~1).
-constexpr double kResidualFailure = 1e-9;
-
 void requireFinite(double value, const char* name) {
   if (!std::isfinite(value)) {
     throw std::invalid_argument(std::string("ImpactSolver: ") + name + " must be finite, got " +
@@ -106,28 +102,21 @@ Eigen::Vector2d impulseOn(const SimTK::State& s, const SimTK::Constraint& constr
 
 }  // namespace
 
-// The plastic impact on a state realized through Velocity with the pre-impact speeds and
-// the impact constraints enabled. Leaves it realized through Velocity with the post-impact
-// speeds.
-struct ImpactSolver::ImpulseSolution {
-  SimTK::Vector lambda;  // constraint-space impulses (Simbody's sign: applied = −Gᵀλ)
-  double constraint_error_post;
-  double kkt_max_difference;
-};
-
 double ImpactSolver::impulseRankTolerance(int m) {
   return m * SimTK::SqrtEps * std::sqrt(SimTK::SqrtEps);
 }
 
-ImpactSolver::ImpulseSolution ImpactSolver::solvePlasticImpact(Entry& entry,
-                                                               ConstraintSet set,
-                                                               SimTK::State& s) {
+// The plastic impact on a state realized through Velocity with the pre-impact speeds and
+// the impact constraints enabled; leaves it realized through Velocity with the post-impact
+// speeds. The impulses come from the kept factorization of W, or from
+// solveForConstraintImpulses (the reference path).
+PlasticImpactSolve ImpactSolver::solvePlasticImpact(Entry& entry, ConstraintSet set, SimTK::State& s) {
   const ImpactModel& model = entry.model;
   const SimTK::SimbodyMatterSubsystem& matter = model.matter();
-  ImpulseSolution out;
   // Scleronomic constraints: the velocity error is G u⁻ exactly (no bias term).
   const SimTK::Vector verr = matter.getUErr(s);
   const SimTK::Vector u_pre = s.getU();
+  SimTK::Vector lambda;
   if (options_.reuse_factorization) {
     Factorization& f = entry.factorizations[set == ConstraintSet::kGraspAndFoot];
     if (f.topology != model.topology_rebuilds()) {
@@ -136,31 +125,11 @@ ImpactSolver::ImpulseSolution ImpactSolver::solvePlasticImpact(Entry& entry,
       f.qtz.factor(W, impulseRankTolerance(W.nrow()));
       f.topology = model.topology_rebuilds();
     }
-    f.qtz.solve(verr, out.lambda);
+    f.qtz.solve(verr, lambda);
   } else {
-    matter.solveForConstraintImpulses(s, verr, out.lambda);
+    matter.solveForConstraintImpulses(s, verr, lambda);
   }
-  const SimTK::Vector u_post = calcPostImpactU(matter, s, u_pre, out.lambda);
-
-  out.kkt_max_difference = std::numeric_limits<double>::quiet_NaN();
-  if (options_.cross_check_kkt) out.kkt_max_difference = calcDenseKktDifference(matter, s, u_pre, u_post);
-
-  s.updU() = u_post;
-  model.system().realize(s, SimTK::Stage::Velocity);
-  out.constraint_error_post = maxAbs(matter.getUErr(s));
-  // A healthy solve leaves rounding (~1e-16 of verr). A residual of the order of verr means
-  // the rank-revealing factorization dropped a genuine constraint: W's condition number
-  // exceeded 1/impulseRankTolerance(m), which happens for I_obj > 0 many orders of magnitude
-  // below the other inertias (its spin row of M⁻¹ dominates W). Refuse rather than report it.
-  if (!(out.constraint_error_post <= kResidualFailure * maxAbs(verr))) {
-    throw std::runtime_error(
-        "ImpactSolver: the impulse solve did not satisfy the constraints (residual " +
-        std::to_string(out.constraint_error_post) + " of a pre-impact violation " +
-        std::to_string(maxAbs(verr)) +
-        "): Simbody judged G M^-1 G^T rank-deficient; an I_obj far below the other inertias "
-        "does this, use I_obj = 0 for a point mass");
-  }
-  return out;
+  return completePlasticImpact(model.system(), s, u_pre, verr, std::move(lambda), options_.cross_check_kkt);
 }
 
 ImpactSolver::ImpactSolver(ImpactSolverOptions options) : options_(options) {
@@ -239,7 +208,7 @@ FreeImpact ImpactSolver::calcFreeImpact(const ImpactInput& in) {
   // Momentum and energy sum over bodies; the enabled (still violated) grasp does not enter.
   const SimTK::Vec3 A = matter.calcSystemMassCenterLocationInGround(s);
   const Measurement pre = measure(model, s);
-  const ImpulseSolution sol = solvePlasticImpact(entry, ConstraintSet::kGrasp, s);
+  const PlasticImpactSolve sol = solvePlasticImpact(entry, ConstraintSet::kGrasp, s);
   const Measurement post = measure(model, s);
 
   FreeImpact out;
@@ -272,7 +241,7 @@ PinnedImpact ImpactSolver::calcPinnedImpact(const ImpactInput& in) {
   model.system().realize(s, SimTK::Stage::Velocity);
 
   const Measurement pre = measure(model, s);
-  const ImpulseSolution sol = solvePlasticImpact(entry, ConstraintSet::kGraspAndFoot, s);
+  const PlasticImpactSolve sol = solvePlasticImpact(entry, ConstraintSet::kGraspAndFoot, s);
   const Measurement post = measure(model, s);
 
   PinnedImpact out;

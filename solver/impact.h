@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 
 #include "model/impact_model.h"
+#include "solver/plastic_impact.h"
 
 namespace dynlift {
 
@@ -209,10 +210,8 @@ class ImpactSolver {
     Factorization factorizations[2];  // [pinned?]
     unsigned long long last_use = 0;
   };
-  struct ImpulseSolution;
-
   Entry& entryFor(const ImpactInput& in);
-  ImpulseSolution solvePlasticImpact(Entry& entry, ImpactModel::ConstraintSet set,
+  PlasticImpactSolve solvePlasticImpact(Entry& entry, ImpactModel::ConstraintSet set,
                                      SimTK::State& s);
 
   ImpactSolverOptions options_;

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
 
 #include <Eigen/Dense>
 
@@ -55,21 +58,38 @@ SimTK::Vector calcPostImpactU(const SimTK::SimbodyMatterSubsystem& matter, const
   return u_pre - minv_f;
 }
 
-PlasticImpactSolve applyPlasticImpact(const SimTK::MultibodySystem& system, SimTK::State& s,
-                                      bool cross_check_kkt) {
+PlasticImpactSolve completePlasticImpact(const SimTK::MultibodySystem& system, SimTK::State& s,
+                                         const SimTK::Vector& u_pre, const SimTK::Vector& verr,
+                                         SimTK::Vector lambda, bool cross_check_kkt) {
   const SimTK::SimbodyMatterSubsystem& matter = system.getMatterSubsystem();
   PlasticImpactSolve out;
-  const SimTK::Vector verr = matter.getUErr(s);
-  const SimTK::Vector u_pre = s.getU();
-  matter.solveForConstraintImpulses(s, verr, out.lambda);
+  out.lambda = std::move(lambda);
   const SimTK::Vector u_post = calcPostImpactU(matter, s, u_pre, out.lambda);
-
   out.kkt_max_difference = std::numeric_limits<double>::quiet_NaN();
   if (cross_check_kkt) out.kkt_max_difference = calcDenseKktDifference(matter, s, u_pre, u_post);
   s.updU() = u_post;
   system.realize(s, SimTK::Stage::Velocity);
   out.constraint_error_post = maxAbs(matter.getUErr(s));
+  if (!(out.constraint_error_post <= kImpactResidualFailure * maxAbs(verr))) {
+    throw std::runtime_error(
+        "impact: the impulse solve did not satisfy the constraints (residual " +
+        std::to_string(out.constraint_error_post) + " of a pre-impact violation " +
+        std::to_string(maxAbs(verr)) +
+        "): Simbody judged G M^-1 G^T rank-deficient, as an inertia many orders of magnitude "
+        "below the others does (use 0 for a point mass)");
+  }
   return out;
+}
+
+PlasticImpactSolve applyPlasticImpact(const SimTK::MultibodySystem& system, SimTK::State& s,
+                                      bool cross_check_kkt) {
+  const SimTK::SimbodyMatterSubsystem& matter = system.getMatterSubsystem();
+  // Scleronomic constraints: the velocity error is G u⁻ exactly (no bias term).
+  const SimTK::Vector verr = matter.getUErr(s);
+  const SimTK::Vector u_pre = s.getU();
+  SimTK::Vector lambda;
+  matter.solveForConstraintImpulses(s, verr, lambda);
+  return completePlasticImpact(system, s, u_pre, verr, std::move(lambda), cross_check_kkt);
 }
 
 }  // namespace dynlift

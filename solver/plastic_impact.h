@@ -37,12 +37,33 @@ SimTK::Vector calcPostImpactU(const SimTK::SimbodyMatterSubsystem& matter, const
 /// max |v_i|.
 double maxAbs(const SimTK::Vector& v);
 
-/// Applies the impact to `s`.
+/// Post-impact constraint residual, relative to the pre-impact violation, above which an impact
+/// is refused: far above rounding (~1e-16) and far below a dropped constraint (~1).
+constexpr double kImpactResidualFailure = 1e-9;
+
+/// Completes an impact whose impulses are solved: u⁺ = u⁻ − M⁻¹Gᵀλ into `s`, realized through
+/// Stage::Velocity, and the post-impact residual max |G u⁺|. A healthy solve leaves rounding;
+/// a residual of the order of the violation means the rank-revealing factorization of
+/// \f$G M^{-1} G^T\f$ dropped a genuine constraint (its condition number exceeded the
+/// factorization's rank tolerance), and the impact is refused rather than reported.
+/// @param system the system whose matter subsystem holds the enabled impact constraints.
+/// @param s realized through Stage::Velocity with the pre-impact speeds `u_pre`.
+/// @param u_pre the pre-impact speeds.
+/// @param verr the pre-impact velocity error G u⁻.
+/// @param lambda the impulses that solve \f$G M^{-1} G^T \lambda = G u^-\f$.
+/// @param cross_check_kkt also solve the dense KKT system and report the largest difference.
+/// @throws std::runtime_error when the residual exceeds kImpactResidualFailure × max |verr|.
+PlasticImpactSolve completePlasticImpact(const SimTK::MultibodySystem& system, SimTK::State& s,
+                                         const SimTK::Vector& u_pre, const SimTK::Vector& verr,
+                                         SimTK::Vector lambda, bool cross_check_kkt);
+
+/// Applies the impact to `s`, with the impulses from Simbody's solveForConstraintImpulses.
 /// @param system the system whose matter subsystem holds the enabled impact constraints.
 /// @param s a state realized through Stage::Velocity with the pre-impact speeds; on return it
 ///        holds the post-impact speeds, realized through Stage::Velocity.
 /// @param cross_check_kkt also solve the dense KKT system (Eigen, rank-revealing) and report
 ///        the largest difference.
+/// @throws std::runtime_error as completePlasticImpact().
 PlasticImpactSolve applyPlasticImpact(const SimTK::MultibodySystem& system, SimTK::State& s,
                                       bool cross_check_kkt);
 

@@ -16,6 +16,7 @@
 // documents that with the ε cond(W) bound instead, and the default checks keep 1e-12.
 
 #include "solver/impact.h"
+#include "solver/plastic_impact.h"
 
 #include <algorithm>
 #include <cmath>
@@ -538,6 +539,33 @@ TEST(ImpactValidation, RefusesARankDeficientSolve) {
   EXPECT_THROW(solver.calcPinnedImpact(in), std::runtime_error);
   in.I_obj = 1e-8;  // still well-conditioned enough
   checkAll(solver, in, "I_obj = 1e-8");
+}
+
+// The guard lives in the one impact completion every path shares: applyPlasticImpact (the
+// articulated model's path) refuses the same dropped constraint as the ImpactSolver, and passes
+// the well-conditioned case with a residual at rounding.
+TEST(PlasticImpact, EveryPathRefusesADroppedConstraint) {
+  for (const double I_obj : {1e-12, 0.03}) {
+    ImpactModel model(ImpactModel::ObjectKind::kRigid);
+    ImpactModelParameters p;
+    p.m_rob = 58;
+    p.I_rob = 2.5;
+    p.m_obj = 4.5;
+    p.I_obj = I_obj;
+    p.D = Vec2(0.05, 0.72);
+    p.C = Vec2(0.54, 0.495);
+    model.configure(p);
+    SimTK::State& s = model.updState(ConstraintSet::kGrasp);
+    model.setPreImpactVelocity(s, Vec2(-0.2, 0.6), 0.4);
+    model.system().realize(s, SimTK::Stage::Velocity);
+    if (I_obj < 1e-9) {
+      EXPECT_THROW(applyPlasticImpact(model.system(), s, false), std::runtime_error);
+    } else {
+      const PlasticImpactSolve sol = applyPlasticImpact(model.system(), s, true);
+      EXPECT_LE(sol.constraint_error_post, 1e-14);
+      EXPECT_LE(sol.kkt_max_difference, 1e-12);
+    }
+  }
 }
 
 TEST(ImpactModelDirect, RejectsAnObjectOfTheWrongKind) {
