@@ -15,6 +15,7 @@ add_library(dynlift_model STATIC
   support_sharing.cc
   torso_trajectory.cc
   two_link_ik.cc
+  upright_braking.cc
   zmp.cc)
 target_include_directories(dynlift_model PUBLIC ${PROJECT_SOURCE_DIR}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

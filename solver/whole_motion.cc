@@ -9,6 +9,7 @@
 #include "model/articulated_model.h"
 #include "model/support_sharing.h"
 #include "model/torso_trajectory.h"
+#include "model/upright_braking.h"
 #include "model/zmp.h"
 #include "solver/plastic_impact.h"
 
@@ -116,6 +117,11 @@ TorsoMotion preliminaryTorso(const Design& d, double t) {
 }
 
 }  // namespace
+
+RobotLoad calcRobotLoad(const MotionSample& m, const Vec2& C) {
+  const double R_z = -m.f_foot.y();
+  return {-m.f_foot - m.f_hand, m.foot_cop_x * R_z - cross(C, m.f_hand)};
+}
 
 const char* toString(LiftOutcome o) {
   switch (o) {
@@ -226,16 +232,15 @@ WholeMotion simulateWholeMotion(const Scenario& s, DesignMode mode, double dt) {
   if (stopped_upright || w.pendulum.outcome == PendulumOutcome::approaches_upright) {
     w.outcome = LiftOutcome::reached_upright;
   } else if (w.pendulum.outcome == PendulumOutcome::crosses_upright) {
-    // Brake at the constant rate that keeps the ZMP closest to B. Near upright the ZMP sits at
-    // −I_uB β/(m_u g) − |r_AB| θ_past: a hard brake moves it by the first term, a soft one lets
-    // the CoM run further behind B; β* = |θ̇| √(m_u g |r_AB| / (2 I_uB)) balances the two.
+    // Brake at the constant rate that keeps the ZMP closest to B (model/upright_braking.h).
     Braking& b = w.braking;
     b.braked = true;
     b.start_time = t_imp + w.pendulum.event_time;
     b.rate_at_upright = w.pendulum.rate_at_upright;
-    b.deceleration = std::abs(b.rate_at_upright) * std::sqrt(k_grav / 2);
-    b.duration = std::abs(b.rate_at_upright) / b.deceleration;
-    b.angle_past_upright = b.rate_at_upright * b.rate_at_upright / (2 * b.deceleration);
+    const UprightBraking plan = calcUprightBraking(b.rate_at_upright, imp.m_upper, imp.I_upperB, r_u, g);
+    b.deceleration = plan.deceleration;
+    b.duration = plan.duration;
+    b.angle_past_upright = plan.angle_past_upright;
     b.torque = imp.I_upperB * b.deceleration;
     for (;; ++j) {
       const double tau = j * dt - b.start_time;

@@ -15,6 +15,7 @@
 #include "model/static_balance.h"
 #include "model/support_sharing.h"
 #include "model/torso_trajectory.h"
+#include "model/upright_braking.h"
 #include "model/zmp.h"
 #include "solver/impact.h"
 #include "solver/pendulum_cvode.h"
@@ -189,11 +190,10 @@ SweepPoint evaluateSweepPoint(const Scenario& s, DesignMode mode, SweepWorkspace
   switch (run.outcome) {
     case PendulumOutcome::approaches_upright: p.final_angle = 0; break;
     case PendulumOutcome::crosses_upright: {
-      // The braking that keeps the ZMP nearest B peaks at |θ̇| √(2 I r / (m g)) behind B.
-      const double peak = std::abs(run.rate_at_upright) * std::sqrt(2 * d.I_allB * r / (d.m_all * g));
-      if (peak > -s.robot.heel) return failed(p, "crosses upright too fast to brake inside the foot");
-      p.final_angle = -run.rate_at_upright * run.rate_at_upright / (2 * std::abs(run.rate_at_upright) *
-                                                                       std::sqrt(d.m_all * g * r / (2 * d.I_allB)));
+      // The same brake as the whole lift's: the one that keeps the ZMP nearest B.
+      const UprightBraking b = calcUprightBraking(run.rate_at_upright, d.m_all, d.I_allB, r, g);
+      if (b.zmp_peak_behind_B > -s.robot.heel) return failed(p, "crosses upright too fast to brake inside the foot");
+      p.final_angle = -b.angle_past_upright;
       break;
     }
     case PendulumOutcome::falls_back:
