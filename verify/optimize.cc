@@ -11,6 +11,7 @@
 
 #include <nlopt.hpp>
 
+#include "model/support_sharing.h"
 #include "verify/design_report.h"
 #include "verify/simulate_report.h"
 #include "verify/verify_report.h"
@@ -61,91 +62,6 @@ std::string exactNumber(double v) {
 }
 
 std::string exactPair(const Vec2& v) { return "[" + exactNumber(v.x()) + ", " + exactNumber(v.y()) + "]"; }
-
-// ---- The best split of the support while the box is on the floor ------------------------------
-
-// One constraint of the split as margin(f) = b − a·f ≥ 0, with its normaliser n and the id of
-// the paper's constraint it belongs to (the two-sided ones have two rows).
-struct Row {
-  Vec2 a;
-  double b, n;
-  int id;
-};
-
-struct Split {
-  double t;                     // the largest uniform normalised margin
-  Vec2 f_hand;                  // the hand force that achieves it
-  double margin[kFootCop + 1];  // each constraint's normalised margin at that force
-  double raw[kFootCop + 1];     // the same in N or N m
-};
-
-constexpr int kRows = 10;
-using Rows = std::array<Row, kRows>;
-
-Rows makeRows(const Scenario& s, const MotionSample& m, const Vec2& C) {
-  const double g = s.world.gravity, W = s.object.mass * g, Wall = (s.robot.mass + s.object.mass) * g;
-  const double L_foot = s.robot.toe - s.robot.heel, d = s.object.base_length;
-  const double mu_o = s.object.mu, mu_f = s.robot.mu_foot, x_obj = s.object.com_from_edge;
-  const double x_h = s.object.handle.x(), z_h = s.object.handle.y();
-  // The robot's Newton–Euler load, recovered from the sample: the floor reaction on the foot is
-  // R = F_rob + f_h = −f_foot, and the foot CoP is (M_rob + C × f_h) / R_z.
-  const Vec2 F = -m.f_foot - m.f_hand;
-  const double R_z = -m.f_foot.y();
-  const double M = m.foot_cop_x * R_z - cross(C, m.f_hand);
-  const Vec2 Cx(-C.y(), C.x());  // C × f = Cx · f
-  // The same half-planes as the simulation's policy (model/support_sharing.cc), as margins.
-  return {{
-      {Vec2(1, mu_o), mu_o * W, W, k15},
-      {Vec2(-1, mu_o), mu_o * W, W, k15},
-      {Vec2(-z_h, x_h), W * x_obj, W * d, k16},
-      {Vec2(z_h, d - x_h), W * (d - x_obj), W * d, k17},
-      {Vec2(0, 1), W, W, k18},
-      {Vec2(1, -mu_f), mu_f * F.y() - F.x(), Wall, k19},
-      {Vec2(-1, -mu_f), mu_f * F.y() + F.x(), Wall, k19},
-      {Vec2(0, -1), F.y(), Wall, k20},
-      {Vec2(0, s.robot.heel) - Cx, M - s.robot.heel * F.y(), Wall * L_foot, kFootCop},
-      {Cx - Vec2(0, s.robot.toe), s.robot.toe * F.y() - M, Wall * L_foot, kFootCop},
-  }};
-}
-
-double minMargin(const Rows& rows, const Vec2& f) {
-  double t = kInf;
-  for (const Row& r : rows) t = std::min(t, (r.b - r.a.dot(f)) / r.n);
-  return t;
-}
-
-// max t s.t. b_k − a_k·f ≥ n_k t for every row: a 3-variable LP whose optimum is a vertex where
-// three rows are tight; with ten rows there are 120 triples, cheaper and exact beside a solver.
-// Every candidate f scores its true min over the rows, so no feasibility test is needed: the
-// best candidate is the optimal vertex.
-Split calcBestSplit(const Scenario& s, const MotionSample& m, const Vec2& C) {
-  const Rows rows = makeRows(s, m, C);
-  Split best{};
-  best.t = -kInf;
-  for (int i = 0; i < kRows; ++i)
-    for (int j = i + 1; j < kRows; ++j)
-      for (int k = j + 1; k < kRows; ++k) {
-        // Cramer's rule on [a_x a_z n] (f_x, f_z, t) = b: a pivoting LU per triple would
-        // cost more than the simulation step it scores.
-        const Row &p = rows[i], &q = rows[j], &r = rows[k];
-        const double c0 = q.a.y() * r.n - q.n * r.a.y(), c1 = q.a.x() * r.n - q.n * r.a.x();
-        const double c2 = q.a.x() * r.a.y() - q.a.y() * r.a.x();
-        const double det = p.a.x() * c0 - p.a.y() * c1 + p.n * c2;
-        const double scale = (p.a.norm() + p.n) * (q.a.norm() + q.n) * (r.a.norm() + r.n);
-        if (!(std::abs(det) > 1e-12 * scale)) continue;
-        const double fx = (p.b * c0 - p.a.y() * (q.b * r.n - q.n * r.b) + p.n * (q.b * r.a.y() - q.a.y() * r.b)) / det;
-        const double fz = (p.a.x() * (q.b * r.n - q.n * r.b) - p.b * c1 + p.n * (q.a.x() * r.b - q.b * r.a.x())) / det;
-        const Vec2 f(fx, fz);
-        const double t = minMargin(rows, f);
-        if (t > best.t) best.t = t, best.f_hand = f;
-      }
-  for (int id = 0; id <= kFootCop; ++id) best.margin[id] = best.raw[id] = kInf;
-  for (const Row& r : rows) {
-    const double raw = r.b - r.a.dot(best.f_hand);
-    if (raw / r.n < best.margin[r.id]) best.margin[r.id] = raw / r.n, best.raw[r.id] = raw;
-  }
-  return best;
-}
 
 struct Tracker {
   double value = kInf, raw = kNaN, time = kNaN;
@@ -425,15 +341,6 @@ std::vector<Point> extraStarts(int count) {
 
 }  // namespace
 
-SupportSplit calcBestSupportSplit(const Scenario& s, const MotionSample& m, const Vec2& C) {
-  const Split sp = calcBestSplit(s, m, C);
-  return {sp.t, sp.f_hand};
-}
-
-double calcSplitMargin(const Scenario& s, const MotionSample& m, const Vec2& C, const Vec2& f_hand) {
-  return minMargin(makeRows(s, m, C), f_hand);
-}
-
 PostureBounds defaultPostureBounds(const Scenario& start) {
   const PostureVariables x = postureOf(start);
   PostureBounds b;
@@ -491,7 +398,8 @@ PostureMargins evaluatePosture(const Scenario& s, double dt, WholeMotion* w_out)
       if (!std::isnan(pm[i])) policy[i] = std::min(policy[i], pm[i] / policy_norm[i]);
     out.policy_infeasible_samples += !m.support_feasible;
     if (std::string(m.phase) == "preliminary") {
-      const Split sp = calcBestSplit(s, m, w.design.C);
+      const MaxMarginSupport sp =
+          calcMaxMarginSupport(calcSupportHalfPlanes(s, calcRobotLoad(m, w.design.C), w.design.C));
       out.split_infeasible_samples += sp.t < 0;
       for (int i = 0; i <= kFootCop; ++i) tr[i].add(sp.margin[i], sp.raw[i], m.t);
       const double zmp = std::min(m.zmp_x - w.heel, w.support_front - m.zmp_x);
@@ -712,14 +620,8 @@ nlohmann::json toJson(const OptimizeResult& r) {
   j["default"] = {{"variables", variablesJson(r.start_x)}, {"margins", toJson(r.start_margins)}};
   j["optimum"] = {{"variables", variablesJson(r.optimum_x)}, {"margins", toJson(r.optimum_margins)}};
   j["improvement"] = r.optimum_margins.worst - r.start_margins.worst;
-  nlohmann::json failed = nlohmann::json::array();
-  int identities = 0;
-  for (const Check& c : r.verification.checks)
-    if (c.kind == CheckKind::identity) {
-      ++identities;
-      if (!c.pass) failed.push_back(c.id);
-    }
-  j["verification"] = {{"mode", "exact"}, {"identities", identities}, {"failed", failed},
+  const IdentityTally tally = tallyIdentities(r.verification.checks);
+  j["verification"] = {{"mode", "exact"}, {"identities", tally.identities}, {"failed", tally.failed},
                        {"all_identities_hold", r.verification.allIdentitiesHold()}};
   return j;
 }
@@ -775,9 +677,8 @@ std::string formatOptimizeTable(const OptimizeResult& r) {
                 "final angle [deg]", a.final_angle_deg, b.final_angle_deg, "static lift possible",
                 a.static_lift_possible ? "yes" : "no", b.static_lift_possible ? "yes" : "no");
   out += buf;
-  int identities = 0, failed = 0;
-  for (const Check& c : r.verification.checks)
-    if (c.kind == CheckKind::identity) ++identities, failed += !c.pass;
+  const IdentityTally tally = tallyIdentities(r.verification.checks);
+  const int identities = tally.identities, failed = static_cast<int>(tally.failed.size());
   std::snprintf(buf, sizeof buf, "\n  verify --mode exact on the optimum: %d of %d identities hold%s\n",
                 identities - failed, identities, failed ? "  -- FAILED" : "");
   out += buf;

@@ -534,10 +534,9 @@ void writeEquationSection(Doc& doc, const Study& st) {
   for (DesignMode m : kModeList) {
     const auto& r = st.run(m);
     if (!r.verification) continue;
-    for (const Check& c : r.verification->checks) {
-      identities += c.kind == CheckKind::identity;
-      failed += c.kind == CheckKind::identity && !c.pass;
-    }
+    const IdentityTally tally = tallyIdentities(r.verification->checks);
+    identities += tally.identities;
+    failed += static_cast<int>(tally.failed.size());
   }
   doc.p(failed == 0 ? "**Verdict: all " + std::to_string(identities) + " identity checks hold in every feasible mode.**"
                     : "**Verdict: " + std::to_string(failed) + " of " + std::to_string(identities) +

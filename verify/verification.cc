@@ -58,6 +58,16 @@ bool Verification::allIdentitiesHold() const {
   return std::all_of(checks.begin(), checks.end(), [](const Check& c) { return c.pass; });
 }
 
+IdentityTally tallyIdentities(const std::vector<Check>& checks) {
+  IdentityTally t;
+  for (const Check& c : checks) {
+    if (c.kind != CheckKind::identity) continue;
+    ++t.identities;
+    if (!c.pass) t.failed.push_back(c.id);
+  }
+  return t;
+}
+
 ImpactInput makeImpactInput(const Design& d) {
   ImpactInput in;
   in.m_rob = d.m_rob;

@@ -58,6 +58,14 @@ struct Verification {
   bool allIdentitiesHold() const;
 };
 
+/// The identity checks of a verification: how many there are and which fail.
+struct IdentityTally {
+  int identities = 0;               ///< checks of kind identity
+  std::vector<std::string> failed;  ///< ids of the identities that fail, in check order
+};
+/// @param checks the checks of one verification.
+IdentityTally tallyIdentities(const std::vector<Check>& checks);
+
 /// Test-only: relative perturbations of simulated values by check id, to prove that a failed
 /// identity is caught (exit status 1).
 using CheckPerturbations = std::map<std::string, double>;
