@@ -27,6 +27,7 @@
 #include "model/closed_form.h"
 #include "model/constraints.h"
 #include "model/scenario.h"
+#include "model/support_sharing.h"
 #include "solver/pendulum_cvode.h"
 
 namespace dynlift {
@@ -43,6 +44,13 @@ struct MotionSample {
   ConstraintMargins margins;  ///< (15)–(18) are NaN once the box is off the floor
   bool support_feasible;      ///< the sharing policy met every constraint
 };
+
+/// The robot's Newton–Euler load about B at a sample with the box on the floor, recovered from
+/// its forces: the floor reaction on the foot is \f$R = F_{rob} + f_h = -f_{foot}\f$ and the foot
+/// CoP is \f$(M_{rob} + C \times f_h)/R_z\f$.
+/// @param m a sample of the preliminary phase.
+/// @param C the grasp point.
+RobotLoad calcRobotLoad(const MotionSample& m, const Vec2& C);
 
 enum class LiftOutcome { reached_upright, braked_after_upright, held_short_of_upright, fell_back };
 const char* toString(LiftOutcome outcome);

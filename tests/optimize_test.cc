@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "model/support_sharing.h"
 #include "tests/run_command.h"
 
 namespace dynlift {
@@ -129,19 +130,20 @@ TEST(Optimize, BestSplitIsTheOptimumOfItsLinearProgramme) {
   int checked = 0;
   for (const MotionSample& m : w.samples) {
     if (std::string(m.phase) != "preliminary") continue;
-    const SupportSplit sp = calcBestSupportSplit(s, m, w.design.C);
-    EXPECT_NEAR(calcSplitMargin(s, m, w.design.C, sp.f_hand), sp.t, 1e-12);
+    const SupportHalfPlanes H = calcSupportHalfPlanes(s, calcRobotLoad(m, w.design.C), w.design.C);
+    const MaxMarginSupport sp = calcMaxMarginSupport(H);
+    EXPECT_NEAR(calcMinSupportMargin(H, sp.f_hand), sp.t, 1e-12);
     for (double scale : {0.01, 1.0, 30.0})
       for (int k = 0; k < 200; ++k) {
         const Vec2 f = sp.f_hand + scale * Vec2(n(rng), n(rng));
-        ASSERT_LE(calcSplitMargin(s, m, w.design.C, f), sp.t + 1e-12) << "t = " << m.t;
+        ASSERT_LE(calcMinSupportMargin(H, f), sp.t + 1e-12) << "t = " << m.t;
       }
     const ConstraintMargins& c = m.margins;
     const double R_z = -m.f_foot.y();
     const double policy = std::min({c.m15 / W, c.m16 / (W * s.object.base_length), c.m17 / (W * s.object.base_length),
                                     c.m18 / W, c.m19 / Wall, c.m20 / Wall, (m.foot_cop_x - s.robot.heel) * R_z / (Wall * L),
                                     (s.robot.toe - m.foot_cop_x) * R_z / (Wall * L)});
-    EXPECT_NEAR(calcSplitMargin(s, m, w.design.C, m.f_hand), policy, 1e-12) << "t = " << m.t;
+    EXPECT_NEAR(calcMinSupportMargin(H, m.f_hand), policy, 1e-12) << "t = " << m.t;
     EXPECT_GE(sp.t, policy - 1e-12);
     ++checked;
   }

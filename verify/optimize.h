@@ -113,19 +113,6 @@ struct PostureMargins {
   bool static_lift_possible = false;           ///< the paper's premise (Fig. 1(b)) is lost
 };
 
-/// The best split of the support at one instant with the box on the floor: the hand force f_h
-/// that maximises the smallest normalised margin t of (15)–(20) and of the foot's own CoP,
-/// for the robot's load of that sample (recovered from its foot and hand forces and foot CoP).
-struct SupportSplit {
-  double t;     ///< t ≥ 0 iff some hand force meets every constraint
-  Vec2 f_hand;  ///< the hand force that achieves it [N]
-};
-/// @param m a sample of the preliminary phase (box on the floor).
-/// @param C the grasp point.
-SupportSplit calcBestSupportSplit(const Scenario& s, const MotionSample& m, const Vec2& C);
-/// The smallest normalised margin of that sample's constraints for a given hand force.
-double calcSplitMargin(const Scenario& s, const MotionSample& m, const Vec2& C, const Vec2& f_hand);
-
 /// Sets the searched variables of a scenario.
 Scenario withPosture(const Scenario& s, const PostureVariables& x);
 /// The searched variables of a scenario.
