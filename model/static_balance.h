@@ -1,18 +1,25 @@
 #pragma once
 /// @file
-/// Can the robot lift the box statically, by continuous force (the paper's Fig. 1)? Yes when
-/// some posture reaches the grasp point C with the robot's CoM over the foot [S_h, S_t] and
-/// the common CoM of robot and box (held at C) over the foot too: the robot can stand there,
-/// take the box's weight little by little (its foot CoP moves monotonically from one CoM to the
-/// other) and hold it lifted.
+/// Can the robot hold the box statically, by continuous force (the paper's Fig. 1)? And where
+/// can its hand be, statically balanced, with and without the box (the static stable reachable
+/// areas of Figs. 4 and 5)? Both questions are answered from one set of postures and one model of
+/// the robot's CoM, so the sweep's "some posture could hold it" and the figures never disagree.
 ///
-/// The articulated sections give the reach (legs from the fixed ankle to the hip, arm from the
-/// shoulder to C with J7 fixed) and the limb masses: the robot's CoM sums feet, legs (by IK),
-/// torso and the arm, whose mass is put midway between shoulder and hand (an approximation
-/// of a few mm of robot CoM for HRP-2's 5.4 kg of arms; exact for near-massless limbs). Torso
-/// poses are sampled on a grid (D every 2 cm × 3 cm, lean −15°…90° in 7.5° steps); a balance
-/// band is several cm wide, so the grid resolves it.
+/// Postures: the torso CoM D on a grid around the foot (every kPostureStepX × kPostureStepZ),
+/// the forward lean from −15° to 90° in 5° steps; the legs reach the hip from the fixed ankle
+/// (knee forward) or the pose is dropped. The robot's CoM sums the feet (at x = 0), legs, torso
+/// and the arm, whose mass moment about the shoulder comes from the arm's own IK (J7 fixed,
+/// elbow flexed). The IK works in absolute angles, so the arm for a hand offset r is the arm for
+/// (|r|, 0) rotated by the direction of r: its first mass moment is tabulated against |r| alone
+/// (every 0.5 mm, interpolated linearly) and rotated. A balance band is several cm wide, so the
+/// posture grid resolves it.
+///
+/// Static lift: some posture reaches C with the robot's own CoM over the foot [S_h, S_t] and the
+/// common CoM of robot and box (held at C) over the foot too: the robot can stand there, take the
+/// box's weight little by little (its foot CoP moves monotonically from one CoM to the other)
+/// and hold it lifted.
 
+#include <cstddef>
 #include <vector>
 
 #include "model/planar.h"
@@ -20,28 +27,83 @@
 
 namespace dynlift {
 
+/// The postures the legs can reach, and the robot's CoM in each for a given hand position.
 class StaticPostures {
  public:
   /// Samples the postures the legs can reach.
-  /// @pre s.has_articulated (otherwise no posture is stored and nothing is statically liftable).
+  /// @param s the scenario; without its articulated sections no posture is stored and nothing
+  ///        is statically liftable.
   explicit StaticPostures(const Scenario& s);
 
-  /// @param C the grasp point; @param m_obj the box's mass (the robot's come from the scenario).
+  /// x of the robot's own CoM in posture `i` with the hand at `hand`.
+  /// @param i a posture, below size().
+  /// @param hand the hand position in Σ [m].
+  /// @param x_rob set to the CoM's x [m] when the arm reaches `hand`.
+  /// @return false when the arm cannot reach `hand` from this posture's shoulder.
+  bool calcRobotComX(std::size_t i, const Vec2& hand, double& x_rob) const;
+
+  /// Whether some posture holds the box statically at C (see the file comment).
+  /// @param C the grasp point [m].
+  /// @param m_obj the box's mass [kg] (the robot's come from the scenario).
   bool canLiftStatically(const Vec2& C, double m_obj) const;
 
-  /// Whether the sampled postures were built for a scenario with this geometry.
+  /// Whether the sampled postures were built for a scenario with this geometry and these masses.
+  /// @param s the scenario to compare with.
   bool sameGeometry(const Scenario& s) const;
 
+  /// The postures the legs reach.
   std::size_t size() const { return poses_.size(); }
+  /// The postures sampled, reachable or not.
+  std::size_t sampled() const { return sampled_; }
+  /// The shoulder J5 of posture `i` [m].
+  /// @param i a posture, below size().
+  const Vec2& shoulder(std::size_t i) const { return poses_[i].shoulder; }
+  /// The torso CoM D of posture `i` [m].
+  /// @param i a posture, below size().
+  const Vec2& torsoCom(std::size_t i) const { return poses_[i].D; }
+  /// The torso's forward lean in posture `i` [deg].
+  /// @param i a posture, below size().
+  double leanDeg(std::size_t i) const { return poses_[i].lean_deg; }
+  /// The arm's reach from J5 to the grasp point [m].
+  double reach() const { return reach_max_; }
 
  private:
   struct Pose {
-    double moment_x;  ///< Σ m x of feet, legs and torso
+    double moment_x;  ///< Σ m x of feet, legs, torso and the arm's mass at the shoulder
     Vec2 shoulder;
+    Vec2 D;
+    double lean_deg;
   };
   std::vector<Pose> poses_;
-  double heel_, toe_, reach_min_, reach_max_, m_arm_ = 0, m_body_ = 0;
+  std::size_t sampled_ = 0;
+  double heel_, toe_, reach_max_, m_body_ = 0;
+  // The arm's first mass moment about the shoulder with the hand at (d, 0), by d in steps of
+  // arm_h_; other directions are its rotation. NaN where the arm cannot reach.
+  double arm_h_ = 5e-4;
+  std::vector<Vec2> arm_moment_;
   std::vector<double> geometry_;
 };
+
+/// The static stable reachable areas of Figs. 4 and 5 on a grid of hand cells (row-major in z).
+struct StaticReachableAreas {
+  double x0 = -0.8, z0 = 0.0, h = 0.025;  ///< grid origin and cell size [m]
+  int nx = 80, nz = 70;                   ///< cells in x and z
+  std::vector<char> reach;      ///< some posture reaches the cell's centre
+  std::vector<char> free_ok;    ///< ... with the robot's own CoM over the foot (Fig. 4)
+  std::vector<char> loaded_ok;  ///< ... with the common CoM over the foot, the box held there (Fig. 5)
+  std::vector<char> floor_ok;   ///< per x cell, hand at z_c and the box on the floor: common CoM over [S_h, S_b]
+  std::size_t poses = 0, poses_feasible = 0;  ///< postures sampled and reached by the legs
+  /// x of the centre of column i [m].
+  /// @param i a column.
+  double cx(int i) const { return x0 + (i + 0.5) * h; }
+  /// z of the centre of row j [m].
+  /// @param j a row.
+  double cz(int j) const { return z0 + (j + 0.5) * h; }
+};
+
+/// Marks every cell some posture reaches and balances.
+/// @param s the scenario (box mass, grasp height, foot).
+/// @param postures its postures (StaticPostures(s)).
+StaticReachableAreas calcStaticReachableAreas(const Scenario& s, const StaticPostures& postures);
 
 }  // namespace dynlift

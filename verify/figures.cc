@@ -22,6 +22,7 @@
 #include "model/articulated_kinematics.h"
 #include "model/cam_curve.h"
 #include "model/constraints.h"
+#include "model/static_balance.h"
 #include "model/torso_trajectory.h"
 #include "solver/impact.h"
 #include "solver/pendulum_cvode.h"
@@ -140,125 +141,7 @@ std::vector<Segment> boxOutline(const Scenario& s, const Vec2& grasp, double ang
 // ---------------------------------------------------------------------------------------------
 // Static stable reachable areas (Figs. 4, 5)
 
-// Hand cells on a grid; a cell is marked when some sampled torso pose reaches its centre with
-// both chains' IK and meets the balance condition.
-struct Ssra {
-  double x0 = -0.8, z0 = 0.0, h = 0.025;
-  int nx = 80, nz = 70;
-  std::vector<char> reach, free_ok, loaded_ok;  // per cell, row-major in z
-  std::vector<char> floor_ok;                   // per x cell centre, hand at z = z_c, box on the floor
-  int poses = 0, poses_feasible = 0;
-  double cx(int i) const { return x0 + (i + 0.5) * h; }
-  double cz(int j) const { return z0 + (j + 0.5) * h; }
-};
-
-// The arm's mass moment about the shoulder, m_ua (x_ua − x_sh) + m_fa (x_fa − x_sh), as a
-// function of the hand's offset from the shoulder. The arm's IK works in absolute angles, so
-// it depends on that offset alone, not on the torso pose: solved once per 1 cm offset with the
-// model's solveArm, then looked up for every (pose, cell) pair (≈ 10⁷ of them). The lookup is
-// off by at most half a table step, ≈ 0.5 mm of the robot's CoM here.
-struct ArmTable {
-  double h = 0.01, r0 = 0;
-  int n = 0;
-  std::vector<float> moment;
-  std::vector<char> ok;
-  bool at(const Vec2& r, double& m) const {
-    const int i = int(std::lround((r.x() + r0) / h)), j = int(std::lround((r.y() + r0) / h));
-    if (i < 0 || j < 0 || i >= n || j >= n || !ok[j * n + i]) return false;
-    m = moment[j * n + i];
-    return true;
-  }
-};
-
-ArmTable makeArmTable(const Scenario& s) {
-  ArmTable t;
-  t.r0 = armReach(s) + t.h;
-  t.n = int(std::ceil(2 * t.r0 / t.h)) + 1;
-  t.moment.assign(t.n * t.n, 0);
-  t.ok.assign(t.n * t.n, 0);
-  ArticulatedState k;
-  KinematicsFailure f;
-  PointMotion shoulder, target;
-  for (int j = 0; j < t.n; ++j) {
-    for (int i = 0; i < t.n; ++i) {
-      const Vec2 r(i * t.h - t.r0, j * t.h - t.r0);
-      const double d = r.norm();
-      if (d > armReach(s) || d < 1e-3) continue;
-      target.p = r;
-      if (!solveArm(s, shoulder, target, k, f)) continue;
-      t.ok[j * t.n + i] = 1;
-      t.moment[j * t.n + i] =
-          static_cast<float>(k.upper_arm.m * k.upper_arm.com.p.x() + k.forearm.m * k.forearm.com.p.x());
-    }
-  }
-  return t;
-}
-
-Ssra calcSsra(const Scenario& s) {
-  Ssra a;
-  a.reach.assign(a.nx * a.nz, 0);
-  a.free_ok = a.loaded_ok = a.reach;
-  a.floor_ok.assign(a.nx, 0);
-  const ArmTable arm = makeArmTable(s);
-  const double m_rob = s.robot.mass, m_obj = s.object.mass, m_all = m_rob + m_obj;
-  const double m_arm = s.arms.upper_arm_mass + s.arms.forearm_mass;
-  const double heel = s.robot.heel, toe = s.robot.toe;
-  const double z_c = s.object.grasp.y();
-  const double r_max = armReach(s);
-  // Torso poses: D on a 3 cm grid around the foot, the forward lean from slightly back to
-  // horizontal in 5° steps. One pose's balance band is several cm wide, so this leaves no holes.
-  for (double Dx = -0.36; Dx <= 0.45 + 1e-9; Dx += 0.03) {
-    for (double Dz = 0.30; Dz <= 1.05 + 1e-9; Dz += 0.03) {
-      for (double lean_deg = -15; lean_deg <= 90 + 1e-9; lean_deg += 5) {
-        ++a.poses;
-        ArticulatedState k;
-        k.torso.com.p = Vec2(Dx, Dz);
-        k.torso.angle = -degToRad(lean_deg);
-        PointMotion hip = pointOnBody(k.torso.com, k.torso.angle, 0, 0, s.torso.hip);
-        const Vec2 sh = pointOnBody(k.torso.com, k.torso.angle, 0, 0, s.torso.shoulder).p;
-        KinematicsFailure f;
-        if (!solveLegs(s, hip, k, f)) continue;
-        ++a.poses_feasible;
-        // Everything but the arm: legs and torso (the feet sit at x = 0).
-        const double m_fixed_x = k.shank.m * k.shank.com.p.x() + k.thigh.m * k.thigh.com.p.x() +
-                                 s.torsoMass() * Dx + m_arm * sh.x();
-        auto robotComX = [&](const Vec2& hand, double& x_rob) {
-          double m;
-          if (!arm.at(hand - sh, m)) return false;
-          x_rob = (m_fixed_x + m) / m_rob;
-          return true;
-        };
-        const int i_lo = std::max(0, int(std::floor((sh.x() - r_max - a.x0) / a.h)));
-        const int i_hi = std::min(a.nx - 1, int(std::ceil((sh.x() + r_max - a.x0) / a.h)));
-        const int j_lo = std::max(0, int(std::floor((sh.y() - r_max - a.z0) / a.h)));
-        const int j_hi = std::min(a.nz - 1, int(std::ceil((sh.y() + r_max - a.z0) / a.h)));
-        for (int j = j_lo; j <= j_hi; ++j) {
-          for (int i = i_lo; i <= i_hi; ++i) {
-            const Vec2 hand(a.cx(i), a.cz(j));
-            double x_rob;
-            if ((hand - sh).norm() > r_max || !robotComX(hand, x_rob)) continue;
-            const int c = j * a.nx + i;
-            a.reach[c] = 1;
-            if (x_rob >= heel && x_rob <= toe) a.free_ok[c] = 1;
-            const double x_all = (m_rob * x_rob + m_obj * hand.x()) / m_all;
-            if (x_all >= heel && x_all <= toe) a.loaded_ok[c] = 1;
-          }
-        }
-        if (std::abs(z_c - sh.y()) > r_max) continue;
-        for (int i = i_lo; i <= i_hi; ++i) {
-          const Vec2 hand(a.cx(i), z_c);
-          double x_rob;
-          if (a.floor_ok[i] || (hand - sh).norm() > r_max || !robotComX(hand, x_rob)) continue;
-          // The box rests on the floor with its grasp at the hand: its far edge S_b moves with it.
-          const double S_b = hand.x() - s.object.com_from_edge + s.object.base_length;
-          const double x_all = (m_rob * x_rob + m_obj * hand.x()) / m_all;
-          if (x_all >= heel && x_all <= S_b) a.floor_ok[i] = 1;
-        }
-      }
-    }
-  }
-  return a;
-}
+using Ssra = StaticReachableAreas;
 
 // Row runs of marked cells as rectangles: far fewer shapes than cells for gnuplot to draw.
 void addRuns(Csv& csv, const Ssra& a, const std::vector<char>& mask, const char* series) {
@@ -343,8 +226,8 @@ FigureData fig04(const Study& st, const Ssra& a, const std::vector<Segment>& rob
       "bent forward, elbow flexed). Dark: the static stable reachable area (SsRA), where the robot's own CoM is "
       "also over the foot [S_h, S_t] = [" + num(s.robot.heel) + ", " + num(s.robot.toe) +
       "] m. " + std::to_string(a.poses_feasible) + " of " + std::to_string(a.poses) +
-      " sampled torso poses (D on a 3 cm grid, forward lean -15..90 deg in 5 deg steps) have the hip in the "
-      "legs' reach; cells are " + num(100 * a.h) + " cm, so the edges are good to about a cell. The robot is "
+      " sampled torso poses (D on a 2 cm x 3 cm grid, forward lean -15..90 deg in 5 deg steps) have the hip in "
+      "the legs' reach; the same postures decide whether some posture could hold the box statically. Cells are " + num(100 * a.h) + " cm, so the edges are good to about a cell. The robot is "
       "drawn in its initial posture (t = 0) for scale. The paper's Fig. 4 is a sketch; this one is computed. "
       "Exact: the geometry follows from the link lengths (public HRP-2 specifications) and the foot. Depends on "
       "estimates: the limb masses and the torso's joint offsets set where the CoM is, hence the SsRA's edges. No "
@@ -931,7 +814,7 @@ const std::vector<std::string>& figureColumns(const std::string& name) {
 std::vector<FigureData> calcFigureData(const Study& st) {
   const Scenario& s = st.scenario;
   const Design& d = st.verification().design;
-  const Ssra ssra = calcSsra(s);
+  const Ssra ssra = calcStaticReachableAreas(s, StaticPostures(s));
   ArticulatedState k0;
   const TorsoState t0 = calcTorsoState(d, 0);
   if (!solvePose(s, t0.position, t0.lean, d.C, k0))
