@@ -47,3 +47,4 @@ add_subdirectory(verify)
 
 enable_testing()
 add_subdirectory(tests)
+add_subdirectory(docs)

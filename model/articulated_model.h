@@ -21,6 +21,7 @@
 
 namespace dynlift {
 
+/// The articulated robot and the box as one Simbody system, with the impact constraints.
 class ArticulatedModel {
  public:
   /// @param s scenario with the articulated sections.
@@ -31,45 +32,78 @@ class ArticulatedModel {
   ArticulatedModel(const ArticulatedModel&) = delete;
   ArticulatedModel& operator=(const ArticulatedModel&) = delete;
 
+  /// @return the Simbody system.
   const SimTK::MultibodySystem& system() const { return system_; }
+  /// @return its matter subsystem.
   const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
+  /// @return g [m/s²].
   double gravity() const { return g_; }
 
-  /// A default state with the impact constraints as asked.
+  /// @param impact_constraints enable the grasp, the arm locks and the pivot at B.
+  /// @return a default state with the impact constraints as asked.
   SimTK::State makeState(bool impact_constraints) const;
 
   /// Sets Q and U from the kinematics and the box motion (box angle 0 until lifted).
   /// Leaves `s` realized through Stage::Velocity.
+  /// @param s the state to set.
+  /// @param k the robot's pose and rates.
+  /// @param box the box CoM's motion.
+  /// @param box_angle the box's rotation [rad].
+  /// @param box_omega its rate [rad/s].
   void setState(SimTK::State& s, const ArticulatedState& k, const PointMotion& box, double box_angle,
                 double box_omega) const;
 
   /// The generalized accelerations that the kinematics prescribe.
+  /// @param s a state set by setState().
+  /// @param k the robot's pose, rates and accelerations.
+  /// @param box_acc the box CoM's acceleration [m/s²].
+  /// @param box_alpha the box's angular acceleration [rad/s²].
+  /// @return u̇.
   SimTK::Vector calcUDot(const SimTK::State& s, const ArticulatedState& k, const Vec2& box_acc,
                          double box_alpha) const;
 
   /// Each body's CoM acceleration and angular acceleration for the given u̇, from Simbody's
-  /// calcBodyAccelerationFromUDot. Order: shank, thigh, torso, upper arm, forearm, box.
+  /// calcBodyAccelerationFromUDot.
   struct BodyAcceleration {
-    double m, I;
-    Vec2 com, com_acc;
-    double alpha;
+    double m;      ///< mass [kg]
+    double I;      ///< inertia about the CoM [kg m²]
+    Vec2 com;      ///< CoM in Σ [m]
+    Vec2 com_acc;  ///< CoM acceleration [m/s²]
+    double alpha;  ///< angular acceleration, counter-clockwise [rad/s²]
   };
+  /// @param s a realized state.
+  /// @param udot the generalized accelerations.
+  /// @return each body's accelerations; order: shank, thigh, torso, upper arm, forearm, box.
   std::vector<BodyAcceleration> calcBodyAccelerations(const SimTK::State& s,
                                                       const SimTK::Vector& udot) const;
 
-  /// Joint angles and torso / hand / box points read back from Simbody (forward kinematics).
+  // Points and angles read back from Simbody (forward kinematics), each from a realized state.
+  /// @param s a state realized through Stage::Position. @return the torso CoM D [m].
   Vec2 findTorsoCoM(const SimTK::State& s) const;
+  /// @param s a state realized through Stage::Position. @return the torso's rotation [rad].
   double findTorsoAngle(const SimTK::State& s) const;
+  /// @param s a state realized through Stage::Position. @return the grasp point on the hand [m].
   Vec2 findHandPoint(const SimTK::State& s) const;
+  /// @param s a state realized through Stage::Position. @return the box CoM [m].
   Vec2 findBoxCoM(const SimTK::State& s) const;
+  /// @param s a state realized through Stage::Position. @return the box's rotation [rad].
   double findBoxAngle(const SimTK::State& s) const;
-  /// ω of the torso, a rigid part of the upper body after the impact.
+  /// @param s a state realized through Stage::Velocity.
+  /// @return ω of the torso, a rigid part of the upper body after the impact [rad/s].
   double findTorsoOmega(const SimTK::State& s) const;
   /// Linear momentum and angular momentum about B (Ground origin) of everything.
+  /// @param s a state realized through Stage::Velocity.
+  /// @param p set to the linear momentum [kg m/s].
+  /// @param L_B set to the angular momentum about B [kg m²/s].
   void calcMomentum(const SimTK::State& s, Vec2& p, double& L_B) const;
-  /// Mass, CoM and inertia about B of torso + arms + box (the post-impact rigid upper body).
+  /// Mass properties of torso + arms + box (the post-impact rigid upper body).
+  /// @param s a state realized through Stage::Position.
+  /// @param m set to its mass [kg].
+  /// @param com set to its CoM [m].
+  /// @param I_B set to its inertia about B [kg m²].
   void calcUpperBodyMassProperties(const SimTK::State& s, double& m, Vec2& com, double& I_B) const;
 
+  /// @return true when the box is a point mass (a Translation body, I_obj = 0).
   bool pointBox() const { return point_box_; }
 
  private:

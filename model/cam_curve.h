@@ -14,9 +14,9 @@
 
 namespace dynlift {
 
-/// \f$V_m = 8\pi/(5\pi+4)\f$, the constant-velocity plateau (≈ 1.275258).
+/// @return \f$V_m = 8\pi/(5\pi+4)\f$, the constant-velocity plateau (≈ 1.275258).
 double camVm();
-/// \f$A_m = 16\pi^2/(5\pi+4)\f$, the peak acceleration (≈ 8.012683).
+/// @return \f$A_m = 16\pi^2/(5\pi+4)\f$, the peak acceleration (≈ 8.012683).
 double camAm();
 
 /// Displacement, velocity and acceleration of the cam curve at one instant.
@@ -28,7 +28,9 @@ struct CamSample {
 
 /// Evaluates the MCV50 cam curve.
 /// @param T dimensionless time.
-/// @pre 0 ≤ T ≤ 1 (throws std::domain_error otherwise, NaN included).
+/// @return S_c, V_c and A_c at T.
+/// @pre 0 ≤ T ≤ 1.
+/// @throws std::domain_error when T is outside [0, 1] or NaN.
 CamSample calcCam(double T);
 
 }  // namespace dynlift

@@ -29,20 +29,33 @@
 
 namespace dynlift {
 
-enum class DesignMode { paper, printed, exact };
+/// How the design reads eq. (6), or the exact design (docs/conventions.md §4, §6).
+enum class DesignMode {
+  paper,    ///< eq. (6) as the gap between l1 and l2: |r_BF| = |r_BE| − r_ACx (default)
+  printed,  ///< eq. (6) letter for letter: |r_BF| = |r_BE| − |r_AC|
+  exact     ///< φ and t_f chosen so that the foot velocity and impulse vanish
+};
 
-/// "paper" | "printed" | "exact".
+/// @param mode a design mode.
+/// @return its name: "paper" | "printed" | "exact".
 const char* toString(DesignMode mode);
+/// @param name "paper", "printed" or "exact".
+/// @return the design mode of that name.
 /// @throws InputError for any other name.
 DesignMode parseDesignMode(const std::string& name);
 
-/// Every quantity of the design, named after the paper's symbols (JSON keys of spec/cli.md).
+/// Every quantity of the design, named after the paper's symbols (JSON keys of docs/cli.md).
 /// Pre-impact values carry `_pre`, post-impact values `_post` (conventions §2).
 struct Design {
-  DesignMode mode;
+  DesignMode mode;  ///< how eq. (6) was read
   // Inputs, as used (in exact mode φ and t_f are the design's own choice).
-  double g, m_rob, I_rob, m_obj, I_obj;
-  Vec2 C, D;
+  double g;      ///< gravity [m/s²]
+  double m_rob;  ///< robot mass [kg]
+  double I_rob;  ///< torso inertia about D [kg m²]
+  double m_obj;  ///< object mass [kg]
+  double I_obj;  ///< object inertia about C [kg m²]
+  Vec2 C;        ///< object CoM = grasp point [m]
+  Vec2 D;        ///< torso CoM at impact [m]
   double path_length;     ///< |r_D0D|
   double lift_angle;      ///< φ [rad]
   double lift_angle_deg;  ///< φ [deg]
@@ -75,7 +88,8 @@ struct Design {
   double phi_star;  ///< lift direction that puts the CoPn at B: atan2(A_z, A_x) + π/2 [rad]
 
   // Preliminary motion (paper §III-C).
-  double S_c_half, V_c_half;  ///< S_c(1/2), V_c(1/2)
+  double S_c_half;            ///< S_c(1/2)
+  double V_c_half;            ///< V_c(1/2)
   double alpha;               ///< eq. (12)
   double beta;                ///< eq. (14)
   Vec2 D0;                    ///< D − |r_D0D| e_l
@@ -88,27 +102,52 @@ struct Design {
 };
 
 /// Eq. (1): \f$L_B = \sqrt{2 I_{allB} m_{all} g |r_{AB}| (1-\cos\phi_A)}\f$.
+/// @param I_allB inertia about B [kg m²].
+/// @param m_all whole mass [kg].
+/// @param g gravity [m/s²].
+/// @param r_AB distance from B to A [m].
+/// @param phi_A θ_A at impact [rad].
+/// @return L_B [kg m²/s].
 /// @pre all arguments finite, I_allB, m_all, g, r_AB > 0.
 double calcL_B(double I_allB, double m_all, double g, double r_AB, double phi_A);
 
 /// Eq. (5), evaluated as \f$|x_c \sin\varphi - z_c \cos\varphi|\f$ (the printed form divides
 /// by \f$\sqrt{\tan^2\varphi+1}\f$ and breaks at φ = 90°; elsewhere it is the same number).
+/// @param C the grasp point [m].
+/// @param phi the lifting direction φ [rad].
+/// @return |r_BE|, the distance from B to l1 [m].
 double calcR_BE(const Vec2& C, double phi);
 
 /// Eq. (8): \f${}^*\omega_{all} = L_B / (|r_{BF}|^2 m_{all} + I_{all})\f$.
+/// @param L_B eq. (1) [kg m²/s].
+/// @param r_BF eq. (6) [m].
+/// @param m_all whole mass [kg].
+/// @param I_all inertia about A [kg m²].
+/// @return ω_all(post) [rad/s].
 double calcOmegaAllPost(double L_B, double r_BF, double m_all, double I_all);
 
 /// Eq. (3): \f${}^*\omega_{rob} = (I_{all}\,{}^*\omega_{all} + r_{ACx} m_{obj}\,{}^*v_{robz}) / I_{rob}\f$,
 /// angular momentum about A conserved through a plastic impact with no external impulse.
+/// @param I_all inertia about A [kg m²].
+/// @param omega_all_post eq. (8) [rad/s].
+/// @param r_ACx *x component of C − A [m].
+/// @param m_obj object mass [kg].
+/// @param v_robz_pre eq. (13) [m/s].
+/// @param I_rob torso inertia about D [kg m²].
+/// @return ω_rob(pre) [rad/s].
 double calcOmegaRobPre(double I_all, double omega_all_post, double r_ACx, double m_obj,
                        double v_robz_pre, double I_rob);
 
 /// Eq. (13): \f${}^*v_{robz} = |r_{D0D}| V_c(1/2) / (t_f S_c(1/2))\f$.
+/// @param path_length |r_D0D| [m].
+/// @param finish_time t_f [s].
+/// @return v_robz(pre) [m/s].
 double calcVRobzPre(double path_length, double finish_time);
 
 /// The closed-form design.
 /// @param scenario a validated scenario (see validateScenario()).
 /// @param mode how eq. (6) is read, or the exact design.
+/// @return every quantity of the design.
 /// @throws InputError when the geometry is infeasible: |r_BF| ≤ 0 in this mode (eq. (6) puts
 ///         F on the far side of B), or φ_A ≤ 0.
 Design calcDesign(const Scenario& scenario, DesignMode mode);

@@ -12,6 +12,7 @@ namespace dynlift {
 /// Bad input. what() is one line naming the key, the value and the rule it broke.
 class InputError : public std::runtime_error {
  public:
+  /// @param message one line: the key, the value and the rule it broke.
   explicit InputError(const std::string& message) : std::runtime_error(message) {}
 };
 

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// A lifting scenario: every input of the paper's design, in SI units in the frame Σ
-/// (conventions §1, §8). Scenarios are TOML files (schema in spec/cli.md); the built-in
+/// (conventions §1, §8). Scenarios are TOML files (schema in docs/scenario.md); the built-in
 /// default is data/hrp2_box.toml, compiled into the library.
 
 #include <array>
@@ -15,16 +15,19 @@ namespace dynlift {
 
 /// The inputs of the design. Field names follow the TOML keys; comments give the paper's symbol.
 struct Scenario {
+  /// [world]
   struct World {
     double gravity;  ///< g [m/s²]
-  } world;
+  } world;  ///< [world]
+  /// [robot]: the reduced model's robot, all of its mass on the torso.
   struct Robot {
     double mass;     ///< m_rob [kg] (all robot mass on the torso, paper §II-A)
     double inertia;  ///< I_rob [kg m²], torso about its CoM D
     double heel;     ///< x of S_h [m]
     double toe;      ///< x of S_t [m]
     double mu_foot;  ///< μ_foot, foot–floor static friction
-  } robot;
+  } robot;  ///< [robot]
+  /// [object]: the box.
   struct Object {
     double mass;           ///< m_obj [kg]
     double inertia;        ///< I_obj [kg m²] about C (0: point mass, the paper's assumption)
@@ -33,56 +36,69 @@ struct Scenario {
     double com_from_edge;  ///< x_obj: CoM from the near edge (edge 1) [m]
     Vec2 handle;           ///< [x_h, z_h]: grasp point in the object frame [m]
     double mu;             ///< μ_obj, object–floor static friction
-  } object;
+  } object;  ///< [object]
+  /// [impact]: the posture at the impact instant.
   struct Impact {
     Vec2 torso_com;          ///< D in Σ [m]
     double torso_pitch_deg;  ///< forward lean of the torso axis at impact [deg]
     double lift_angle_deg;   ///< φ, direction of l1 from +x, counter-clockwise [deg]
-  } impact;
+  } impact;  ///< [impact]
+  /// [preliminary]: the preliminary motion.
   struct Preliminary {
     double path_length;  ///< |r_D0D| [m]
     double finish_time;  ///< t_f, finish time of the cam curve [s]
-  } preliminary;
+  } preliminary;  ///< [preliminary]
 
   /// The articulated sagittal robot of the paper's Fig. 3 (both legs lumped into one, both arms
   /// into one). Optional as a whole: `design` and `verify` need only the reduced model above.
+  /// [legs]: ankle J1, knee J2, both legs as one.
   struct Legs {
     double ankle_height;   ///< J1 above B [m]
     double shank_length;   ///< ankle J1 to knee J2 [m]
     double thigh_length;   ///< knee J2 to hip J3 [m]
     double foot_mass;      ///< both feet [kg] (static on the floor)
-    double shank_mass, shank_inertia, shank_com;  ///< [kg], [kg m²] about CoM, CoM from J1 as a fraction
-    double thigh_mass, thigh_inertia, thigh_com;  ///< CoM from J2 as a fraction
-  } legs;
+    double shank_mass;     ///< both shanks [kg]
+    double shank_inertia;  ///< about the shank CoM [kg m²]
+    double shank_com;      ///< CoM from J1 towards J2, as a fraction of the shank
+    double thigh_mass;     ///< both thighs [kg]
+    double thigh_inertia;  ///< about the thigh CoM [kg m²]
+    double thigh_com;      ///< CoM from J2 towards J3, as a fraction of the thigh
+  } legs;  ///< [legs]
+  /// [torso]: waist, chest and head as one rigid body.
   struct Torso {
     double inertia;          ///< torso (waist + chest + head) about its CoM D [kg m²]
     Vec2 hip;                ///< J3 from D in the torso frame (z along the torso axis) [m]
     Vec2 shoulder;           ///< J5 from D in the torso frame [m]
     double chest_angle_deg;  ///< J4, held constant (paper §III-C)
-  } torso;
+  } torso;  ///< [torso]
+  /// [arms]: shoulder J5, elbow J6, wrist J7, both arms as one.
   struct Arms {
     double upper_arm_length;  ///< shoulder J5 to elbow J6 [m]
     double forearm_length;    ///< elbow J6 to wrist J7 [m]
     double hand_length;       ///< wrist J7 to the grasp point [m]
     double wrist_angle_deg;   ///< J7, held constant (paper §III-C)
-    double upper_arm_mass, upper_arm_inertia, upper_arm_com;  ///< CoM from J5 as a fraction
-    double forearm_mass, forearm_inertia, forearm_com;        ///< forearm + hand (rigid, J7 fixed), CoM on J6→J7 as a fraction of the forearm
-  } arms;
+    double upper_arm_mass;     ///< both upper arms [kg]
+    double upper_arm_inertia;  ///< about the upper-arm CoM [kg m²]
+    double upper_arm_com;      ///< CoM from J5 towards J6, as a fraction of the upper arm
+    double forearm_mass;       ///< both forearms with the hands (rigid, J7 fixed) [kg]
+    double forearm_inertia;    ///< about the forearm CoM [kg m²]
+    double forearm_com;        ///< CoM on J6→J7, as a fraction of the forearm
+  } arms;  ///< [arms]
   bool has_articulated = false;  ///< true when [legs], [torso] and [arms] are given
 
-  /// Torso mass: what the limbs leave of m_rob.
+  /// @return the torso mass: what the limbs leave of m_rob [kg].
   double torsoMass() const {
     return robot.mass - legs.foot_mass - legs.shank_mass - legs.thigh_mass - arms.upper_arm_mass -
            arms.forearm_mass;
   }
 
-  /// x of the object's near edge (edge 1) in Σ: x_c − x_obj.
+  /// @return x of the object's near edge (edge 1) in Σ: x_c − x_obj [m].
   double objectNearEdgeX() const { return object.grasp.x() - object.com_from_edge; }
-  /// x of S_b, the object's far edge (edge 2) in Σ: the far end of the support area.
+  /// @return x of S_b, the object's far edge (edge 2) in Σ: the far end of the support area [m].
   double objectFarEdgeX() const { return objectNearEdgeX() + object.base_length; }
 };
 
-/// The text of data/hrp2_box.toml, compiled in.
+/// @return the text of data/hrp2_box.toml, compiled in.
 const std::string& defaultScenarioToml();
 
 /// Parses and validates a scenario from TOML text, then applies `--set` overrides.
@@ -91,38 +107,48 @@ const std::string& defaultScenarioToml();
 /// @param overrides "KEY=VALUE" strings, KEY dotted (`object.mass`), VALUE a TOML value.
 /// @throws InputError on a syntax error, an unknown or missing key, a wrong type, a
 ///         non-finite value or a broken range rule; nothing is returned then.
+/// @return the validated scenario.
 Scenario parseScenario(const std::string& toml_text, const std::string& origin,
                        const std::vector<std::string>& overrides = {});
 
 /// Reads a scenario file, or the built-in default when `path` is empty.
+/// @param path a TOML file, or "" for the built-in default.
+/// @param overrides "KEY=VALUE" strings, as for parseScenario().
+/// @return the validated scenario.
 /// @throws InputError when the file cannot be read, and as parseScenario().
 Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
 
 /// Checks every range rule of the schema (as parseScenario() does).
+/// @param scenario the scenario to check.
 /// @throws InputError naming the first key that breaks its rule.
 void validateScenario(const Scenario& scenario);
 
 /// Sets one number of a scenario by its dotted key; a component of an [x, z] key is addressed
 /// as `KEY.x` or `KEY.z` (e.g. `object.grasp.x`). Does not validate (see validateScenario()).
+/// @param scenario the scenario to change.
+/// @param key the dotted key.
+/// @param value its new value.
 /// @throws InputError for an unknown key, or an [x, z] key given without its component.
 void setScenarioValue(Scenario& scenario, const std::string& key, double value);
 
 /// One key of the schema: its dotted name and how many numbers it holds (1, or 2 for [x, z]).
 struct ScenarioKey {
-  std::string key;
-  int count;
+  std::string key;  ///< dotted, e.g. `object.grasp`
+  int count;        ///< 1, or 2 for [x, z]
 };
-/// Every scenario key, in schema order (for documentation and tests).
+/// @return every scenario key, in schema order (for documentation and tests).
 std::vector<ScenarioKey> scenarioSchema();
 
 /// One key of the schema with its value in a scenario.
 struct ScenarioValue {
-  std::string key;
+  std::string key;            ///< dotted, e.g. `object.grasp`
   int count;                  ///< 1, or 2 for [x, z]
   bool articulated;           ///< belongs to the optional [legs], [torso], [arms] sections
   std::array<double, 2> value;  ///< value[1] is used only when count == 2
 };
-/// Every key of `scenario` with its value, in schema order (for writing a scenario back out).
+/// Every key of a scenario with its value, for writing a scenario back out.
+/// @param scenario the scenario.
+/// @return its keys and values, in schema order.
 std::vector<ScenarioValue> scenarioValues(const Scenario& scenario);
 
 }  // namespace dynlift

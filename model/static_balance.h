@@ -20,18 +20,25 @@
 
 namespace dynlift {
 
+/// The sampled standing postures of one robot geometry, and the static-lift test on them.
 class StaticPostures {
  public:
   /// Samples the postures the legs can reach.
+  /// @param s the scenario (robot geometry and masses).
   /// @pre s.has_articulated (otherwise no posture is stored and nothing is statically liftable).
   explicit StaticPostures(const Scenario& s);
 
-  /// @param C the grasp point; @param m_obj the box's mass (the robot's come from the scenario).
+  /// Whether some sampled posture holds a box statically.
+  /// @param C the grasp point.
+  /// @param m_obj the box's mass (the robot's come from the scenario).
+  /// @return true when a posture reaches C with both the robot's and the common CoM over the foot.
   bool canLiftStatically(const Vec2& C, double m_obj) const;
 
-  /// Whether the sampled postures were built for a scenario with this geometry.
+  /// @param s a scenario.
+  /// @return whether the sampled postures were built for a scenario with this geometry.
   bool sameGeometry(const Scenario& s) const;
 
+  /// @return the number of sampled postures.
   std::size_t size() const { return poses_.size(); }
 
  private:

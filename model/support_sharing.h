@@ -25,6 +25,7 @@ struct RobotLoad {
   double M_rob;  ///< Σ [I ω̇ + m r × a + m g x] [N m]
 };
 
+/// The support split at one instant.
 struct SupportSharing {
   Vec2 f_hand;       ///< force of the hand on the box [N]
   Vec2 f_foot;       ///< force of the foot on the floor = −(F_rob + f_hand) [N]
@@ -36,6 +37,7 @@ struct SupportSharing {
 /// @param s the scenario (foot, box geometry, friction).
 /// @param load the robot's Newton–Euler totals at this instant.
 /// @param C the grasp point (hand) in Σ.
+/// @return the split, or the least-violating one when none meets every constraint.
 SupportSharing calcSupportSharing(const Scenario& s, const RobotLoad& load, const Vec2& C);
 
 }  // namespace dynlift

@@ -13,7 +13,7 @@ namespace dynlift {
 
 /// Pose, velocity and acceleration of the torso CoM and its rotation at one instant.
 struct TorsoState {
-  double t;
+  double t;           ///< time since the start of the preliminary motion [s]
   Vec2 position;      ///< D(t)
   Vec2 velocity;      ///< dD/dt
   Vec2 acceleration;  ///< d²D/dt²
@@ -26,6 +26,7 @@ struct TorsoState {
 /// Samples eqs. (9)–(10) of a design.
 /// @param design the closed-form design (α, β, t_f, D0, e_l).
 /// @param t time since the start of the preliminary motion.
+/// @return the torso's pose and rates at t.
 /// @pre 0 ≤ t ≤ t_f (the cam curve is defined on T ∈ [0, 1]; the impact is at t_f/2).
 TorsoState calcTorsoState(const Design& design, double t);
 

@@ -17,18 +17,27 @@ namespace dynlift {
 /// first (a₂ − a₁ ∈ [0, π], e.g. a knee bent forward, an elbow flexed) or clockwise.
 enum class Bend { counter_clockwise, clockwise };
 
+/// One solution of the two-link chain: absolute link angles, their rates and accelerations.
 struct TwoLinkSolution {
-  double a1, a2;          ///< absolute link angles [rad]
-  double a1_dot, a2_dot;  ///< [rad/s]
-  double a1_ddot, a2_ddot;  ///< [rad/s²]
+  double a1;       ///< absolute angle of the first link [rad]
+  double a2;       ///< absolute angle of the second link [rad]
+  double a1_dot;   ///< [rad/s]
+  double a2_dot;   ///< [rad/s]
+  double a1_ddot;  ///< [rad/s²]
+  double a2_ddot;  ///< [rad/s²]
   double stretch;         ///< |p| / (l1 + l2): 1 is fully stretched
 };
 
-/// @param l1, l2 link lengths, > 0.
-/// @param p end point relative to the root; p_dot, p_ddot its velocity and acceleration.
+/// Solves the chain for an end-point motion.
+/// @param l1 first link length, > 0.
+/// @param l2 second link length, > 0.
+/// @param p end point relative to the root.
+/// @param p_dot its velocity.
+/// @param p_ddot its acceleration.
 /// @param bend which solution.
-/// @return the solution, or false in `reachable` when |l1 − l2| ≤ |p| ≤ l1 + l2 fails.
-/// Rates are NaN when the chain is singular (stretched to rounding).
+/// @param out the solution; its rates are NaN when the chain is singular (stretched to rounding).
+/// @return false when p is out of reach (|l1 − l2| ≤ |p| ≤ l1 + l2 fails); `out` then holds only
+///         its stretch.
 bool solveTwoLink(double l1, double l2, const Vec2& p, const Vec2& p_dot, const Vec2& p_ddot,
                   Bend bend, TwoLinkSolution& out);
 

@@ -24,7 +24,9 @@ struct BodyMotion {
 
 /// @param bodies every body resting (directly or through others) on the floor.
 /// @param g gravity [m/s²].
-/// @pre the total vertical floor reaction Σ m_i (z̈_i + g) is positive (throws std::domain_error).
+/// @return p, the x of the ZMP [m].
+/// @pre the total vertical floor reaction Σ m_i (z̈_i + g) is positive.
+/// @throws std::domain_error when it is not.
 double calcZmpX(const std::vector<BodyMotion>& bodies, double g);
 
 }  // namespace dynlift

@@ -1,4 +1,4 @@
-// The `dynlift` command line (spec/cli.md). Exit status: 0 success, 1 a verification identity
+// The `dynlift` command line (docs/cli.md). Exit status: 0 success, 1 a verification identity
 // failed (`verify`), 2 bad input, with one line on stderr naming the key, value and rule, 3 an
 // external tool or the file system failed (`figures`, `report`: gnuplot's own message).
 #include <cstdio>

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// `dynlift verify` output: JSON (keys of spec/cli.md) and the human verdict table with its
+/// `dynlift verify` output: JSON (keys of docs/cli.md) and the human verdict table with its
 /// plain-language summary of what the paper's simplifications cost.
 
 #include <string>
