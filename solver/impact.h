@@ -47,14 +47,14 @@ struct FreeImpact {
   double omega;                         ///< Post-impact angular velocity [rad/s].
   Eigen::Vector2d v_B;                  ///< Post-impact velocity of the body point at B [m/s].
   Eigen::Vector2d linear_momentum_pre;  ///< [kg m/s].
-  Eigen::Vector2d linear_momentum_post;
+  Eigen::Vector2d linear_momentum_post; ///< [kg m/s].
   double angular_momentum_A_pre;        ///< About the (fixed) point A [kg m²/s].
-  double angular_momentum_A_post;
+  double angular_momentum_A_post;       ///< [kg m²/s].
   double L_B_pre;                       ///< About B [kg m²/s].
-  double L_B_post;
+  double L_B_post;                      ///< [kg m²/s].
   Eigen::Vector2d hand_impulse;         ///< Impulse the hand applies to the object [N s].
   double kinetic_energy_pre;            ///< [J].
-  double kinetic_energy_post;
+  double kinetic_energy_post;           ///< [J].
   double constraint_error_post;         ///< max |G u⁺| left in the grasp equations [m/s, rad/s].
   double kkt_max_difference;            ///< max |u⁺(Simbody) − u⁺(dense KKT)|; NaN if skipped.
 };
@@ -63,13 +63,13 @@ struct FreeImpact {
 struct PinnedImpact {
   double omega;                         ///< Post-impact angular velocity ω_pin [rad/s].
   double L_B_pre;                       ///< Angular momentum about B [kg m²/s].
-  double L_B_post;
+  double L_B_post;                      ///< [kg m²/s].
   Eigen::Vector2d linear_momentum_pre;  ///< [kg m/s].
-  Eigen::Vector2d linear_momentum_post;
+  Eigen::Vector2d linear_momentum_post; ///< [kg m/s].
   Eigen::Vector2d foot_impulse;         ///< J_B: impulse the foot/ground applies to the robot [N s].
   Eigen::Vector2d hand_impulse;         ///< Impulse the hand applies to the object [N s].
   double kinetic_energy_pre;            ///< [J].
-  double kinetic_energy_post;
+  double kinetic_energy_post;           ///< [J].
   Eigen::Vector2d v_B_post;             ///< Post-impact velocity of the body point at B [m/s].
   Eigen::Vector2d v_A;                  ///< Post-impact CoM velocity [m/s].
   double constraint_error_post;         ///< max |G u⁺| left in grasp + foot equations [m/s, rad/s].
@@ -79,8 +79,8 @@ struct PinnedImpact {
 /// Options of ImpactSolver.
 struct ImpactSolverOptions {
   /// Cross-check every impulse solve against a dense KKT solve built from Simbody's calcM and
-  /// calcG (reported as kkt_max_difference). Costs about as much as the solve; benchmarks turn
-  /// it off.
+  /// calcG (reported as kkt_max_difference). It costs about as much as the solve, so
+  /// benchmarks turn it off.
   bool cross_check_kkt = true;
   /// How W = G M⁻¹ Gᵀ (the Schur complement of the impact's KKT system) is factored.
   /// true (default): form W with calcProjectedMInv and factor it with SimTK::FactorQTZ at the
@@ -89,13 +89,13 @@ struct ImpactSolverOptions {
   /// solve. W depends on q and the mass properties only (holonomic, scleronomic constraints),
   /// which configure() fixes per scenario, not on the pre-impact speeds. false: every solve
   /// calls SimbodyMatterSubsystem::solveForConstraintImpulses, which forms W again (m columns
-  /// of O(n) operators, ~2/3 of a solve) and factors it. Both give the same numbers to the bit
+  /// of O(n) operators, most of a solve) and factors it. Both give the same numbers to the bit
   /// (tests/impact_test.cc checks it on random scenarios and velocities); `false` is the
   /// reference path.
   bool reuse_factorization = true;
   /// How many scenarios keep a System of their own (least recently used is re-placed when
-  /// full; ≥ 1). A scenario change on a kept System costs a topology realization (~0.1 ms,
-  /// Simbody 3.7 keeps mass properties at Stage::Topology); coming back to a scenario that
+  /// full; ≥ 1). A scenario change on a kept System costs a topology realization (Simbody 3.7
+  /// keeps mass properties at Stage::Topology); coming back to a scenario that
   /// still has its System costs nothing.
   int max_scenarios = 8;
 };
@@ -158,6 +158,7 @@ struct ImpactSolverOptions {
 /// each of these costs.
 class ImpactSolver {
  public:
+  /// @param options see ImpactSolverOptions.
   /// @throws std::invalid_argument if options.max_scenarios < 1.
   explicit ImpactSolver(ImpactSolverOptions options = ImpactSolverOptions());
 
@@ -166,12 +167,14 @@ class ImpactSolver {
 
   /// Mass properties of torso + object as one body.
   /// @param in The scenario; velocities are not used.
+  /// @return m_all, A, I_all and I_allB, from Simbody.
   /// @pre All fields finite; m_rob, I_rob, m_obj > 0; I_obj ≥ 0.
   /// @throws std::invalid_argument if a precondition fails.
   MassProperties calcMassProperties(const ImpactInput& in);
 
   /// Free plastic impact (grasp only).
   /// @param in The scenario.
+  /// @return the post-impact motion, momenta, energies and residuals.
   /// @pre As calcMassProperties(), and v_D, omega_rob finite.
   /// @throws std::invalid_argument if a precondition fails.
   /// @throws std::runtime_error if the solve leaves the constraints violated (more than 1e-9
@@ -183,6 +186,7 @@ class ImpactSolver {
 
   /// Pinned plastic impact (grasp and foot).
   /// @param in The scenario.
+  /// @return the post-impact motion, the foot and hand impulses, momenta and energies.
   /// @pre As calcFreeImpact().
   /// @throws std::invalid_argument if a precondition fails.
   /// @throws std::runtime_error as calcFreeImpact().
@@ -190,11 +194,15 @@ class ImpactSolver {
 
   /// The model used for `in` (rigid or point object), configured for it; for tests. Its
   /// states keep what the last solve on this scenario left there.
+  /// @param in The scenario.
+  /// @return the model, owned by this solver.
   /// @pre As calcMassProperties().
   ImpactModel& modelFor(const ImpactInput& in);
 
   /// The rank tolerance (reciprocal condition number) solveForConstraintImpulses of Simbody
-  /// 3.7 gives SimTK::FactorQTZ for m constraint equations: m ε^{3/4}.
+  /// 3.7 gives SimTK::FactorQTZ for m constraint equations.
+  /// @param m the number of constraint equations.
+  /// @return m ε^{3/4}.
   static double impulseRankTolerance(int m);
 
  private:

@@ -70,15 +70,15 @@ enum class PendulumOutcome {
                       ///< the horizon can resolve (≈ e^{−λ t_max} relative).
 };
 
-/// The stable spelling used in reports and JSON: "crosses_upright", "falls_back" or
-/// "approaches_upright".
+/// @param outcome a pendulum outcome.
+/// @return the stable spelling used in reports and JSON: "crosses_upright", "falls_back" or
+///         "approaches_upright".
 DYNLIFT_CVODE_API const char* toString(PendulumOutcome outcome);
 
 /// Which CVODE linear multistep method and nonlinear iteration to use. The problem is not
-/// stiff (its eigenvalues are ±λ), so high-order Adams wins: on the default scenario at
-/// rtol = 1e-12 a ±10 % run takes ≈ 60 steps with Adams and ≈ 180 with BDF (order ≤ 5), about
-/// half the time; Newton and fixed-point Adams cost the same to within noise. The others are
-/// kept so the choice can be re-measured and so the tests can cross-check the integrators.
+/// stiff (its eigenvalues are ±λ), so high-order Adams (order ≤ 12) needs far fewer steps than
+/// BDF (order ≤ 5) at tight tolerances. The others are kept so the tests can cross-check the
+/// integrators.
 enum class PendulumMethod {
   adams_newton,       ///< Adams–Moulton, Newton iteration with the analytic dense Jacobian.
   adams_fixed_point,  ///< Adams–Moulton, fixed-point (functional) iteration, no Jacobian.
@@ -99,7 +99,7 @@ struct PendulumOptions {
 
 /// Result of one post-impact run.
 struct PendulumRun {
-  PendulumOutcome outcome;
+  PendulumOutcome outcome;  ///< How the run ended.
   double event_time;       ///< Time of the upright crossing or turn-back [s]; t_max if none.
   double extreme_angle;    ///< θ_A where it turns back [rad]; 0 when it crosses upright.
   double rate_at_upright;  ///< θ̇_A at the upright crossing [rad/s] (< 0); 0 otherwise.
@@ -175,6 +175,7 @@ struct CriticalSearch {
 /// @param options Tolerances, horizon and method, used for every run.
 /// @param rel_tol Relative width of the final bracket (finite, > 0). Below ≈ 1e-15 the
 ///        search stops when a bisection midpoint no longer differs from an endpoint.
+/// @return the final bracket, its midpoint and the number of runs.
 /// @pre params finite and > 0; 0 < theta0 < π.
 /// @throws std::invalid_argument if a precondition fails; std::runtime_error if CVODE fails.
 DYNLIFT_CVODE_API CriticalSearch findCriticalL_B(const PendulumParams& params, double theta0,

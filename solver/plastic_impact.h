@@ -16,6 +16,7 @@
 
 namespace dynlift {
 
+/// What applyPlasticImpact() found.
 struct PlasticImpactSolve {
   SimTK::Vector lambda;          ///< constraint-space impulses (applied impulse is −Gᵀλ)
   double constraint_error_post;  ///< max |G u⁺|
@@ -24,17 +25,27 @@ struct PlasticImpactSolve {
 
 /// The independent route to u⁺: one dense KKT system from Simbody's calcM and calcG, solved
 /// with a rank-revealing complete orthogonal decomposition (redundant constraint rows of G are
-/// identically zero for planar mobilizers). Returns max |u⁺(dense) − u_post|.
+/// identically zero for planar mobilizers).
+/// @param matter the matter subsystem with the impact constraints enabled.
+/// @param s the impact state.
+/// @param u_pre the pre-impact speeds.
+/// @param u_post the post-impact speeds to compare.
+/// @return max |u⁺(dense) − u_post|.
 /// @pre `s` realized through Stage::Position with the impact constraints enabled.
 double calcDenseKktDifference(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s,
                               const SimTK::Vector& u_pre, const SimTK::Vector& u_post);
 
 /// u⁺ = u⁻ − M⁻¹ Gᵀ λ: the speeds after the impulses λ (Simbody's sign: applied = −Gᵀλ).
+/// @param matter the matter subsystem with the impact constraints enabled.
+/// @param s the impact state.
+/// @param u_pre the pre-impact speeds.
+/// @param lambda the constraint-space impulses.
+/// @return u⁺.
 /// @pre `s` realized through Stage::Position with the impact constraints enabled.
 SimTK::Vector calcPostImpactU(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s,
                               const SimTK::Vector& u_pre, const SimTK::Vector& lambda);
 
-/// max |v_i|.
+/// @param v a vector. @return max |v_i|.
 double maxAbs(const SimTK::Vector& v);
 
 /// Applies the impact to `s`.
@@ -43,6 +54,7 @@ double maxAbs(const SimTK::Vector& v);
 ///        holds the post-impact speeds, realized through Stage::Velocity.
 /// @param cross_check_kkt also solve the dense KKT system (Eigen, rank-revealing) and report
 ///        the largest difference.
+/// @return the impulses and the residuals.
 PlasticImpactSolve applyPlasticImpact(const SimTK::MultibodySystem& system, SimTK::State& s,
                                       bool cross_check_kkt);
 

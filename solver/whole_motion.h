@@ -31,61 +31,84 @@
 
 namespace dynlift {
 
+/// One sample of the motion: one row of motion.csv.
 struct MotionSample {
-  double t;
-  const char* phase;  ///< "preliminary" | "pendulum" | "hold"
-  Vec2 torso;         ///< torso CoM D(t)
+  double t;           ///< time since the start of the preliminary motion [s]
+  const char* phase;  ///< "preliminary" | "pendulum" | "hold" ("static" in a StaticLift)
+  Vec2 torso;         ///< torso CoM D(t) [m]
   double torso_pitch;  ///< forward lean [rad]
-  double q[7];
-  Vec2 object;
-  double zmp_x, foot_cop_x;
-  Vec2 f_foot, f_hand;
+  double q[7];        ///< joint angles J1…J7 [rad]
+  Vec2 object;        ///< box CoM [m]
+  double zmp_x;       ///< whole-system ZMP [m]
+  double foot_cop_x;  ///< the foot's own centre of pressure [m]
+  Vec2 f_foot;        ///< force of the foot on the floor [N]
+  Vec2 f_hand;        ///< force of the hand on the box [N]
   ConstraintMargins margins;  ///< (15)–(18) are NaN once the box is off the floor
   bool support_feasible;      ///< the sharing policy met every constraint
 };
 
-enum class LiftOutcome { reached_upright, braked_after_upright, held_short_of_upright, fell_back };
+/// How the whole lift ends.
+enum class LiftOutcome {
+  reached_upright,        ///< stops at upright, or turns back within 2 % of φ_A of it
+  braked_after_upright,   ///< crossed upright and was braked behind it
+  held_short_of_upright,  ///< turned back short of upright with its CoM over the foot, held there
+  fell_back               ///< turned back with its CoM ahead of the toe: the lift fails
+};
+/// @param outcome a lift outcome.
+/// @return its name as in summary.json, e.g. "reached_upright".
 const char* toString(LiftOutcome outcome);
 
 /// The impact on the articulated model, measured by Simbody.
 struct ArticulatedImpact {
-  Vec2 linear_momentum_pre, linear_momentum_post;
-  double L_B_pre, L_B_post;  ///< about B
-  double kinetic_energy_pre, kinetic_energy_post;
+  Vec2 linear_momentum_pre;   ///< [kg m/s]
+  Vec2 linear_momentum_post;  ///< [kg m/s]
+  double L_B_pre;             ///< angular momentum about B [kg m²/s]
+  double L_B_post;            ///< [kg m²/s]
+  double kinetic_energy_pre;  ///< [J]
+  double kinetic_energy_post;  ///< [J]
   Vec2 foot_impulse;  ///< impulse of the floor on the robot: Δ of the total linear momentum [N s]
-  double omega_post;  ///< angular velocity of the upper body after the impact
-  double kkt_max_difference, constraint_error_post;
+  double omega_post;  ///< angular velocity of the upper body after the impact [rad/s]
+  double kkt_max_difference;     ///< max |u⁺(Simbody) − u⁺(dense KKT)|
+  double constraint_error_post;  ///< max |G u⁺| left in the impact constraints
   double arm_stretch;  ///< |shoulder → grasp| / reach at the impact
   // The rigid upper body (torso + arms + box) after the impact, for the pendulum.
-  double m_upper, I_upperB;
-  Vec2 A_upper;
+  double m_upper;   ///< its mass [kg]
+  double I_upperB;  ///< its inertia about B [kg m²]
+  Vec2 A_upper;     ///< its CoM [m]
 };
 
+/// The brake after an upright crossing (constant deceleration, ZMP kept closest to B).
 struct Braking {
-  bool braked = false;
-  double start_time = 0, duration = 0;
+  bool braked = false;     ///< the pendulum crossed upright and was braked
+  double start_time = 0;   ///< when it crossed upright [s]
+  double duration = 0;     ///< [s]
   double rate_at_upright = 0;     ///< θ̇ when it crossed upright [rad/s]
   double angle_past_upright = 0;  ///< how far behind upright it stops [rad]
   double deceleration = 0;        ///< [rad/s²]
   double torque = 0;              ///< braking torque about B, I_uB × deceleration [N m]
 };
 
+/// The whole lift of simulateWholeMotion().
 struct WholeMotion {
-  Design design;
-  double dt;
-  std::vector<MotionSample> samples;
-  ArticulatedImpact impact;
-  PendulumRun pendulum;
-  LiftOutcome outcome;
-  Braking braking;
-  double zmp_before_impact, zmp_after_impact;
+  Design design;                      ///< the closed-form design it realises
+  double dt;                          ///< sample spacing [s]
+  std::vector<MotionSample> samples;  ///< every phase, in time order
+  ArticulatedImpact impact;           ///< the impact, measured by Simbody
+  PendulumRun pendulum;               ///< the CVODE run of the upper body about B
+  LiftOutcome outcome;                ///< how the lift ends
+  Braking braking;                    ///< the brake, when it crossed upright
+  double zmp_before_impact;  ///< whole-system ZMP just before the impact [m]
+  double zmp_after_impact;   ///< and at the first pendulum sample [m]
   double final_angle;  ///< θ_A of the upper body at the end [rad]
-  double heel, toe, support_front;  ///< S_h, S_t, S_b: the support lines [m]
+  double heel;           ///< S_h [m]
+  double toe;            ///< S_t [m]
+  double support_front;  ///< S_b, the box's far edge [m]
 };
 
 /// @param s scenario with the articulated sections.
 /// @param mode design mode.
 /// @param dt sample spacing [s], > 0.
+/// @return the samples, the impact, the pendulum and the outcome.
 /// @throws InputError when the scenario has no articulated robot, or a pose is out of reach
 ///         (naming the phase and the time), or the design is infeasible.
 WholeMotion simulateWholeMotion(const Scenario& s, DesignMode mode, double dt = 1e-3);
@@ -97,12 +120,19 @@ WholeMotion simulateWholeMotion(const Scenario& s, DesignMode mode, double dt = 
 /// toe; the whole-system ZMP (the common CoM, nothing moves) stays ahead of the toe.
 struct StaticLift {
   std::vector<MotionSample> samples;  ///< phase "static"
-  bool zmp_left_foot;
+  bool zmp_left_foot;       ///< the foot's CoP passed the toe: a static lift is impossible
   double start_hand_force;  ///< vertical hand force at t = 0 [N] (negative: pushing down)
   double leave_time;        ///< when the foot's CoP passes the toe [s] (NaN if never)
   double leave_hand_force;  ///< vertical hand force then [N]
   double zmp_final;         ///< whole-system ZMP = common CoM [m]
 };
+/// Simulates the static attempt of Fig. 1(b).
+/// @param s scenario with the articulated sections.
+/// @param mode design mode (its D0 is the posture).
+/// @param dt sample spacing [s], > 0.
+/// @param duration time over which the hand force grows to m_obj g [s].
+/// @return the samples and when the foot's CoP leaves the foot.
+/// @throws InputError as simulateWholeMotion().
 StaticLift simulateStaticLift(const Scenario& s, DesignMode mode, double dt = 1e-3,
                               double duration = 1.0);
 
