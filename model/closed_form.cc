@@ -70,7 +70,7 @@ Design calcDesign(const Scenario& sc, DesignMode mode) {
   d.torso_pitch_impact = degToRad(sc.impact.torso_pitch_deg);
   // The given lift direction's sincos is issued first: it depends on the input only, and the
   // whole impact chain (eqs. (5), (6), (8), (3)) waits on it, so its latency then overlaps
-  // the mass properties instead of adding to them (~20 ns of a ~75 ns call).
+  // the mass properties instead of adding to them.
   double cos_phi = 0, sin_phi = 0;
   if (mode != DesignMode::exact) {
     d.lift_angle_deg = sc.impact.lift_angle_deg;

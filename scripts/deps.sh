@@ -14,7 +14,9 @@ DYNLIFT_PACKAGES=(
 # gnuplot-nox draws the figures of `dynlift figures` / `report`; libpng and expat let the tests
 # decode the PNGs and parse the SVGs. Only the test suite needs a browser (it renders
 # report.html in headless Chromium), so setup.sh does not install it: test.sh asks for --tests.
-DYNLIFT_TEST_PACKAGES=(chromium)
+# The suite also builds the API reference (doxygen; its formulas are typeset by the local
+# libjs-mathjax, so neither LaTeX nor a network is needed) and fails on any doxygen warning.
+DYNLIFT_TEST_PACKAGES=(chromium doxygen libjs-mathjax)
 
 dynlift_install_deps() {
   local wanted=("${DYNLIFT_PACKAGES[@]}")

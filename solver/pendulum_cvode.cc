@@ -112,7 +112,7 @@ int pendulumRoots(sunrealtype /*t*/, N_Vector y, sunrealtype* gout, void* /*user
  analysis (SUNDIALS 6.4.1) so that every case does the same floating-point operations and the
  results are the same to the bit. Why: CVODE's Adams predictor alone makes q(q+1)/2 of these
  calls per step (45 at order 9), and for two elements the serial version's dispatch to its
- per-case loop helpers costs more than the arithmetic; this cuts a run's instructions by ≈ 19 %.
+ per-case loop helpers costs more than the arithmetic.
  Each element reads x[i] and y[i] before writing z[i], so any aliasing among x, y, z is safe. */
 void linearSumTwo(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z) {
   const sunrealtype* xd = NV_DATA_S(x);

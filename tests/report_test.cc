@@ -146,7 +146,7 @@ void ReportCommand::WritesEveryOutput() {
   for (const std::string& name : figureNames())
     for (const char* ext : {".csv", ".gp", ".svg", ".png"})
       EXPECT_TRUE(fs::is_regular_file(*dir_ + "/figures/" + name + ext)) << name << ext;
-  // The feasibility map (issue 6) is drawn and in the page.
+  // The feasibility map is drawn and in the page.
   for (const char* ext : {".csv", ".gp", ".svg", ".png"})
     EXPECT_TRUE(fs::is_regular_file(*dir_ + "/figures/feasibility_map" + ext)) << ext;
   EXPECT_NE(readFile(*dir_ + "/report.html").find("fig-feasibility_map"), std::string::npos);

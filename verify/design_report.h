@@ -11,13 +11,15 @@
 
 namespace dynlift {
 
-/// [x, z] as a JSON array.
+/// @param v a vector. @return [x, z] as a JSON array.
 nlohmann::json toJson(const Vec2& v);
 
-/// The design as one JSON object; every key of docs/cli.md `design`, plus the inputs used.
+/// @param d a design.
+/// @return the design as one JSON object: every key of docs/cli.md `design`, plus the inputs used.
 nlohmann::json toJson(const Design& d);
 
-/// The human table: one row per equation.
+/// @param d a design.
+/// @return the human table: one row per equation.
 std::string formatDesignTable(const Design& d);
 
 }  // namespace dynlift

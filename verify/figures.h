@@ -40,27 +40,31 @@ struct Study {
   /// One design mode, measured. A mode whose design or motion is infeasible for this scenario
   /// keeps the InputError's message instead (e.g. `printed` when its |r_BF| ≤ 0).
   struct ModeRun {
-    DesignMode mode;
+    DesignMode mode;                           ///< the design mode
     std::optional<Verification> verification;  ///< empty when the design is infeasible
     std::string error;                         ///< why, when it is
     std::optional<WholeMotion> motion;         ///< simulateWholeMotion; empty when infeasible
-    std::string motion_error;
+    std::string motion_error;                  ///< why, when it is
   };
-  Scenario scenario;
+  Scenario scenario;             ///< the scenario studied
   DesignMode mode;               ///< the design that the paper's own figures show
   std::vector<ModeRun> modes;    ///< paper, printed, exact, in that order
   std::optional<StaticLift> static_lift;  ///< simulateStaticLift in `mode`
   double dt = 1e-3;              ///< sample spacing of the motions [s]
 
+  /// @param m a design mode. @return its run.
   const ModeRun& run(DesignMode m) const;
-  /// The verification of `mode` (never empty: runStudy() throws first).
+  /// @return the verification of `mode` (never empty: runStudy() throws first).
   const Verification& verification() const { return *run(mode).verification; }
-  /// The motion of `mode` (never empty: runStudy() throws first).
+  /// @return the motion of `mode` (never empty: runStudy() throws first).
   const WholeMotion& motion() const { return *run(mode).motion; }
 };
 
 /// Runs design + verify and simulate in every mode, and the static attempt.
+/// @param scenario a validated scenario with the articulated sections.
+/// @param mode the design the paper's own figures show.
 /// @param progress called with a stage name after each stage (may be empty).
+/// @return the study.
 /// @throws InputError when `mode` itself is infeasible (design or motion), or the scenario
 ///         has no articulated robot: the figures need both.
 Study runStudy(const Scenario& scenario, DesignMode mode,
@@ -68,29 +72,37 @@ Study runStudy(const Scenario& scenario, DesignMode mode,
 
 /// One figure: its CSV and what the report says about it.
 struct FigureData {
-  std::string name;     ///< file stem, and the script paper-figures/<name>.gp
+  std::string name;     ///< file stem, and the script paper-figures/NAME.gp
   std::string title;    ///< one line, e.g. "Fig. 13: the cam curve"
   std::string caption;  ///< what it shows, what is exact, what rests on assumed values
   std::string csv;      ///< header line + rows; "nan" where a value does not apply
   bool from_paper;      ///< a figure of the paper (true) or one beyond it
 };
 
-/// The figure names, in report order.
+/// @return the figure names, in report order.
 const std::vector<std::string>& figureNames();
 
-/// The CSV columns of each figure, in order (the first line of FigureData::csv).
+/// @param name a figure name.
+/// @return its CSV columns, in order (the first line of FigureData::csv).
 const std::vector<std::string>& figureColumns(const std::string& name);
 
 /// Computes every figure's data from a study.
+/// @param study the study.
+/// @return one FigureData per figure, in report order.
 std::vector<FigureData> calcFigureData(const Study& study);
 
-/// The gnuplot script of a figure: from `$DYNLIFT_FIGURES_DIR/<name>.gp` when that variable is
+/// The gnuplot script of a figure: from `$DYNLIFT_FIGURES_DIR/NAME.gp` when that variable is
 /// set, else the copy compiled in from paper-figures/.
+/// @param name a figure name.
+/// @return the script's text.
 /// @throws ToolError when the variable is set and the file cannot be read.
 std::string figureScript(const std::string& name);
 
 /// Writes NAME.csv and NAME.gp of every figure into `dir` (which must exist) and runs gnuplot
 /// there, `jobs` processes at a time, to make NAME.svg and NAME.png.
+/// @param figures the figures.
+/// @param dir the folder.
+/// @param jobs gnuplot processes at a time, ≥ 1.
 /// @throws ToolError when gnuplot is missing or fails (its message, one line).
 /// @return gnuplot's warnings, one line each (empty when it gave none).
 std::vector<std::string> drawFigures(const std::vector<FigureData>& figures, const std::string& dir,
@@ -98,7 +110,7 @@ std::vector<std::string> drawFigures(const std::vector<FigureData>& figures, con
 
 /// A folder that is written off to the side and only appears under its final name when done.
 ///
-/// It is created as `<parent>/.<name>.partial-<pid>` next to the target, so the final rename
+/// It is created as `PARENT/.NAME.partial-PID` next to the target, so the final rename
 /// stays on one file system. A watchdog process removes it if this process dies before
 /// commit() (SIGKILL included: it waits on a pipe that the kernel closes when we die), so an
 /// interrupted run never leaves a half-written folder behind; stale partial folders of dead
@@ -111,6 +123,7 @@ class StagingDir {
   StagingDir(const StagingDir&) = delete;
   StagingDir& operator=(const StagingDir&) = delete;
 
+  /// @return the staging folder, to write into.
   const std::string& path() const { return path_; }
 
   /// Replaces `target` by the staging folder as a whole: an atomic rename, or an atomic
@@ -124,6 +137,8 @@ class StagingDir {
   /// Throws InputError unless `target` is absent, an empty folder, or a folder holding the
   /// file `marker` (one that this command wrote): replacing anything else could destroy a
   /// user's files. Call it before any work, so bad input writes nothing.
+  /// @param target the final folder.
+  /// @param marker the file name that marks a folder this command wrote.
   static void checkReplaceable(const std::string& target, const std::string& marker);
 
  private:

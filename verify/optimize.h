@@ -28,11 +28,10 @@
 /// every margin and the height as a constraint, from the given design, the centre of the box
 /// and Halton points; then a leximin stage that holds the binding margins and maximises the
 /// rest (the path length does not move the impact margins, so stage 1 leaves it undetermined).
-/// Measured on the default scenario: COBYLA reaches the optimum (0.0996 from 0.0275) within
-/// 100 simulations; the global stages GN_CRS2_LM, GN_DIRECT_L, GN_ISRES followed by COBYLA
-/// find the same point; LN_SBPLX and LN_BOBYQA on the bare (nonsmooth) minimum stall below it
-/// (0.096, 0.087 with up to 800), LN_NELDERMEAD needs about 800. The search runs at dt = 5 ms; the
-/// optimum and the start are then re-scored at 1 ms, and the optimum verified in exact mode.
+/// The epigraph form is what makes the nonsmooth max-min tractable for a local method: the
+/// methods that take the bare minimum (`sbplx`, `bobyqa`, `neldermead`) are kept for
+/// comparison only. The search runs at a coarse sample spacing; the optimum and the start are
+/// then re-scored at the fine one, and the optimum verified in exact mode.
 
 #include <array>
 #include <limits>
@@ -60,12 +59,15 @@ struct PostureVariables {
 /// its bottom a deep squat; poses out of reach inside the box (legs: ankle → hip beyond
 /// shank + thigh; arm: shoulder → grasp beyond its reach) are scored as infeasible, not thrown.
 struct PostureBounds {
-  PostureVariables lower, upper;
+  PostureVariables lower;  ///< lower corner
+  PostureVariables upper;  ///< upper corner
 };
 
 /// Default bounds around `start`, each containing it: D.x − 0.08 … + 0.08 m but keeping the
 /// whole-system CoM A at least 1 cm ahead of B (φ_A > 0), D.z − 0.12 … + 0.06 m, lean
 /// − 20° … + 25° within ±80°, path length 0.05 … 0.35 m.
+/// @param start the starting scenario.
+/// @return the bounds.
 PostureBounds defaultPostureBounds(const Scenario& start);
 
 /// One margin, its worst over the motion.
@@ -74,7 +76,7 @@ struct NamedMargin {
   std::string what;   ///< in words, with its normalisation
   double value;       ///< dimensionless
   double raw;         ///< in its unit (N, N m, m, or the stretch ratio)
-  std::string unit;
+  std::string unit;   ///< unit of `raw`
   double time;        ///< where the worst occurs [s] (NaN when not a time series)
 };
 
@@ -96,18 +98,19 @@ struct PostureMargins {
   std::string failure;     ///< the InputError of the rejected design
   double worst = 0;        ///< min over `margins`
   std::string binding;     ///< id of the smallest margin
-  double binding_time = 0;
-  std::vector<NamedMargin> margins;
+  double binding_time = 0;  ///< when the smallest margin occurs [s]
+  std::vector<NamedMargin> margins;  ///< every margin, its worst over the motion
   /// The simulation's own policy: min over samples of (15)–(20), normalised as above (NaN when
   /// a constraint never applies), and how many samples it flags infeasible.
   std::array<double, 6> policy_min{};
-  int policy_infeasible_samples = 0;
+  int policy_infeasible_samples = 0;  ///< samples where the policy meets not every constraint
   /// Instants where the best split has t < 0 (must equal policy_infeasible_samples).
   int split_infeasible_samples = 0;
-  LiftOutcome outcome = LiftOutcome::fell_back;
-  double arm_stretch = 0;
-  double final_angle_deg = 0;
-  double lift_angle_deg = 0, finish_time = 0;  ///< φ* and t_f chosen by the exact design
+  LiftOutcome outcome = LiftOutcome::fell_back;  ///< how the simulated lift ends
+  double arm_stretch = 0;      ///< |shoulder → grasp| / reach at the impact
+  double final_angle_deg = 0;  ///< θ_A of the upper body at the end [deg]
+  double lift_angle_deg = 0;   ///< φ* chosen by the exact design [deg]
+  double finish_time = 0;      ///< t_f chosen by the exact design [s]
   double design_z_lift = 0;   ///< height of C_s the closed form promises (Fig. 10) [m]
   double box_height_end = 0;  ///< height of the grasp point where the simulated lift ends [m]
   bool static_lift_possible = false;           ///< the paper's premise (Fig. 1(b)) is lost
@@ -120,26 +123,38 @@ struct SupportSplit {
   double t;     ///< t ≥ 0 iff some hand force meets every constraint
   Vec2 f_hand;  ///< the hand force that achieves it [N]
 };
+/// @param s the scenario.
 /// @param m a sample of the preliminary phase (box on the floor).
 /// @param C the grasp point.
+/// @return the best split.
 SupportSplit calcBestSupportSplit(const Scenario& s, const MotionSample& m, const Vec2& C);
-/// The smallest normalised margin of that sample's constraints for a given hand force.
+/// @param s the scenario.
+/// @param m a sample of the preliminary phase (box on the floor).
+/// @param C the grasp point.
+/// @param f_hand a hand force [N].
+/// @return the smallest normalised margin of that sample's constraints for that hand force.
 double calcSplitMargin(const Scenario& s, const MotionSample& m, const Vec2& C, const Vec2& f_hand);
 
-/// Sets the searched variables of a scenario.
+/// @param s a scenario.
+/// @param x the searched variables.
+/// @return `s` with the searched variables set to `x`.
 Scenario withPosture(const Scenario& s, const PostureVariables& x);
-/// The searched variables of a scenario.
+/// @param s a scenario. @return its searched variables.
 PostureVariables postureOf(const Scenario& s);
 
 /// Scores a scenario's whole motion in the exact design. Never throws for a design or pose the
 /// model rejects: that is a result (simulated = false, worst = kInfeasibleMargin).
+/// @param s the scenario.
+/// @param dt sample spacing [s].
 /// @param w the simulated motion, filled when non-null and simulated.
+/// @return the margins.
 PostureMargins evaluatePosture(const Scenario& s, double dt, WholeMotion* w = nullptr);
 
 /// What an infeasible design scores (the search adds the distance from the start, so that it
 /// is led back).
 constexpr double kInfeasibleMargin = -10.0;
 
+/// Settings of the posture search (the `optimize` flags).
 struct OptimizeOptions {
   int max_evaluations = 400;   ///< budget of whole-motion simulations in the search
   double search_dt = 0.005;    ///< sample spacing during the search [s]
@@ -156,15 +171,20 @@ struct OptimizeOptions {
   double min_box_height = std::numeric_limits<double>::quiet_NaN();
 };
 
+/// What the posture search found.
 struct OptimizeResult {
-  Scenario start, optimum;  ///< optimum: a complete scenario (φ, t_f set to the exact design's)
-  PostureVariables start_x, optimum_x;
-  PostureBounds bounds;
-  PostureMargins start_margins, optimum_margins;  ///< at final_dt
-  WholeMotion start_motion, optimum_motion;       ///< at final_dt
+  Scenario start;    ///< the given scenario
+  Scenario optimum;  ///< a complete scenario (φ, t_f set to the exact design's)
+  PostureVariables start_x;    ///< the given posture
+  PostureVariables optimum_x;  ///< the best posture
+  PostureBounds bounds;        ///< the box searched
+  PostureMargins start_margins;    ///< at final_dt
+  PostureMargins optimum_margins;  ///< at final_dt
+  WholeMotion start_motion;        ///< at final_dt
+  WholeMotion optimum_motion;      ///< at final_dt
   Verification verification;                      ///< calcVerification(optimum, exact)
-  OptimizeOptions options;
-  std::string algorithm;
+  OptimizeOptions options;  ///< as given
+  std::string algorithm;    ///< the NLopt algorithms used, in words
   int evaluations = 0;     ///< simulations in the search (cache hits not counted)
   double search_worst = 0;   ///< the best worst margin of stage 1, at search_dt
   double leximin_value = std::numeric_limits<double>::quiet_NaN();  ///< stage 2: smallest free margin
@@ -175,20 +195,31 @@ struct OptimizeResult {
 };
 
 /// The posture search.
+/// @param s the starting scenario, with the articulated sections.
+/// @param options see OptimizeOptions.
+/// @return the optimum, the start, both scored and simulated, and the optimum's verification.
 /// @throws InputError when the options are out of range, the scenario has no articulated
 ///         robot, or the starting design itself cannot be simulated.
 OptimizeResult optimizePosture(const Scenario& s, const OptimizeOptions& options = {});
 
 /// A complete scenario file: every key of the schema, each value to its full precision, after
 /// `header` (comment lines, each prefixed with "# ").
+/// @param s the scenario.
+/// @param header the comment, one or more lines.
+/// @return the TOML text.
 std::string formatScenarioToml(const Scenario& s, const std::string& header);
 
+/// @param m a design's margins. @return them as JSON (optimize.json's `start`, `optimum`).
 nlohmann::json toJson(const PostureMargins& m);
+/// @param r a search result. @return optimize.json.
 nlohmann::json toJson(const OptimizeResult& r);
+/// @param r a search result. @return the human table.
 std::string formatOptimizeTable(const OptimizeResult& r);
 
 /// Writes optimized.toml, optimize.json, and default/ and optimum/ each with motion.csv and
 /// summary.json (as `dynlift simulate`).
+/// @param r a search result.
+/// @param dir the output folder.
 void writeOptimizeOutputs(const OptimizeResult& r, const std::string& dir);
 
 }  // namespace dynlift

@@ -25,6 +25,7 @@ namespace dynlift {
 
 /// What the run was asked, for the report's own record.
 struct RunDescription {
+  /// The --scenario path, or the built-in default.
   std::string scenario_origin = "built-in default (data/hrp2_box.toml)";
   std::vector<std::string> overrides;  ///< the --set values
 };
@@ -32,15 +33,25 @@ struct RunDescription {
 /// The file that marks a folder as one `dynlift report` wrote (so it may replace it).
 constexpr const char* kReportMarker = ".dynlift-report";
 
-/// The two documents, from a study and its drawn figures.
-/// @param svg_by_name each figure's SVG text, by figure name (inlined as data: URIs).
+/// The two documents of a report.
 struct ReportDocuments {
-  std::string html, md;
+  std::string html;  ///< report.html, self-contained
+  std::string md;    ///< report.md
 };
+/// The two documents, from a study and its drawn figures.
+/// @param study the study.
+/// @param figures every figure's data, in report order.
+/// @param svgs each figure's SVG text, in the order of `figures` (inlined as data: URIs).
+/// @param run what the run was asked.
+/// @return report.html and report.md.
 ReportDocuments formatReport(const Study& study, const std::vector<FigureData>& figures,
                              const std::vector<std::string>& svgs, const RunDescription& run);
 
 /// `dynlift report --out DIR`.
+/// @param scenario a validated scenario with the articulated sections.
+/// @param mode the design the paper's own figures show.
+/// @param run what the run was asked.
+/// @param out_dir the report folder, replaced as a whole at the end.
 /// @param progress one line per stage with the elapsed time.
 /// @param jobs gnuplot processes at a time.
 /// @throws InputError (bad input: nothing is written), ToolError (gnuplot).
@@ -49,11 +60,16 @@ void writeReport(const Scenario& scenario, DesignMode mode, const RunDescription
 
 /// `dynlift figures --out DIR`: the study, every figure's CSV, script, SVG and PNG, moved into
 /// DIR file by file at the end (other files in DIR are kept).
+/// @param scenario a validated scenario with the articulated sections.
+/// @param mode the design the paper's own figures show.
+/// @param out_dir the folder.
+/// @param jobs gnuplot processes at a time.
+/// @param progress one line per stage with the elapsed time.
 /// @return the figure names written.
 std::vector<std::string> writeFigures(const Scenario& scenario, DesignMode mode, const std::string& out_dir,
                                       int jobs, std::ostream& progress);
 
-/// Default number of gnuplot processes at a time: the machine's cores (at least 2).
+/// @return the default number of gnuplot processes at a time: the machine's cores (at least 2).
 int defaultJobs();
 
 }  // namespace dynlift

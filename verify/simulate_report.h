@@ -11,22 +11,31 @@
 
 namespace dynlift {
 
-/// The CSV columns, in order (spec: issue 4).
+/// @return the motion.csv columns, in order (docs/cli.md).
 const std::vector<std::string>& motionCsvColumns();
 
-/// The samples as CSV text (header + one row per sample; NaN where a margin does not apply).
+/// @param samples the samples of a motion.
+/// @return them as CSV text (header + one row per sample; nan where a margin does not apply).
 std::string formatMotionCsv(const std::vector<MotionSample>& samples);
 
-/// summary.json of a whole motion.
+/// @param w a whole motion.
+/// @return its summary.json.
 nlohmann::json summarize(const WholeMotion& w);
-/// static_summary.json of a static attempt.
+/// @param st a static attempt.
+/// @param s its scenario.
+/// @return its static_summary.json.
 nlohmann::json summarize(const StaticLift& st, const Scenario& s);
 
-/// One-glance human summary.
+/// @param w a whole motion.
+/// @param s its scenario.
+/// @return the one-glance human summary.
 std::string formatSimulateSummary(const WholeMotion& w, const Scenario& s);
 
 /// Writes `text` to dir/name through a temporary file and a rename, so a reader never sees a
 /// half-written file. Creates dir.
+/// @param dir the folder.
+/// @param name the file name.
+/// @param text the content.
 void writeFileAtomically(const std::string& dir, const std::string& name, const std::string& text);
 
 }  // namespace dynlift

@@ -14,8 +14,8 @@ namespace {
 // leaves room for random scenarios without hiding a real term (the smallest physical
 // effects checked here, e.g. I_obj, are ≥ 1e-6 relative).
 constexpr double kTolMechanics = 1e-12;
-// The foot velocity and impulse of the exact design, relative to the pre-impact momentum
-// (issue 3): they are differences of O(1) momenta.
+// The foot velocity and impulse of the exact design, relative to the pre-impact momentum:
+// they are differences of O(1) momenta.
 constexpr double kTolFoot = 1e-9;
 // critical_L_B is a bracketed search over CVODE runs at rtol 1e-12; its error is set by the
 // integrator's energy drift, ≈ 1e-10 relative.

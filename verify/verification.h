@@ -24,7 +24,13 @@
 
 namespace dynlift {
 
-enum class CheckKind { identity, approximation };
+/// What a failed check means.
+enum class CheckKind {
+  identity,      ///< rigid-body mechanics guarantees it: a failure makes `verify` exit 1
+  approximation  ///< one of the paper's simplifications: reported with its size, never fails
+};
+/// @param kind a check kind.
+/// @return "identity" or "approximation".
 const char* toString(CheckKind kind);
 
 /// One line of the verdict. residual = |simulated − closed_form| / scale, with the scale named
@@ -33,28 +39,31 @@ struct Check {
   std::string id;        ///< stable identifier, e.g. "eq8.omega_all"
   std::string equation;  ///< "(8)", or "" for a conservation law
   std::string quantity;  ///< what is compared, in words
-  double closed_form;
-  double simulated;
-  double residual;
+  double closed_form;    ///< the closed form's value
+  double simulated;      ///< Simbody's or CVODE's value
+  double residual;       ///< |simulated − closed_form| / scale
   double tolerance;  ///< for identities; approximations carry it for reference only
-  CheckKind kind;
+  CheckKind kind;    ///< identity or approximation
   bool pass;  ///< residual ≤ tolerance (always true for approximations)
 };
 
 /// Everything `verify` measured.
 struct Verification {
-  Design design;
-  ImpactInput impact_input;
-  MassProperties mass;
-  FreeImpact free_impact;
-  PinnedImpact pinned_impact;
-  PendulumParams pendulum_params;
-  double theta0, thetadot0;  ///< pendulum start: φ_A and −ω_pin (measured)
-  PendulumRun pendulum;
-  CriticalSearch critical;
-  double cross_check_time;       ///< common time of the CVODE/Simbody comparison [s]
-  double cross_check_theta_cvode, cross_check_theta_simbody;
-  std::vector<Check> checks;
+  Design design;                   ///< the closed-form design
+  ImpactInput impact_input;        ///< what the Simbody impact was given
+  MassProperties mass;             ///< Simbody's mass properties of torso + object
+  FreeImpact free_impact;          ///< grasp only: the foot velocity
+  PinnedImpact pinned_impact;      ///< grasp and foot: the foot impulse
+  PendulumParams pendulum_params;  ///< the post-impact pendulum, from Simbody's mass properties
+  double theta0;                   ///< pendulum start: φ_A [rad]
+  double thetadot0;                ///< pendulum start: −ω_pin of the pinned impact [rad/s]
+  PendulumRun pendulum;            ///< the CVODE run from the pinned post-impact state
+  CriticalSearch critical;         ///< critical_L_B, found by integration
+  double cross_check_time;         ///< common time of the CVODE/Simbody comparison [s]
+  double cross_check_theta_cvode;    ///< θ_A then, by CVODE [rad]
+  double cross_check_theta_simbody;  ///< θ_A then, by Simbody's CPodes on a pin model [rad]
+  std::vector<Check> checks;       ///< every check, in report order
+  /// @return true when every identity passes.
   bool allIdentitiesHold() const;
 };
 
@@ -66,11 +75,13 @@ using CheckPerturbations = std::map<std::string, double>;
 /// @param scenario a validated scenario.
 /// @param mode the design mode.
 /// @param perturb test-only hook; leave empty.
+/// @return every measurement and check.
 /// @throws InputError when the design is infeasible (as calcDesign()).
 Verification calcVerification(const Scenario& scenario, DesignMode mode,
                               const CheckPerturbations& perturb = {});
 
-/// The input of the Simbody impact for a design: torso at D with V_rob_pre, object at rest at C.
+/// @param design a closed-form design.
+/// @return the input of the Simbody impact: torso at D with V_rob_pre, object at rest at C.
 ImpactInput makeImpactInput(const Design& design);
 
 }  // namespace dynlift

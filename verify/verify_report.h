@@ -11,12 +11,17 @@
 
 namespace dynlift {
 
+/// @param v a verification.
+/// @return `dynlift verify --json` (docs/cli.md).
 nlohmann::json toJson(const Verification& v);
 
-/// Table: equation, quantity, closed form, simulated, residual, verdict; then the summary.
+/// @param v a verification.
+/// @return the table (equation, quantity, closed form, simulated, residual, verdict), then the
+///         summary.
 std::string formatVerifyTable(const Verification& v);
 
-/// The paragraph on the three simplifications (conventions §5) in this scenario.
+/// @param v a verification.
+/// @return the paragraph on the three simplifications (conventions §5) in this scenario.
 std::string describeSimplifications(const Verification& v);
 
 }  // namespace dynlift
