@@ -209,7 +209,7 @@ OptimizeResult optimizePosture(const Scenario& s, const OptimizeOptions& options
 /// @return the TOML text.
 std::string formatScenarioToml(const Scenario& s, const std::string& header);
 
-/// @param m a design's margins. @return them as JSON (optimize.json's `start`, `optimum`).
+/// @param m a design's margins. @return them as JSON (optimize.json's `default.margins`, `optimum.margins`).
 nlohmann::json toJson(const PostureMargins& m);
 /// @param r a search result. @return optimize.json.
 nlohmann::json toJson(const OptimizeResult& r);
