@@ -29,20 +29,33 @@
 
 namespace dynlift {
 
-enum class DesignMode { paper, printed, exact };
+/// How the design reads eq. (6), or the exact design (docs/conventions.md §4, §6).
+enum class DesignMode {
+  paper,    ///< eq. (6) as the gap between l1 and l2: |r_BF| = |r_BE| − r_ACx (default)
+  printed,  ///< eq. (6) letter for letter: |r_BF| = |r_BE| − |r_AC|
+  exact     ///< φ and t_f chosen so that the foot velocity and impulse vanish
+};
 
-/// "paper" | "printed" | "exact".
+/// @param mode a design mode.
+/// @return its name: "paper" | "printed" | "exact".
 const char* toString(DesignMode mode);
+/// @param name "paper", "printed" or "exact".
+/// @return the design mode of that name.
 /// @throws InputError for any other name.
 DesignMode parseDesignMode(const std::string& name);
 
-/// Every quantity of the design, named after the paper's symbols (JSON keys of spec/cli.md).
+/// Every quantity of the design, named after the paper's symbols (JSON keys of docs/cli.md).
 /// Pre-impact values carry `_pre`, post-impact values `_post` (conventions §2).
 struct Design {
-  DesignMode mode;
+  DesignMode mode;  ///< how eq. (6) was read
   // Inputs, as used (in exact mode φ and t_f are the design's own choice).
-  double g, m_rob, I_rob, m_obj, I_obj;
-  Vec2 C, D;
+  double g;      ///< gravity [m/s²]
+  double m_rob;  ///< robot mass [kg]
+  double I_rob;  ///< torso inertia about D [kg m²]
+  double m_obj;  ///< object mass [kg]
+  double I_obj;  ///< object inertia about C [kg m²]
+  Vec2 C;        ///< object CoM = grasp point [m]
+  Vec2 D;        ///< torso CoM at impact [m]
   double path_length;     ///< |r_D0D|
   double lift_angle;      ///< φ [rad]
   double lift_angle_deg;  ///< φ [deg]
@@ -75,7 +88,8 @@ struct Design {
   double phi_star;  ///< lift direction that puts the CoPn at B: atan2(A_z, A_x) + π/2 [rad]
 
   // Preliminary motion (paper §III-C).
-  double S_c_half, V_c_half;  ///< S_c(1/2), V_c(1/2)
+  double S_c_half;            ///< S_c(1/2)
+  double V_c_half;            ///< V_c(1/2)
   double alpha;               ///< eq. (12)
   double beta;                ///< eq. (14)
   Vec2 D0;                    ///< D − |r_D0D| e_l
@@ -94,6 +108,7 @@ struct Design {
 /// @param r_AB |r_AB| [m].
 /// @param one_minus_cos_phi_A \f$1-\cos\phi_A\f$, from calcOneMinusCosPhiA().
 /// @pre all arguments finite and > 0.
+/// @return L_B [kg m²/s].
 double calcL_B(double I_allB, double m_all, double g, double r_AB, double one_minus_cos_phi_A);
 
 /// \f$1-\cos\phi_A = A_x^2 / (|r_{AB}|(|r_{AB}| + A_z))\f$, from A itself: no trigonometry, and
@@ -101,6 +116,7 @@ double calcL_B(double I_allB, double m_all, double g, double r_AB, double one_mi
 /// @param A whole-system CoM in Σ [m].
 /// @param r_AB |A| [m].
 /// @pre r_AB = |A| > 0.
+/// @return 1 − cos φ_A.
 double calcOneMinusCosPhiA(const Vec2& A, double r_AB);
 
 /// Eq. (5), evaluated as \f$|x_c \sin\varphi - z_c \cos\varphi|\f$ (the printed form divides
@@ -108,6 +124,7 @@ double calcOneMinusCosPhiA(const Vec2& A, double r_AB);
 /// @param C grasp point in Σ [m].
 /// @param sin_phi sin φ.
 /// @param cos_phi cos φ.
+/// @return |r_BE|, the distance from B to l1 [m].
 double calcR_BE(const Vec2& C, double sin_phi, double cos_phi);
 
 /// Eq. (6) as `mode` reads it: paper \f$|r_{BE}| - r_{ACx}\f$, printed
@@ -117,6 +134,7 @@ double calcR_BE(const Vec2& C, double sin_phi, double cos_phi);
 /// @param r_ACx *x component of C − A [m].
 /// @param r_AC |AC| [m].
 /// @param r_AB |AB| [m].
+/// @return |r_BF| [m].
 double calcR_BF(DesignMode mode, double r_BE, double r_ACx, double r_AC, double r_AB);
 
 /// Eq. (8): \f${}^*\omega_{all} = L_B / (|r_{BF}|^2 m_{all} + I_{all})\f$.
@@ -124,6 +142,7 @@ double calcR_BF(DesignMode mode, double r_BE, double r_ACx, double r_AC, double 
 /// @param r_BF eq. (6) [m].
 /// @param m_all whole-system mass [kg].
 /// @param I_all whole-system inertia about A [kg m²].
+/// @return ω_all(post) [rad/s].
 double calcOmegaAllPost(double L_B, double r_BF, double m_all, double I_all);
 
 /// Eq. (3): \f${}^*\omega_{rob} = (I_{all}\,{}^*\omega_{all} + r_{ACx} m_{obj}\,{}^*v_{robz}) / I_{rob}\f$,
@@ -134,6 +153,7 @@ double calcOmegaAllPost(double L_B, double r_BF, double m_all, double I_all);
 /// @param m_obj object mass [kg].
 /// @param v_robz_pre eq. (13) [m/s].
 /// @param I_rob robot inertia about D [kg m²].
+/// @return ω_rob(pre) [rad/s].
 double calcOmegaRobPre(double I_all, double omega_all_post, double r_ACx, double m_obj,
                        double v_robz_pre, double I_rob);
 
@@ -142,11 +162,13 @@ double calcOmegaRobPre(double I_all, double omega_all_post, double r_ACx, double
 /// @param finish_time t_f [s].
 /// @param S_c_half S_c(1/2) of the cam curve.
 /// @param V_c_half V_c(1/2) of the cam curve.
+/// @return v_robz(pre) [m/s].
 double calcVRobzPre(double path_length, double finish_time, double S_c_half, double V_c_half);
 
 /// The closed-form design.
 /// @param scenario a validated scenario (see validateScenario()).
 /// @param mode how eq. (6) is read, or the exact design.
+/// @return every quantity of the design.
 /// @throws InputError when the geometry is infeasible: |r_BF| ≤ 0 in this mode (eq. (6) puts
 ///         F on the far side of B), or φ_A ≤ 0.
 Design calcDesign(const Scenario& scenario, DesignMode mode);

@@ -45,26 +45,28 @@ class StaticPostures {
   /// Whether some posture holds the box statically at C (see the file comment).
   /// @param C the grasp point [m].
   /// @param m_obj the box's mass [kg] (the robot's come from the scenario).
+  /// @return true when some posture holds it.
   bool canLiftStatically(const Vec2& C, double m_obj) const;
 
   /// Whether the sampled postures were built for a scenario with this geometry and these masses.
   /// @param s the scenario to compare with.
+  /// @return true when they match.
   bool sameGeometry(const Scenario& s) const;
 
-  /// The postures the legs reach.
+  /// @return the number of postures the legs reach.
   std::size_t size() const { return poses_.size(); }
-  /// The postures sampled, reachable or not.
+  /// @return the number of postures sampled, reachable or not.
   std::size_t sampled() const { return sampled_; }
-  /// The shoulder J5 of posture `i` [m].
   /// @param i a posture, below size().
+  /// @return the shoulder J5 of posture `i` [m].
   const Vec2& shoulder(std::size_t i) const { return poses_[i].shoulder; }
-  /// The torso CoM D of posture `i` [m].
   /// @param i a posture, below size().
+  /// @return the torso CoM D of posture `i` [m].
   const Vec2& torsoCom(std::size_t i) const { return poses_[i].D; }
-  /// The torso's forward lean in posture `i` [deg].
   /// @param i a posture, below size().
+  /// @return the torso's forward lean in posture `i` [deg].
   double leanDeg(std::size_t i) const { return poses_[i].lean_deg; }
-  /// The arm's reach from J5 to the grasp point [m].
+  /// @return the arm's reach from J5 to the grasp point [m].
   double reach() const { return reach_max_; }
 
  private:
@@ -86,24 +88,29 @@ class StaticPostures {
 
 /// The static stable reachable areas of Figs. 4 and 5 on a grid of hand cells (row-major in z).
 struct StaticReachableAreas {
-  double x0 = -0.8, z0 = 0.0, h = 0.025;  ///< grid origin and cell size [m]
-  int nx = 80, nz = 70;                   ///< cells in x and z
+  double x0 = -0.8;   ///< x of the grid's left edge [m]
+  double z0 = 0.0;    ///< z of the grid's bottom edge [m]
+  double h = 0.025;   ///< cell size [m]
+  int nx = 80;        ///< cells in x
+  int nz = 70;        ///< cells in z
   std::vector<char> reach;      ///< some posture reaches the cell's centre
   std::vector<char> free_ok;    ///< ... with the robot's own CoM over the foot (Fig. 4)
   std::vector<char> loaded_ok;  ///< ... with the common CoM over the foot, the box held there (Fig. 5)
   std::vector<char> floor_ok;   ///< per x cell, hand at z_c and the box on the floor: common CoM over [S_h, S_b]
-  std::size_t poses = 0, poses_feasible = 0;  ///< postures sampled and reached by the legs
-  /// x of the centre of column i [m].
+  std::size_t poses = 0;           ///< postures sampled
+  std::size_t poses_feasible = 0;  ///< postures the legs reach
   /// @param i a column.
+  /// @return x of the centre of column i [m].
   double cx(int i) const { return x0 + (i + 0.5) * h; }
-  /// z of the centre of row j [m].
   /// @param j a row.
+  /// @return z of the centre of row j [m].
   double cz(int j) const { return z0 + (j + 0.5) * h; }
 };
 
 /// Marks every cell some posture reaches and balances.
 /// @param s the scenario (box mass, grasp height, foot).
 /// @param postures its postures (StaticPostures(s)).
+/// @return the areas.
 StaticReachableAreas calcStaticReachableAreas(const Scenario& s, const StaticPostures& postures);
 
 }  // namespace dynlift

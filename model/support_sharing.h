@@ -41,10 +41,10 @@ enum class SupportConstraint {
 /// One constraint on the hand force \f$f_h\f$ while the box is on the floor:
 /// \f$a \cdot f_h \le b\f$, with the natural scale of its margin \f$b - a \cdot f_h\f$.
 struct SupportHalfPlane {
-  Vec2 a;
-  double b;
+  Vec2 a;    ///< the constraint's normal in force space
+  double b;  ///< its bound [N or N m]
   double scale;  ///< m_obj g for (15), (18); m_obj g d_obj for (16), (17); m_all g for (19), (20); m_all g L_foot for the foot CoP
-  SupportConstraint id;
+  SupportConstraint id;  ///< the constraint it belongs to
 };
 
 /// Every constraint of the support split, linear in \f$f_h\f$: the foot CoP (two), (15) (two),
@@ -54,11 +54,13 @@ using SupportHalfPlanes = std::array<SupportHalfPlane, 10>;
 /// @param s the scenario (foot, box geometry, friction).
 /// @param load the robot's Newton–Euler totals at this instant.
 /// @param C the grasp point (hand) in Σ.
+/// @return the ten half-planes.
 SupportHalfPlanes calcSupportHalfPlanes(const Scenario& s, const RobotLoad& load, const Vec2& C);
 
 /// The smallest normalised margin \f$\min_k (b_k - a_k \cdot f_h)/\mathrm{scale}_k\f$.
 /// @param H the half-planes.
 /// @param f_hand the hand force [N].
+/// @return the smallest margin (negative: a constraint is broken).
 double calcMinSupportMargin(const SupportHalfPlanes& H, const Vec2& f_hand);
 
 /// The minimum-force policy's result.
@@ -74,6 +76,7 @@ struct SupportSharing {
 /// @param s the scenario (foot, box geometry, friction).
 /// @param load the robot's Newton–Euler totals at this instant.
 /// @param C the grasp point (hand) in Σ.
+/// @return the split, or the least-violating one when none meets every constraint.
 SupportSharing calcSupportSharing(const Scenario& s, const RobotLoad& load, const Vec2& C);
 
 /// The max-margin split: the hand force that maximises the smallest normalised margin t,
@@ -88,6 +91,7 @@ struct MaxMarginSupport {
   std::array<double, 7> raw;     ///< the same in N or N m
 };
 /// @param H the half-planes (calcSupportHalfPlanes()).
+/// @return the optimal split.
 MaxMarginSupport calcMaxMarginSupport(const SupportHalfPlanes& H);
 
 }  // namespace dynlift

@@ -28,6 +28,7 @@ struct UprightBraking {
 /// @param r_AB distance of its CoM from B [m].
 /// @param g gravity [m/s²].
 /// @pre rate_at_upright ≠ 0; m, I_B, r_AB, g > 0.
+/// @return the brake.
 UprightBraking calcUprightBraking(double rate_at_upright, double m, double I_B, double r_AB, double g);
 
 }  // namespace dynlift
