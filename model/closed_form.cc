@@ -27,7 +27,7 @@ DesignMode parseDesignMode(const std::string& name) {
   if (name == "paper") return DesignMode::paper;
   if (name == "printed") return DesignMode::printed;
   if (name == "exact") return DesignMode::exact;
-  throw InputError("--mode = '" + name + "': must be one of paper, printed, exact");
+  throw InputError("design mode = '" + name + "': must be one of paper, printed, exact", "design mode");
 }
 
 double calcL_B(double I_allB, double m_all, double g, double r_AB, double phi_A) {

@@ -1,18 +1,35 @@
 #pragma once
 /// @file
-/// The one error type for bad input: an unreadable or invalid scenario, an unknown key, a value
-/// out of range or an infeasible geometry. The command line turns it into exit status 2 with
-/// its message as the single line on stderr.
+/// The error types that leave the library on input: bad input (InputError, exit status 2) and
+/// a numerical method that failed on input that passed validation (NumericalError, exit status
+/// 4). The command line turns each into its exit status with its message as the single line on
+/// stderr (verify/exit_code.h).
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace dynlift {
 
 /// Bad input. what() is one line naming the key, the value and the rule it broke.
+/// quantity() names the value when it is not a scenario key but an option of a computation
+/// ("sample spacing dt"): the library never names command-line flags, so a front end maps the
+/// quantity to the flag it came from.
 class InputError : public std::runtime_error {
  public:
-  explicit InputError(const std::string& message) : std::runtime_error(message) {}
+  explicit InputError(const std::string& message, std::string quantity = {})
+      : std::runtime_error(message), quantity_(std::move(quantity)) {}
+  const std::string& quantity() const { return quantity_; }
+
+ private:
+  std::string quantity_;
+};
+
+/// A numerical method failed, or produced a non-finite number, on input that passed
+/// validation. what() names the quantity and, where known, the scenario key.
+class NumericalError : public std::runtime_error {
+ public:
+  explicit NumericalError(const std::string& message) : std::runtime_error(message) {}
 };
 
 }  // namespace dynlift

@@ -15,59 +15,100 @@
 namespace dynlift {
 namespace {
 
-// One scenario value: its dotted key, where it lives in the struct, and how many numbers.
+// The physically meaningful values of one key: [lo, hi] with either end open.
+struct ValueRange {
+  double lo, hi;
+  bool lo_open, hi_open;
+};
+constexpr ValueRange positiveUpTo(double hi) { return {0, hi, true, false}; }  // (0, hi]
+constexpr ValueRange closed(double lo, double hi) { return {lo, hi, false, false}; }
+constexpr ValueRange open(double lo, double hi) { return {lo, hi, true, true}; }
+
+// Ranges shared by many keys. Lengths: a humanoid and a box are metres, not kilometres; 5 m is
+// far above any link, and keeps every square and product of the closed form far from overflow.
+constexpr double kMaxLength = 5;        // m
+constexpr double kMaxMass = 1000;       // kg
+constexpr double kMaxInertia = 1000;    // kg m²
+constexpr double kMaxFriction = 10;     // μ: rubber on rubber is ~1; 10 is a generous cap
+constexpr ValueRange kLength = positiveUpTo(kMaxLength);
+constexpr ValueRange kPosition = closed(-kMaxLength, kMaxLength);
+constexpr ValueRange kLinkMass = positiveUpTo(kMaxMass);
+constexpr ValueRange kInertia = positiveUpTo(kMaxInertia);
+constexpr ValueRange kFriction = positiveUpTo(kMaxFriction);
+constexpr ValueRange kFraction = closed(0, 1);
+constexpr ValueRange kJointAngle = open(-180, 180);
+// Smallest nonzero I_obj, and smallest I_rob, relative to I_allB (see validateScenario()).
+constexpr double kMinObjectInertiaRatio = 1e-7;
+
+// One scenario value: its dotted key, where it lives in the struct, how many numbers, its unit
+// and range (each component of an [x, z] pair in the same range) and why the range is that.
 struct Field {
   std::string key;
   double* target;
   int count;  // 1: a number; 2: an array [x, z]
   bool required;
-  bool articulated = false;  // required only when the articulated sections are present
+  bool articulated;  // required only when the articulated sections are present
+  const char* unit;
+  ValueRange range;
+  const char* reason;
 };
 
+// The one schema table: every key, its unit, its range and the reason for the range.
 std::vector<Field> bindFields(Scenario& s) {
+  constexpr bool req = true, opt = false, art = true, red = false;
   return {
-      {"world.gravity", &s.world.gravity, 1, true},
-      {"robot.mass", &s.robot.mass, 1, true},
-      {"robot.inertia", &s.robot.inertia, 1, true},
-      {"robot.heel", &s.robot.heel, 1, true},
-      {"robot.toe", &s.robot.toe, 1, true},
-      {"robot.mu_foot", &s.robot.mu_foot, 1, true},
-      {"object.mass", &s.object.mass, 1, true},
-      {"object.inertia", &s.object.inertia, 1, false},  // default 0 (point mass)
-      {"object.grasp", s.object.grasp.data(), 2, true},
-      {"object.base_length", &s.object.base_length, 1, true},
-      {"object.com_from_edge", &s.object.com_from_edge, 1, true},
-      {"object.handle", s.object.handle.data(), 2, false},  // default [x_obj, z_c]
-      {"object.mu", &s.object.mu, 1, true},
-      {"impact.torso_com", s.impact.torso_com.data(), 2, true},
-      {"impact.torso_pitch_deg", &s.impact.torso_pitch_deg, 1, true},
-      {"impact.lift_angle_deg", &s.impact.lift_angle_deg, 1, true},
-      {"preliminary.path_length", &s.preliminary.path_length, 1, true},
-      {"preliminary.finish_time", &s.preliminary.finish_time, 1, true},
-      {"legs.ankle_height", &s.legs.ankle_height, 1, true, true},
-      {"legs.shank_length", &s.legs.shank_length, 1, true, true},
-      {"legs.thigh_length", &s.legs.thigh_length, 1, true, true},
-      {"legs.foot_mass", &s.legs.foot_mass, 1, true, true},
-      {"legs.shank_mass", &s.legs.shank_mass, 1, true, true},
-      {"legs.shank_inertia", &s.legs.shank_inertia, 1, true, true},
-      {"legs.shank_com", &s.legs.shank_com, 1, true, true},
-      {"legs.thigh_mass", &s.legs.thigh_mass, 1, true, true},
-      {"legs.thigh_inertia", &s.legs.thigh_inertia, 1, true, true},
-      {"legs.thigh_com", &s.legs.thigh_com, 1, true, true},
-      {"torso.inertia", &s.torso.inertia, 1, true, true},
-      {"torso.hip", s.torso.hip.data(), 2, true, true},
-      {"torso.shoulder", s.torso.shoulder.data(), 2, true, true},
-      {"torso.chest_angle_deg", &s.torso.chest_angle_deg, 1, true, true},
-      {"arms.upper_arm_length", &s.arms.upper_arm_length, 1, true, true},
-      {"arms.forearm_length", &s.arms.forearm_length, 1, true, true},
-      {"arms.hand_length", &s.arms.hand_length, 1, true, true},
-      {"arms.wrist_angle_deg", &s.arms.wrist_angle_deg, 1, true, true},
-      {"arms.upper_arm_mass", &s.arms.upper_arm_mass, 1, true, true},
-      {"arms.upper_arm_inertia", &s.arms.upper_arm_inertia, 1, true, true},
-      {"arms.upper_arm_com", &s.arms.upper_arm_com, 1, true, true},
-      {"arms.forearm_mass", &s.arms.forearm_mass, 1, true, true},
-      {"arms.forearm_inertia", &s.arms.forearm_inertia, 1, true, true},
-      {"arms.forearm_com", &s.arms.forearm_com, 1, true, true},
+      {"world.gravity", &s.world.gravity, 1, req, red, "m/s^2", closed(0.1, 100),
+       "gravity points down, -z; below 0.1 the robot hardly presses on the floor, above 100 no robot stands"},
+      {"robot.mass", &s.robot.mass, 1, req, red, "kg", closed(1, kMaxMass), "m_rob, a humanoid's mass"},
+      {"robot.inertia", &s.robot.inertia, 1, req, red, "kg m^2", kInertia, "I_rob, an inertia about the CoM"},
+      {"robot.heel", &s.robot.heel, 1, req, red, "m", closed(-1, 1), "S_h, x of the heel; a foot is shorter than 2 m"},
+      {"robot.toe", &s.robot.toe, 1, req, red, "m", closed(-1, 1), "S_t, x of the toe; a foot is shorter than 2 m"},
+      {"robot.mu_foot", &s.robot.mu_foot, 1, req, red, "", kFriction, "a friction coefficient"},
+      {"object.mass", &s.object.mass, 1, req, red, "kg", closed(1e-3, kMaxMass),
+       "m_obj; below 1 g there is nothing to lift, and Simbody's impact factorization loses a body "
+       "lighter than ~1e-9 of the robot"},
+      {"object.inertia", &s.object.inertia, 1, opt, red, "kg m^2", closed(0, kMaxInertia),
+       "I_obj about C, 0 is a point mass (default)"},
+      {"object.grasp", s.object.grasp.data(), 2, req, red, "m", kPosition, "C, a point of the workspace"},
+      {"object.base_length", &s.object.base_length, 1, req, red, "m", kLength, "d_obj, a length"},
+      {"object.com_from_edge", &s.object.com_from_edge, 1, req, red, "m", kLength, "x_obj, a length"},
+      {"object.handle", s.object.handle.data(), 2, opt, red, "m", kPosition,
+       "the grasp point in the object frame (default [com_from_edge, grasp z])"},
+      {"object.mu", &s.object.mu, 1, req, red, "", kFriction, "a friction coefficient"},
+      {"impact.torso_com", s.impact.torso_com.data(), 2, req, red, "m", kPosition, "D, a point of the workspace"},
+      {"impact.torso_pitch_deg", &s.impact.torso_pitch_deg, 1, req, red, "deg", open(-90, 90),
+       "the torso leans less than horizontal"},
+      {"impact.lift_angle_deg", &s.impact.lift_angle_deg, 1, req, red, "deg", open(0, 180),
+       "the box is lifted upwards (90..180 is towards the robot)"},
+      {"preliminary.path_length", &s.preliminary.path_length, 1, req, red, "m", positiveUpTo(2),
+       "|r_D0D|, the torso's run-up: longer than the robot is tall is no posture"},
+      {"preliminary.finish_time", &s.preliminary.finish_time, 1, req, red, "s", closed(0.05, 30),
+       "t_f; the preliminary motion (t_f/2) spans at least 25 samples at the default 1 ms, and a motion "
+       "longer than 30 s is no dynamic lift"},
+      {"legs.ankle_height", &s.legs.ankle_height, 1, req, art, "m", kLength, "a length"},
+      {"legs.shank_length", &s.legs.shank_length, 1, req, art, "m", kLength, "a link length"},
+      {"legs.thigh_length", &s.legs.thigh_length, 1, req, art, "m", kLength, "a link length"},
+      {"legs.foot_mass", &s.legs.foot_mass, 1, req, art, "kg", kLinkMass, "a mass"},
+      {"legs.shank_mass", &s.legs.shank_mass, 1, req, art, "kg", kLinkMass, "a mass"},
+      {"legs.shank_inertia", &s.legs.shank_inertia, 1, req, art, "kg m^2", kInertia, "an inertia about the CoM"},
+      {"legs.shank_com", &s.legs.shank_com, 1, req, art, "", kFraction, "a fraction of the link from its proximal joint"},
+      {"legs.thigh_mass", &s.legs.thigh_mass, 1, req, art, "kg", kLinkMass, "a mass"},
+      {"legs.thigh_inertia", &s.legs.thigh_inertia, 1, req, art, "kg m^2", kInertia, "an inertia about the CoM"},
+      {"legs.thigh_com", &s.legs.thigh_com, 1, req, art, "", kFraction, "a fraction of the link from its proximal joint"},
+      {"torso.inertia", &s.torso.inertia, 1, req, art, "kg m^2", kInertia, "an inertia about the CoM"},
+      {"torso.hip", s.torso.hip.data(), 2, req, art, "m", kPosition, "J3 from D in the torso frame"},
+      {"torso.shoulder", s.torso.shoulder.data(), 2, req, art, "m", kPosition, "J5 from D in the torso frame"},
+      {"torso.chest_angle_deg", &s.torso.chest_angle_deg, 1, req, art, "deg", kJointAngle, "a joint angle"},
+      {"arms.upper_arm_length", &s.arms.upper_arm_length, 1, req, art, "m", kLength, "a link length"},
+      {"arms.forearm_length", &s.arms.forearm_length, 1, req, art, "m", kLength, "a link length"},
+      {"arms.hand_length", &s.arms.hand_length, 1, req, art, "m", closed(0, kMaxLength), "a length"},
+      {"arms.wrist_angle_deg", &s.arms.wrist_angle_deg, 1, req, art, "deg", kJointAngle, "a joint angle"},
+      {"arms.upper_arm_mass", &s.arms.upper_arm_mass, 1, req, art, "kg", kLinkMass, "a mass"},
+      {"arms.upper_arm_inertia", &s.arms.upper_arm_inertia, 1, req, art, "kg m^2", kInertia, "an inertia about the CoM"},
+      {"arms.upper_arm_com", &s.arms.upper_arm_com, 1, req, art, "", kFraction, "a fraction of the link from its proximal joint"},
+      {"arms.forearm_mass", &s.arms.forearm_mass, 1, req, art, "kg", kLinkMass, "a mass"},
+      {"arms.forearm_inertia", &s.arms.forearm_inertia, 1, req, art, "kg m^2", kInertia, "an inertia about the CoM"},
+      {"arms.forearm_com", &s.arms.forearm_com, 1, req, art, "", kFraction, "a fraction of the link from its proximal joint"},
   };
 }
 
@@ -149,40 +190,43 @@ void fail(const std::string& key, const std::string& value, const std::string& r
   throw InputError("invalid scenario: " + key + " = " + value + ": " + rule);
 }
 
+std::string rangeText(const ValueRange& r) {
+  return std::string(r.lo_open ? "(" : "[") + fmt(r.lo) + ", " + fmt(r.hi) + (r.hi_open ? ")" : "]");
+}
+
+bool inRange(double v, const ValueRange& r) {
+  return (r.lo_open ? v > r.lo : v >= r.lo) && (r.hi_open ? v < r.hi : v <= r.hi);
+}
+
+std::string ruleText(const Field& f) {
+  return "must be in " + rangeText(f.range) + (*f.unit ? std::string(" ") + f.unit : std::string()) +
+         (f.count == 2 ? " (each component)" : "") + " (" + f.reason + ")";
+}
+
+// A link of length L whose mass m lies along it has at most the inertia of two point masses
+// m/2 at its ends, m L²/4, about its CoM; m L² leaves room for the link's width and still
+// rejects inertias that no link of that length and mass can have.
+void checkLinkInertia(const char* key, double I, double m, double L, const char* link) {
+  if (!(I <= m * L * L))
+    fail(key, fmt(I),
+         std::string("must be <= m L^2 = ") + fmt(m * L * L) + " kg m^2 (" + link +
+             "): no link of that mass and length has a larger inertia about its CoM");
+}
+
 void validateArticulated(const Scenario& s) {
-  auto positive = [](const char* key, double v, const char* what) {
-    if (!(v > 0)) fail(key, fmt(v), std::string("must be > 0 (") + what + ")");
-  };
-  auto fraction = [](const char* key, double v) {
-    if (!(v >= 0 && v <= 1)) fail(key, fmt(v), "must be in [0, 1] (a fraction of the link from its proximal joint)");
-  };
-  positive("legs.ankle_height", s.legs.ankle_height, "a length");
-  positive("legs.shank_length", s.legs.shank_length, "a link length");
-  positive("legs.thigh_length", s.legs.thigh_length, "a link length");
-  positive("arms.upper_arm_length", s.arms.upper_arm_length, "a link length");
-  positive("arms.forearm_length", s.arms.forearm_length, "a link length");
-  if (!(s.arms.hand_length >= 0)) fail("arms.hand_length", fmt(s.arms.hand_length), "must be >= 0 (a length)");
-  positive("legs.foot_mass", s.legs.foot_mass, "a mass");
-  positive("legs.shank_mass", s.legs.shank_mass, "a mass");
-  positive("legs.thigh_mass", s.legs.thigh_mass, "a mass");
-  positive("arms.upper_arm_mass", s.arms.upper_arm_mass, "a mass");
-  positive("arms.forearm_mass", s.arms.forearm_mass, "a mass");
-  positive("legs.shank_inertia", s.legs.shank_inertia, "an inertia about the CoM");
-  positive("legs.thigh_inertia", s.legs.thigh_inertia, "an inertia about the CoM");
-  positive("torso.inertia", s.torso.inertia, "an inertia about the CoM");
-  positive("arms.upper_arm_inertia", s.arms.upper_arm_inertia, "an inertia about the CoM");
-  positive("arms.forearm_inertia", s.arms.forearm_inertia, "an inertia about the CoM");
-  fraction("legs.shank_com", s.legs.shank_com);
-  fraction("legs.thigh_com", s.legs.thigh_com);
-  fraction("arms.upper_arm_com", s.arms.upper_arm_com);
-  fraction("arms.forearm_com", s.arms.forearm_com);
   if (!(s.torsoMass() > 0))
     fail("robot.mass", fmt(s.robot.mass),
          "must exceed the limb masses (" + fmt(s.robot.mass - s.torsoMass()) + " kg): the torso keeps the rest");
-  if (!(s.torso.chest_angle_deg > -180 && s.torso.chest_angle_deg < 180))
-    fail("torso.chest_angle_deg", fmt(s.torso.chest_angle_deg), "must be in (-180, 180)");
-  if (!(s.arms.wrist_angle_deg > -180 && s.arms.wrist_angle_deg < 180))
-    fail("arms.wrist_angle_deg", fmt(s.arms.wrist_angle_deg), "must be in (-180, 180)");
+  checkLinkInertia("legs.shank_inertia", s.legs.shank_inertia, s.legs.shank_mass, s.legs.shank_length,
+                   "legs.shank_mass, legs.shank_length");
+  checkLinkInertia("legs.thigh_inertia", s.legs.thigh_inertia, s.legs.thigh_mass, s.legs.thigh_length,
+                   "legs.thigh_mass, legs.thigh_length");
+  checkLinkInertia("arms.upper_arm_inertia", s.arms.upper_arm_inertia, s.arms.upper_arm_mass,
+                   s.arms.upper_arm_length, "arms.upper_arm_mass, arms.upper_arm_length");
+  // The forearm carries the hand (J7 is held): its length reaches the grasp point.
+  checkLinkInertia("arms.forearm_inertia", s.arms.forearm_inertia, s.arms.forearm_mass,
+                   s.arms.forearm_length + s.arms.hand_length,
+                   "arms.forearm_mass, arms.forearm_length + arms.hand_length");
 }
 
 }  // namespace
@@ -192,10 +236,16 @@ const std::string& defaultScenarioToml() {
   return text;
 }
 
-std::vector<ScenarioKey> scenarioSchema() {
-  Scenario s{};
-  std::vector<ScenarioKey> keys;
-  for (const Field& f : bindFields(s)) keys.push_back({f.key, f.count});
+const std::vector<ScenarioKey>& scenarioSchema() {
+  static const std::vector<ScenarioKey> keys = [] {
+    // Defaults are the built-in scenario's values (object.inertia and object.handle included).
+    Scenario d = loadScenario("");
+    std::vector<ScenarioKey> out;
+    for (const Field& f : bindFields(d))
+      out.push_back({f.key, f.count, f.unit, f.range.lo, f.range.hi, f.range.lo_open, f.range.hi_open,
+                     {f.target[0], f.count == 2 ? f.target[1] : 0.0}, f.required, f.articulated, ruleText(f)});
+    return out;
+  }();
   return keys;
 }
 
@@ -262,6 +312,9 @@ Scenario parseScenario(const std::string& toml_text, const std::string& origin,
     const std::string key = eq == std::string::npos ? "" : o.substr(0, eq);
     if (eq == std::string::npos || key.empty() || eq + 1 == o.size())
       throw InputError("--set '" + o + "': malformed, expected KEY=VALUE (e.g. object.mass=6)");
+    // One line, one value: a newline would let the value smuggle in TOML of its own.
+    if (std::any_of(o.begin(), o.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; }))
+      throw InputError("--set '" + o + "': KEY=VALUE must be one line (no newline, tab or other control character)");
     auto it = by_key.find(key);
     if (it == by_key.end()) throw InputError(unknownKeyMessage("--set: ", key, fields));
     toml::table v;
@@ -304,24 +357,13 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
 
 void validateScenario(const Scenario& s) {
   Scenario copy = s;
-  for (const Field& f : bindFields(copy))
+  const std::vector<Field> fields = bindFields(copy);
+  for (const Field& f : fields)
     for (int i = 0; i < f.count && (!f.articulated || s.has_articulated); ++i)
       if (!std::isfinite(f.target[i])) fail(f.key, fmtField(f), "must be finite (no nan or inf)");
-
-  auto positive = [](const char* key, double v, const char* what) {
-    if (!(v > 0)) fail(key, fmt(v), std::string("must be > 0 (") + what + ")");
-  };
-  positive("world.gravity", s.world.gravity, "gravity points down, −z");
-  positive("robot.mass", s.robot.mass, "a mass");
-  positive("robot.inertia", s.robot.inertia, "an inertia about the CoM");
-  positive("robot.mu_foot", s.robot.mu_foot, "a friction coefficient");
-  positive("object.mass", s.object.mass, "a mass");
-  if (!(s.object.inertia >= 0))
-    fail("object.inertia", fmt(s.object.inertia), "must be >= 0 (0 is a point mass)");
-  positive("object.base_length", s.object.base_length, "a length");
-  positive("object.mu", s.object.mu, "a friction coefficient");
-  positive("preliminary.path_length", s.preliminary.path_length, "|r_D0D| is a length");
-  positive("preliminary.finish_time", s.preliminary.finish_time, "t_f is a duration");
+  for (const Field& f : fields)
+    for (int i = 0; i < f.count && (!f.articulated || s.has_articulated); ++i)
+      if (!inRange(f.target[i], f.range)) fail(f.key, fmtField(f), ruleText(f));
 
   if (!(s.robot.heel < s.robot.toe))
     fail("robot.heel", fmt(s.robot.heel),
@@ -348,11 +390,6 @@ void validateScenario(const Scenario& s) {
              fmt(handle_expected) + " (the model grasps at the object's CoM)");
   if (!(s.impact.torso_com.y() > 0))
     fail("impact.torso_com", fmt(s.impact.torso_com), "the torso CoM must be above the floor (z > 0)");
-  if (!(s.impact.torso_pitch_deg > -90 && s.impact.torso_pitch_deg < 90))
-    fail("impact.torso_pitch_deg", fmt(s.impact.torso_pitch_deg), "must be in (-90, 90)");
-  if (!(s.impact.lift_angle_deg > 0 && s.impact.lift_angle_deg < 180))
-    fail("impact.lift_angle_deg", fmt(s.impact.lift_angle_deg),
-         "must be in (0, 180): the box is lifted upwards (90..180 is towards the robot)");
 
   if (s.has_articulated) validateArticulated(s);
 
@@ -363,6 +400,24 @@ void validateScenario(const Scenario& s) {
     fail("impact.torso_com", fmt(s.impact.torso_com),
          "the whole-system CoM A = " + fmt(A) +
              " is not ahead of B (phi_A <= 0): nothing to lift, the pendulum has no way up");
+
+  // A box inertia far below the whole system's makes W = G M^-1 G^T of the impact numerically
+  // rank-deficient (its rotation row carries 1/I_obj). Simbody's factorization gives up near
+  // 1e-10 I_allB (measured on the default scenario at several robot and box masses); 1e-7
+  // keeps a factor 1000. A box that small is a point mass: I_obj = 0.
+  const double I_all = s.robot.inertia + s.object.inertia + s.robot.mass * (A - s.impact.torso_com).squaredNorm() +
+                       s.object.mass * (A - s.object.grasp).squaredNorm();
+  const double I_allB = I_all + m_all * A.squaredNorm();
+  if (s.object.inertia != 0 && !(s.object.inertia >= kMinObjectInertiaRatio * I_allB))
+    fail("object.inertia", fmt(s.object.inertia),
+         "must be 0 (a point mass) or >= " + fmt(kMinObjectInertiaRatio) + " I_allB = " +
+             fmt(kMinObjectInertiaRatio * I_allB) +
+             " kg m^2: a box inertia further below the whole system's makes the impact's G M^-1 G^T "
+             "numerically rank-deficient");
+  if (!(s.robot.inertia >= kMinObjectInertiaRatio * I_allB))
+    fail("robot.inertia", fmt(s.robot.inertia),
+         "must be >= " + fmt(kMinObjectInertiaRatio) + " I_allB = " + fmt(kMinObjectInertiaRatio * I_allB) +
+             " kg m^2: a torso inertia further below the whole system's makes the impact ill-conditioned");
 }
 
 }  // namespace dynlift

@@ -107,13 +107,22 @@ void validateScenario(const Scenario& scenario);
 /// @throws InputError for an unknown key, or an [x, z] key given without its component.
 void setScenarioValue(Scenario& scenario, const std::string& key, double value);
 
-/// One key of the schema: its dotted name and how many numbers it holds (1, or 2 for [x, z]).
+/// One key of the schema: its dotted name, how many numbers it holds (1, or 2 for [x, z]), its
+/// unit and the range validateScenario() holds it to (each component of a pair alike). Cross-key
+/// rules (heel < 0 < toe, the CoM over the base, link inertias <= m L^2, ...) come on top.
 struct ScenarioKey {
   std::string key;
   int count;
+  std::string unit;        ///< "" for a pure number (friction, a fraction)
+  double min, max;         ///< the range's ends
+  bool min_open, max_open;  ///< an open end excludes its value
+  std::array<double, 2> default_value;  ///< the built-in scenario's value ([1] only for pairs)
+  bool required;           ///< false: the key may be omitted (object.inertia, object.handle)
+  bool articulated;        ///< belongs to the optional [legs], [torso], [arms] sections
+  std::string rule;        ///< the range as a message says it, with its reason
 };
-/// Every scenario key, in schema order (for documentation and tests).
-std::vector<ScenarioKey> scenarioSchema();
+/// Every scenario key, in schema order (for documentation, tests and `keys` listings).
+const std::vector<ScenarioKey>& scenarioSchema();
 
 /// One key of the schema with its value in a scenario.
 struct ScenarioValue {

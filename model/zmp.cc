@@ -4,6 +4,12 @@
 
 namespace dynlift {
 
+double calcFloorReactionZ(const std::vector<BodyMotion>& bodies, double g) {
+  double f_z = 0;
+  for (const BodyMotion& b : bodies) f_z += b.m * (b.acceleration.y() + g);
+  return f_z;
+}
+
 double calcZmpX(const std::vector<BodyMotion>& bodies, double g) {
   double num = 0, den = 0;
   for (const BodyMotion& b : bodies) {

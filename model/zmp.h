@@ -22,6 +22,10 @@ struct BodyMotion {
   double omega_dot;    ///< angular acceleration, counter-clockwise [rad/s²]
 };
 
+/// The total vertical floor reaction the motion asks for, \f$\sum_i m_i (\ddot z_i + g)\f$ [N].
+/// The floor can only push: where this is ≤ 0 the bodies leave the floor (a result, not an error).
+double calcFloorReactionZ(const std::vector<BodyMotion>& bodies, double g);
+
 /// @param bodies every body resting (directly or through others) on the floor.
 /// @param g gravity [m/s²].
 /// @pre the total vertical floor reaction Σ m_i (z̈_i + g) is positive (throws std::domain_error).

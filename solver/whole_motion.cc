@@ -31,6 +31,19 @@ std::string fmt(double v) {
   return b;
 }
 
+// The floor cannot pull: a sample that asks for a vertical floor reaction ≤ 0 ends the motion.
+// Thrown inside this file only, caught by simulateWholeMotion(), which reports it as a result.
+struct LeftFloor {
+  double t;
+  const char* phase;
+  double f_z;
+};
+
+void requireFloorContact(const std::vector<BodyMotion>& bodies, double g, double t, const char* phase) {
+  const double f_z = calcFloorReactionZ(bodies, g);
+  if (!(f_z > 0)) throw LeftFloor{t, phase, f_z};
+}
+
 PointMotion rigidAboutB(const Vec2& p_impact, double delta, double omega, double alpha) {
   const Vec2 p = rotate(delta, p_impact);
   return {p, crossOmega(omega, p), crossOmega(alpha, p) - omega * omega * p};
@@ -75,7 +88,8 @@ void fillPose(MotionSample& m, const ArticulatedState& k, const PointMotion& box
 }
 
 // Box on the floor: the support is shared by the policy.
-MotionSample sampleOnFloor(const Scenario& s, const Loads& L, const Vec2& C) {
+MotionSample sampleOnFloor(const Scenario& s, const Loads& L, const Vec2& C, double t) {
+  requireFloorContact(L.all, s.world.gravity, t, "preliminary");
   MotionSample m{};
   const SupportSharing sh = calcSupportSharing(s, L.robot, C);
   m.zmp_x = calcZmpX(L.all, s.world.gravity);
@@ -88,7 +102,8 @@ MotionSample sampleOnFloor(const Scenario& s, const Loads& L, const Vec2& C) {
 }
 
 // Box in the hand: everything stands on the foot.
-MotionSample sampleLifted(const Scenario& s, const Loads& L) {
+MotionSample sampleLifted(const Scenario& s, const Loads& L, double t, const char* phase) {
+  requireFloorContact(L.all, s.world.gravity, t, phase);
   MotionSample m{};
   m.zmp_x = calcZmpX(L.all, s.world.gravity);
   m.foot_cop_x = m.zmp_x;
@@ -123,15 +138,52 @@ const char* toString(LiftOutcome o) {
     case LiftOutcome::braked_after_upright: return "braked_after_upright";
     case LiftOutcome::held_short_of_upright: return "held_short_of_upright";
     case LiftOutcome::fell_back: return "fell_back";
+    case LiftOutcome::left_floor: return "left_floor";
   }
   return "?";
 }
 
+void checkSampleSpacing(double dt, double duration, const std::string& quantity) {
+  if (!(dt > 0 && dt <= kMaxSampleSpacing))
+    throw InputError(quantity + " = " + fmt(dt) + " s: must be in (0, " + fmt(kMaxSampleSpacing) +
+                                           "] s (coarser under-samples the impact and the braking)",
+                     quantity);
+  if (duration > 0 && duration / dt > static_cast<double>(kMaxSamples))
+    throw InputError(quantity + " = " + fmt(dt) + " s: the " + fmt(duration) + " s motion would take " +
+                                           fmt(duration / dt) + " samples, above the cap of " +
+                                           std::to_string(kMaxSamples) + " samples (CSV rows): dt must be >= " +
+                                           fmt(duration / static_cast<double>(kMaxSamples)) + " s",
+                     quantity);
+}
+
+namespace {
+
+void simulateInto(WholeMotion& w, const Scenario& s, DesignMode mode, double dt);
+
+}  // namespace
+
 WholeMotion simulateWholeMotion(const Scenario& s, DesignMode mode, double dt) {
   if (!s.has_articulated)
     throw InputError("simulate: the scenario has no articulated robot: add the [legs], [torso] and [arms] sections (see data/hrp2_box.toml)");
-  if (!(dt > 0 && std::isfinite(dt))) throw InputError("--dt = " + fmt(dt) + ": must be > 0");
+  checkSampleSpacing(dt, 0);
   WholeMotion w{};
+  try {
+    simulateInto(w, s, mode, dt);
+  } catch (const LeftFloor& lf) {
+    w.outcome = LiftOutcome::left_floor;
+    w.left_floor_time = lf.t;
+    w.left_floor_phase = lf.phase;
+    w.left_floor_reaction_z = lf.f_z;
+    if (!w.impact_reached) w.zmp_before_impact = w.zmp_after_impact = 0;
+    if (!w.pendulum_reached) w.zmp_after_impact = w.zmp_before_impact;
+    w.final_angle = 0;
+  }
+  return w;
+}
+
+namespace {
+
+void simulateInto(WholeMotion& w, const Scenario& s, DesignMode mode, double dt) {
   w.design = calcDesign(s, mode);
   w.dt = dt;
   w.heel = s.robot.heel;
@@ -141,6 +193,7 @@ WholeMotion simulateWholeMotion(const Scenario& s, DesignMode mode, double dt) {
   const double g = s.world.gravity;
   const double t_imp = d.finish_time / 2;
   const PointMotion C_rest{d.C, Vec2(0, 0), Vec2(0, 0)};
+  checkSampleSpacing(dt, t_imp + kHoldDuration);
 
   // The pose at the impact fixes the model's grasp frame and pivot station.
   const ArticulatedState k_imp = solveOrThrow(s, preliminaryTorso(d, t_imp), C_rest, "impact", t_imp);
@@ -153,7 +206,7 @@ WholeMotion simulateWholeMotion(const Scenario& s, DesignMode mode, double dt) {
     const double t = n * dt;
     const ArticulatedState k = solveOrThrow(s, preliminaryTorso(d, t), C_rest, "preliminary", t);
     const Loads L = calcLoads(s, model, free_state, k, C_rest, 0, 0, 0);
-    MotionSample m = sampleOnFloor(s, L, d.C);
+    MotionSample m = sampleOnFloor(s, L, d.C, t);
     m.t = t;
     m.phase = "preliminary";
     fillPose(m, k, C_rest);
@@ -161,8 +214,10 @@ WholeMotion simulateWholeMotion(const Scenario& s, DesignMode mode, double dt) {
   }
   {
     const Loads L = calcLoads(s, model, free_state, k_imp, C_rest, 0, 0, 0);
+    requireFloorContact(L.all, g, t_imp, "preliminary");
     w.zmp_before_impact = calcZmpX(L.all, g);
   }
+  w.impact_reached = true;
 
   // --- Impact --------------------------------------------------------------------------------
   ArticulatedImpact& imp = w.impact;
@@ -187,6 +242,9 @@ WholeMotion simulateWholeMotion(const Scenario& s, DesignMode mode, double dt) {
   const double thetadot0 = -imp.omega_post;
   w.pendulum = runPendulum(pp, theta0, thetadot0);
   const double k_grav = imp.m_upper * g * r_u / imp.I_upperB;
+  // Every branch below ends within the pendulum's event, a braking of √(2/k) and the hold.
+  checkSampleSpacing(dt, t_imp + w.pendulum.event_time + std::sqrt(2 / k_grav) + kHoldDuration);
+  w.pendulum_reached = true;
 
   std::vector<double> taus;
   for (std::size_t j = n; (j * dt - t_imp) <= w.pendulum.event_time; ++j) taus.push_back(j * dt - t_imp);
@@ -200,7 +258,7 @@ WholeMotion simulateWholeMotion(const Scenario& s, DesignMode mode, double dt) {
     const PointMotion hand = rigidAboutB(d.C, delta, omega, alpha);
     const ArticulatedState k = solveOrThrow(s, tm, hand, phase, t);
     const Loads L = calcLoads(s, model, free_state, k, hand, delta, omega, alpha);
-    MotionSample m = sampleLifted(s, L);
+    MotionSample m = sampleLifted(s, L, t, phase);
     m.t = t;
     m.phase = phase;
     fillPose(m, k, hand);
@@ -267,13 +325,14 @@ WholeMotion simulateWholeMotion(const Scenario& s, DesignMode mode, double dt) {
       w.samples.push_back(upperBodyPose(theta_end, 0, 0, t, "hold"));
     }
   }
-  return w;
 }
+
+}  // namespace
 
 StaticLift simulateStaticLift(const Scenario& s, DesignMode mode, double dt, double duration) {
   if (!s.has_articulated)
     throw InputError("simulate: the scenario has no articulated robot: add the [legs], [torso] and [arms] sections (see data/hrp2_box.toml)");
-  if (!(dt > 0 && std::isfinite(dt))) throw InputError("--dt = " + fmt(dt) + ": must be > 0");
+  checkSampleSpacing(dt, duration + kHoldDuration);
   const Design d = calcDesign(s, mode);
   const double g = s.world.gravity, W = s.object.mass * g;
   const PointMotion C_rest{d.C, Vec2(0, 0), Vec2(0, 0)};
@@ -300,6 +359,12 @@ StaticLift simulateStaticLift(const Scenario& s, DesignMode mode, double dt, dou
     const double t = i * dt;
     if (t > duration + kHoldDuration) break;
     const double f_z = out.start_hand_force + std::min(t / duration, 1.0) * (W - out.start_hand_force);
+    // The foot carries the robot's weight plus the hand's reaction; the floor cannot pull it.
+    if (!(L.robot.F_rob.y() + f_z > 0)) {
+      out.left_floor = true;
+      out.left_floor_time = t;
+      break;
+    }
     MotionSample m{};
     m.t = t;
     m.phase = "static";

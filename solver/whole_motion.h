@@ -21,6 +21,7 @@
 /// Newton–Euler about B. Forces are in N in Σ (conventions §7): f_foot is the force of the
 /// foot on the floor, f_hand that of the hand on the box.
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -44,7 +45,9 @@ struct MotionSample {
   bool support_feasible;      ///< the sharing policy met every constraint
 };
 
-enum class LiftOutcome { reached_upright, braked_after_upright, held_short_of_upright, fell_back };
+/// left_floor: the motion asks for a vertical floor reaction ≤ 0 (the floor cannot pull), so the
+/// robot would leave the floor; the simulation stops at that instant (WholeMotion::left_floor_time).
+enum class LiftOutcome { reached_upright, braked_after_upright, held_short_of_upright, fell_back, left_floor };
 const char* toString(LiftOutcome outcome);
 
 /// The impact on the articulated model, measured by Simbody.
@@ -70,6 +73,21 @@ struct Braking {
   double torque = 0;              ///< braking torque about B, I_uB × deceleration [N m]
 };
 
+/// The most samples (CSV rows) one motion may have: the memory of a simulation is about 0.5 kB
+/// per sample (the sample and its CSV row), so 10^6 samples stay below 0.6 GB and ~10 s.
+constexpr std::size_t kMaxSamples = 1000000;
+/// The coarsest sample spacing [s]: coarser than 20 ms under-samples the impact's neighbourhood
+/// and the braking (tens of ms) and a 50 ms preliminary motion.
+constexpr double kMaxSampleSpacing = 0.02;
+
+/// The one rule of a sample spacing: 0 < dt ≤ kMaxSampleSpacing, and a motion of `duration`
+/// seconds sampled at dt has at most kMaxSamples samples (dt ≥ duration / kMaxSamples).
+/// @param quantity the name in the message ("sample spacing dt").
+/// @param duration the length of the sampled motion [s] (0: check the range only).
+/// @throws InputError naming the quantity (also as InputError::quantity()), the cap and the
+///         smallest allowed dt.
+void checkSampleSpacing(double dt, double duration, const std::string& quantity = "sample spacing dt");
+
 struct WholeMotion {
   Design design;
   double dt;
@@ -81,13 +99,22 @@ struct WholeMotion {
   double zmp_before_impact, zmp_after_impact;
   double final_angle;  ///< θ_A of the upper body at the end [rad]
   double heel, toe, support_front;  ///< S_h, S_t, S_b: the support lines [m]
+  /// outcome left_floor: when and in which phase the floor reaction fails, and the vertical
+  /// floor reaction the motion asks for then [N] (≤ 0). The samples end before that instant; the
+  /// impact and pendulum fields are set only if those phases were reached.
+  double left_floor_time = 0;
+  std::string left_floor_phase;
+  double left_floor_reaction_z = 0;
+  bool impact_reached = false, pendulum_reached = false;
 };
 
 /// @param s scenario with the articulated sections.
 /// @param mode design mode.
-/// @param dt sample spacing [s], > 0.
+/// @param dt sample spacing [s] (checkSampleSpacing() against the whole motion's duration).
 /// @throws InputError when the scenario has no articulated robot, or a pose is out of reach
-///         (naming the phase and the time), or the design is infeasible.
+///         (naming the phase and the time), or the design is infeasible, or dt breaks
+///         checkSampleSpacing(). A motion that leaves the floor is a result
+///         (LiftOutcome::left_floor), not an error.
 WholeMotion simulateWholeMotion(const Scenario& s, DesignMode mode, double dt = 1e-3);
 
 /// The paper's Fig. 1(b) case, quasi-statically: in the initial posture (t = 0 of the
@@ -102,6 +129,10 @@ struct StaticLift {
   double leave_time;        ///< when the foot's CoP passes the toe [s] (NaN if never)
   double leave_hand_force;  ///< vertical hand force then [N]
   double zmp_final;         ///< whole-system ZMP = common CoM [m]
+  /// The robot would leave the floor: its vertical foot force (robot weight + the hand force)
+  /// is ≤ 0 at left_floor_time (pushing down on the box harder than it weighs); the samples end there.
+  bool left_floor = false;
+  double left_floor_time = 0;
 };
 StaticLift simulateStaticLift(const Scenario& s, DesignMode mode, double dt = 1e-3,
                               double duration = 1.0);

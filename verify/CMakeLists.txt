@@ -7,6 +7,7 @@ add_library(dynlift_verify STATIC
   figures.cc
   report.cc
   optimize.cc
+  json_output.cc
   ${CMAKE_CURRENT_BINARY_DIR}/figure_scripts.cc)
 target_include_directories(dynlift_verify PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dynlift_verify PUBLIC dynlift_model dynlift_solver nlohmann_json::nlohmann_json TBB::tbb ${NLOPT_LIBRARIES})

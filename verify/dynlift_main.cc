@@ -1,9 +1,14 @@
 // The `dynlift` command line (spec/cli.md). Exit status: 0 success, 1 a verification identity
-// failed (`verify`), 2 bad input, with one line on stderr naming the key, value and rule, 3 an
-// external tool or the file system failed (`figures`, `report`: gnuplot's own message).
+// failed (`verify`, `optimize`), 2 bad input, 3 an external tool, the file system or memory
+// failed, 4 a numerical method failed on validated input (verify/exit_code.h). Every failure is
+// one line on stderr (verify/error_line.h) and nothing on stdout. Only this file names flags:
+// the library names quantities (InputError::quantity()), mapped to flags here.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
+#include <thread>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -16,6 +21,8 @@
 #include "model/closed_form.h"
 #include "model/scenario.h"
 #include "verify/design_report.h"
+#include "verify/exit_code.h"
+#include "verify/json_output.h"
 #include "verify/figures.h"
 #include "verify/optimize.h"
 #include "verify/report.h"
@@ -24,6 +31,25 @@
 #include "verify/verify_report.h"
 
 namespace {
+
+// Progress lines go to stderr, and only when it is a terminal: on failure stderr must hold
+// exactly one line, and stdout carries results only.
+std::ostream& progressStream() {
+  static std::ostream discard(nullptr);
+  return isatty(2) ? std::cerr : discard;
+}
+
+// Runs `body`; an InputError about a quantity that came from a flag is re-raised naming the flag.
+template <typename Body>
+int withFlags(const std::map<std::string, std::string>& flag_of, Body body) {
+  try {
+    return body();
+  } catch (const dynlift::InputError& e) {
+    const auto it = flag_of.find(e.quantity());
+    if (e.quantity().empty() || it == flag_of.end()) throw;
+    throw dynlift::InputError(it->second + ": " + e.what());
+  }
+}
 
 struct CommonOptions {
   std::string scenario_path;
@@ -41,14 +67,21 @@ void addCommonOptions(CLI::App* cmd, CommonOptions& o) {
   cmd->add_flag("--json", o.json, "print one JSON object instead of the table");
 }
 
+dynlift::DesignMode designMode(const CommonOptions& o) {
+  try {
+    return dynlift::parseDesignMode(o.mode);
+  } catch (const dynlift::InputError&) {
+    throw dynlift::InputError("--mode = '" + o.mode + "': must be one of paper, printed, exact");
+  }
+}
+
 int runDesign(const CommonOptions& o) {
-  const dynlift::DesignMode mode = dynlift::parseDesignMode(o.mode);
+  const dynlift::DesignMode mode = designMode(o);
   const dynlift::Scenario s = dynlift::loadScenario(o.scenario_path, o.overrides);
   const dynlift::Design d = dynlift::calcDesign(s, mode);
-  if (o.json)
-    std::cout << dynlift::toJson(d).dump(2) << "\n";
-  else
-    std::cout << dynlift::formatDesignTable(d);
+  // The JSON is checked in both forms: a number the table would print is a number of the JSON.
+  const std::string json = dynlift::checkedJson(dynlift::toJson(d), "design");
+  std::cout << (o.json ? json : dynlift::formatDesignTable(d));
   return 0;
 }
 
@@ -60,7 +93,9 @@ dynlift::CheckPerturbations parsePerturbations(const std::vector<std::string>& s
     const std::size_t eq = spec.find('=');
     try {
       if (eq == std::string::npos) throw std::invalid_argument("no =");
-      out[spec.substr(0, eq)] = std::stod(spec.substr(eq + 1));
+      const double rel = std::stod(spec.substr(eq + 1));
+      if (!std::isfinite(rel)) throw std::invalid_argument("not finite");
+      out[spec.substr(0, eq)] = rel;
     } catch (const std::exception&) {
       throw dynlift::InputError("--test-perturb '" + spec + "': malformed, expected ID=REL");
     }
@@ -69,14 +104,12 @@ dynlift::CheckPerturbations parsePerturbations(const std::vector<std::string>& s
 }
 
 int runVerify(const CommonOptions& o, const std::vector<std::string>& perturb) {
-  const dynlift::DesignMode mode = dynlift::parseDesignMode(o.mode);
+  const dynlift::DesignMode mode = designMode(o);
   const dynlift::CheckPerturbations perturbations = parsePerturbations(perturb);
   const dynlift::Scenario s = dynlift::loadScenario(o.scenario_path, o.overrides);
   const dynlift::Verification v = dynlift::calcVerification(s, mode, perturbations);
-  if (o.json)
-    std::cout << dynlift::toJson(v).dump(2) << "\n";
-  else
-    std::cout << dynlift::formatVerifyTable(v);
+  const std::string json = dynlift::checkedJson(dynlift::toJson(v), "verify");
+  std::cout << (o.json ? json : dynlift::formatVerifyTable(v));
   return v.allIdentitiesHold() ? 0 : 1;
 }
 
@@ -87,40 +120,46 @@ struct SimulateOptions {
 };
 
 int runSimulate(const CommonOptions& o, const SimulateOptions& so) {
-  const dynlift::DesignMode mode = dynlift::parseDesignMode(o.mode);
+  const dynlift::DesignMode mode = designMode(o);
   const dynlift::Scenario s = dynlift::loadScenario(o.scenario_path, o.overrides);
-  if (!(so.dt > 0) || so.dt > 0.1)
-    throw dynlift::InputError("--dt = " + std::to_string(so.dt) + ": must be in (0, 0.1] s");
-  // Everything is computed before anything is written: a rejected input leaves no file.
-  if (so.static_lift) {
-    const dynlift::StaticLift st = dynlift::simulateStaticLift(s, mode, so.dt);
-    const nlohmann::json summary = dynlift::summarize(st, s);
-    const std::string csv = dynlift::formatMotionCsv(st.samples);
-    dynlift::writeFileAtomically(so.out_dir, "static_lift.csv", csv);
-    dynlift::writeFileAtomically(so.out_dir, "static_summary.json", summary.dump(2) + "\n");
-    if (o.json)
-      std::cout << summary.dump(2) << "\n";
-    else
-      std::cout << "dynlift simulate --static: the foot's CoP "
-                << (st.zmp_left_foot ? "leaves the foot over the toe at t = " + std::to_string(st.leave_time) +
-                                           " s, when the hand force is " + std::to_string(st.leave_hand_force) +
-                                           " N (box weight " + std::to_string(s.object.mass * s.world.gravity) +
-                                           " N): a static lift is impossible"
-                                     : "stays in the foot: a static lift is possible")
-                << " (whole-system ZMP with the box lifted: " << st.zmp_final << " m, toe at " << s.robot.toe
+  return withFlags({{"sample spacing dt", "--dt"}}, [&] {
+    // Everything is computed and checked before anything is written: a rejected input leaves no file.
+    if (so.static_lift) {
+      const dynlift::StaticLift st = dynlift::simulateStaticLift(s, mode, so.dt);
+      const std::string summary = dynlift::checkedJson(dynlift::summarize(st, s), "static_summary.json");
+      const std::string csv = dynlift::formatMotionCsv(st.samples);
+      dynlift::writeFileAtomically(so.out_dir, "static_lift.csv", csv);
+      dynlift::writeFileAtomically(so.out_dir, "static_summary.json", summary);
+      if (o.json) {
+        std::cout << summary;
+        return 0;
+      }
+      std::cout << "dynlift simulate --static: ";
+      if (st.left_floor)
+        std::cout << "infeasible: the robot leaves the floor at t = " << st.left_floor_time
+                  << " s (its foot would have to pull on the floor)";
+      else
+        std::cout << "the foot's CoP "
+                  << (st.zmp_left_foot ? "leaves the foot over the toe at t = " + std::to_string(st.leave_time) +
+                                             " s, when the hand force is " + std::to_string(st.leave_hand_force) +
+                                             " N (box weight " + std::to_string(s.object.mass * s.world.gravity) +
+                                             " N): a static lift is impossible"
+                                       : "stays in the foot: a static lift is possible");
+      std::cout << " (whole-system ZMP with the box lifted: " << st.zmp_final << " m, toe at " << s.robot.toe
                 << " m)\nwrote " << so.out_dir << "/static_lift.csv, static_summary.json\n";
+      return 0;
+    }
+    const dynlift::WholeMotion w = dynlift::simulateWholeMotion(s, mode, so.dt);
+    const std::string summary = dynlift::checkedJson(dynlift::summarize(w), "summary.json");
+    const std::string csv = dynlift::formatMotionCsv(w.samples);
+    dynlift::writeFileAtomically(so.out_dir, "motion.csv", csv);
+    dynlift::writeFileAtomically(so.out_dir, "summary.json", summary);
+    if (o.json)
+      std::cout << summary;
+    else
+      std::cout << dynlift::formatSimulateSummary(w, s) << "wrote " << so.out_dir << "/motion.csv, summary.json\n";
     return 0;
-  }
-  const dynlift::WholeMotion w = dynlift::simulateWholeMotion(s, mode, so.dt);
-  const nlohmann::json summary = dynlift::summarize(w);
-  const std::string csv = dynlift::formatMotionCsv(w.samples);
-  dynlift::writeFileAtomically(so.out_dir, "motion.csv", csv);
-  dynlift::writeFileAtomically(so.out_dir, "summary.json", summary.dump(2) + "\n");
-  if (o.json)
-    std::cout << summary.dump(2) << "\n";
-  else
-    std::cout << dynlift::formatSimulateSummary(w, s) << "wrote " << so.out_dir << "/motion.csv, summary.json\n";
-  return 0;
+  });
 }
 
 struct OutputOptions {
@@ -134,28 +173,31 @@ int checkedJobs(const OutputOptions& oo) {
   return oo.jobs > 0 ? oo.jobs : dynlift::defaultJobs();
 }
 
-// With --json the progress lines go to stderr, so that stdout is one JSON object.
 int runFigures(const CommonOptions& o, const OutputOptions& oo) {
-  const dynlift::DesignMode mode = dynlift::parseDesignMode(o.mode);
+  const dynlift::DesignMode mode = designMode(o);
   const dynlift::Scenario s = dynlift::loadScenario(o.scenario_path, o.overrides);
   const int jobs = checkedJobs(oo);
-  const std::vector<std::string> names = dynlift::writeFigures(s, mode, oo.out_dir, jobs, o.json ? std::cerr : std::cout);
-  if (o.json) std::cout << nlohmann::json({{"out", oo.out_dir}, {"figures", names}}).dump(2) << "\n";
+  const std::vector<std::string> names = dynlift::writeFigures(s, mode, oo.out_dir, jobs, progressStream());
+  if (o.json)
+    std::cout << dynlift::checkedJson({{"out", oo.out_dir}, {"figures", names}}, "figures");
+  else
+    std::cout << "dynlift figures: wrote " << names.size() << " figures to " << oo.out_dir << "\n";
   return 0;
 }
 
 int runReport(const CommonOptions& o, const OutputOptions& oo) {
-  const dynlift::DesignMode mode = dynlift::parseDesignMode(o.mode);
+  const dynlift::DesignMode mode = designMode(o);
   const dynlift::Scenario s = dynlift::loadScenario(o.scenario_path, o.overrides);
   const int jobs = checkedJobs(oo);
   dynlift::RunDescription run;
   if (!o.scenario_path.empty()) run.scenario_origin = o.scenario_path;
   run.overrides = o.overrides;
-  dynlift::writeReport(s, mode, run, oo.out_dir, jobs, o.json ? std::cerr : std::cout);
+  dynlift::writeReport(s, mode, run, oo.out_dir, jobs, progressStream());
+  const std::string page = (std::filesystem::path(oo.out_dir) / "report.html").string();
   if (o.json)
-    std::cout << nlohmann::json({{"out", oo.out_dir}, {"report", (std::filesystem::path(oo.out_dir) / "report.html").string()}})
-                     .dump(2)
-              << "\n";
+    std::cout << dynlift::checkedJson({{"out", oo.out_dir}, {"report", page}}, "report");
+  else
+    std::cout << "dynlift report: wrote " << page << "\n";
   return 0;
 }
 
@@ -165,14 +207,19 @@ struct SweepOptions {
 };
 
 int runSweepCommand(const CommonOptions& o, const SweepOptions& so) {
-  const dynlift::DesignMode mode = dynlift::parseDesignMode(o.mode);
+  const dynlift::DesignMode mode = designMode(o);
   const dynlift::Scenario s = dynlift::loadScenario(o.scenario_path, o.overrides);
-  if (so.threads < 0) throw dynlift::InputError("--threads = " + std::to_string(so.threads) + ": must be >= 0 (0: every core)");
+  const unsigned cores = std::thread::hardware_concurrency();
+  const int max_threads = cores > 0 ? static_cast<int>(cores) : 1;
+  if (so.threads < 0 || so.threads > max_threads)
+    throw dynlift::InputError("--threads = " + std::to_string(so.threads) + ": must be in [0, " + std::to_string(max_threads) +
+                              "], the cores of this machine (0: every core)");
   const dynlift::SweepAxis x = dynlift::parseSweepAxis(so.x, s);
   std::optional<dynlift::SweepAxis> y;
   if (!so.y.empty()) y = dynlift::parseSweepAxis(so.y, s);
   if (y && y->key == x.key) throw dynlift::InputError("--y " + so.y + ": the same key as --x");
-  const bool tty = isatty(2) && !o.json;
+  dynlift::checkSweepGrid(x, y);
+  const bool tty = isatty(2);
   const auto progress = [tty](std::size_t done, std::size_t total) {
     if (!tty) return;
     const int width = 40, filled = static_cast<int>(width * done / total);
@@ -181,7 +228,6 @@ int runSweepCommand(const CommonOptions& o, const SweepOptions& so) {
     if (done == total) std::fprintf(stderr, "\n");
   };
   const dynlift::SweepResult r = dynlift::runSweep(s, mode, x, y, so.threads, progress);
-  dynlift::writeFileAtomically(so.out_dir, "sweep.csv", dynlift::formatSweepCsv(r));
   std::size_t counts[3] = {0, 0, 0};
   for (const dynlift::SweepPoint& p : r.points) ++counts[static_cast<int>(p.cls)];
   nlohmann::json j = {{"points", r.points.size()},
@@ -194,14 +240,20 @@ int runSweepCommand(const CommonOptions& o, const SweepOptions& so) {
                       {"mode", dynlift::toString(mode)},
                       {"x", x.key},
                       {"y", y ? y->key : ""}};
+  // Per x: whether some y lifts dynamically, and the largest such y (left out when none does).
   nlohmann::json largest = nlohmann::json::array();
-  for (const auto& [xv, yv] : dynlift::largestDynamicY(r))
-    largest.push_back({xv, std::isnan(yv) ? nlohmann::json(nullptr) : nlohmann::json(yv)});
+  for (const auto& [xv, yv] : dynlift::largestDynamicY(r)) {
+    nlohmann::json one = {{"x", xv}, {"dynamic_lift", !std::isnan(yv)}};
+    if (!std::isnan(yv)) one["largest_y"] = yv;
+    largest.push_back(one);
+  }
   if (y) j["largest_dynamic_y"] = largest;
-  dynlift::writeFileAtomically(so.out_dir, "sweep_summary.json", j.dump(2) + "\n");
+  const std::string summary = dynlift::checkedJson(j, "sweep_summary.json");
+  dynlift::writeFileAtomically(so.out_dir, "sweep.csv", dynlift::formatSweepCsv(r));
+  dynlift::writeFileAtomically(so.out_dir, "sweep_summary.json", summary);
   dynlift::drawFigures({dynlift::makeSweepHeatmapFigure(r)}, so.out_dir, 1);
   if (o.json)
-    std::cout << j.dump(2) << "\n";
+    std::cout << summary;
   else
     std::printf("dynlift sweep: %zu points in %.3f s on %d threads (%.1f us/point): %zu dynamic lift, %zu static lift, %zu infeasible\nwrote %s/sweep.csv, sweep_summary.json\n",
                 r.points.size(), r.seconds, r.threads, 1e6 * r.seconds / r.points.size(), counts[0], counts[1],
@@ -217,17 +269,26 @@ struct OptimizeCliOptions {
 // The posture search (paper §VI, future work): exact design only, since φ and t_f must follow
 // from the posture for the CoPn to stay at B. Exit 1 when the optimum fails a `verify` identity.
 int runOptimize(const CommonOptions& o, const OptimizeCliOptions& oo) {
-  if (dynlift::parseDesignMode(o.mode) != dynlift::DesignMode::exact)
+  if (designMode(o) != dynlift::DesignMode::exact)
     throw dynlift::InputError("--mode " + o.mode + ": optimize searches the exact design only (phi and t_f follow from the posture)");
   const dynlift::Scenario s = dynlift::loadScenario(o.scenario_path, o.overrides);
-  const dynlift::OptimizeResult r = dynlift::optimizePosture(s, oo.search);
-  if (!oo.out_dir.empty()) dynlift::writeOptimizeOutputs(r, oo.out_dir);
-  if (o.json)
-    std::cout << dynlift::toJson(r).dump(2) << "\n";
-  else
-    std::cout << dynlift::formatOptimizeTable(r)
-              << (oo.out_dir.empty() ? "" : "wrote " + oo.out_dir + "/optimized.toml, optimize.json, {default,optimum}/{motion.csv,summary.json}\n");
-  return r.verification.allIdentitiesHold() ? 0 : 1;
+  return withFlags({{"evaluation budget", "--max-evals"},
+                    {"sample spacing dt", "--dt"},
+                    {"search sample spacing dt", "--search-dt"},
+                    {"number of starts", "--starts"},
+                    {"minimum box height", "--min-box-height"},
+                    {"search algorithm", "--algorithm"}},
+                   [&] {
+                     const dynlift::OptimizeResult r = dynlift::optimizePosture(s, oo.search);
+                     const std::string json = dynlift::checkedJson(dynlift::toJson(r), "optimize");
+                     if (!oo.out_dir.empty()) dynlift::writeOptimizeOutputs(r, oo.out_dir);
+                     if (o.json)
+                       std::cout << json;
+                     else
+                       std::cout << dynlift::formatOptimizeTable(r)
+                                 << (oo.out_dir.empty() ? "" : "wrote " + oo.out_dir + "/optimized.toml, optimize.json, {default,optimum}/{motion.csv,summary.json}\n");
+                     return r.verification.allIdentitiesHold() ? 0 : 1;
+                   });
 }
 
 }  // namespace
@@ -282,21 +343,25 @@ int main(int argc, char** argv) {
   optimize->add_option("--search-dt", opt.search.search_dt, "sample spacing during the search [s] (default 0.005)");
   optimize->add_option("--dt", opt.search.final_dt, "sample spacing of the final scoring [s] (default 0.001)");
   optimize->add_option("--algorithm", opt.search.algorithm, "cobyla (default) | sbplx | bobyqa | neldermead | crs2 | direct | isres");
-  optimize->add_option("--min-box-height", opt.search.min_box_height,
-                       "the box must end at least this high [m] (default: as high as the given design lifts it)");
+  double min_box_height = 0;
+  CLI::Option* min_box_height_flag = optimize->add_option(
+      "--min-box-height", min_box_height, "the box must end at least this high [m] (default: as high as the given design lifts it)");
 
+  // The one place where exceptions end: each maps to its exit status and one stderr line
+  // (verify/exit_code.h); nothing reaches std::terminate.
   try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "dynlift: error: " << e.what() << " (see dynlift --help)\n";
-    return 2;
-  }
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+      return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+      return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+      std::cerr << dynlift::errorLine(std::string(e.what()) + " (see dynlift --help)");
+      return dynlift::kExitBadInput;
+    }
+    if (min_box_height_flag->count() > 0) opt.search.min_box_height = min_box_height;
 
-  try {
     if (design->parsed()) return runDesign(design_opts);
     if (verify->parsed()) return runVerify(verify_opts, perturb);
     if (simulate->parsed()) return runSimulate(simulate_opts, sim);
@@ -304,15 +369,12 @@ int main(int argc, char** argv) {
     if (figures->parsed()) return runFigures(figures_opts, figures_out);
     if (report->parsed()) return runReport(report_opts, report_out);
     if (optimize->parsed()) return runOptimize(optimize_opts, opt);
-  } catch (const dynlift::InputError& e) {
-    std::cerr << "dynlift: error: " << e.what() << "\n";
-    return 2;
-  } catch (const dynlift::ToolError& e) {
-    std::cerr << "dynlift: error: " << e.what() << "\n";
-    return 3;
-  } catch (const std::filesystem::filesystem_error& e) {
-    std::cerr << "dynlift: error: " << e.what() << "\n";
-    return 3;
+  } catch (...) {
+    std::string line;
+    const int code = dynlift::exitCodeFor(std::current_exception(), line);
+    std::cout.flush();
+    std::cerr << line << std::flush;
+    return code;
   }
-  return 2;
+  return dynlift::kExitBadInput;
 }

@@ -891,6 +891,17 @@ Study runStudy(const Scenario& scenario, DesignMode mode,
       if (r.mode == mode) throw;
       r.motion_error = e.what();
     }
+    // A motion that leaves the floor is a result; the figures of the lift need a whole one.
+    if (r.motion && r.motion->outcome == LiftOutcome::left_floor) {
+      char why[160];
+      std::snprintf(why, sizeof why, "the robot leaves the floor at t = %.4g s (%s phase)", r.motion->left_floor_time,
+                    r.motion->left_floor_phase.c_str());
+      if (r.mode == mode)
+        throw InputError(std::string("mode ") + toString(mode) + ": infeasible: " + why +
+                         ", so there is no whole lift to draw (dynlift simulate reports it)");
+      r.motion_error = why;
+      r.motion.reset();
+    }
   }
   say("simulate (paper, printed, exact)");
   st.static_lift = simulateStaticLift(scenario, mode, st.dt);

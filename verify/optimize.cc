@@ -12,6 +12,7 @@
 #include <nlopt.hpp>
 
 #include "verify/design_report.h"
+#include "verify/json_output.h"
 #include "verify/simulate_report.h"
 #include "verify/verify_report.h"
 
@@ -533,13 +534,16 @@ PostureMargins evaluatePosture(const Scenario& s, double dt, WholeMotion* w_out)
 
 OptimizeResult optimizePosture(const Scenario& s, const OptimizeOptions& o) {
   if (o.max_evaluations < 1 || o.max_evaluations > 100000)
-    throw InputError("--max-evals = " + std::to_string(o.max_evaluations) + ": must be in [1, 100000]");
-  if (!(o.search_dt > 0 && o.search_dt <= 0.02))
-    throw InputError("--search-dt = " + fmt(o.search_dt) + ": must be in (0, 0.02] s");
-  if (!(o.final_dt > 0 && o.final_dt <= 0.02))
-    throw InputError("--dt = " + fmt(o.final_dt) + ": must be in (0, 0.02] s");
+    throw InputError("evaluation budget = " + std::to_string(o.max_evaluations) + ": must be in [1, 100000] simulations",
+                     "evaluation budget");
+  checkSampleSpacing(o.search_dt, 0, "search sample spacing dt");
+  checkSampleSpacing(o.final_dt, 0, "sample spacing dt");
   if (o.starts < 1 || o.starts > 16)
-    throw InputError("--starts = " + std::to_string(o.starts) + ": must be in [1, 16]");
+    throw InputError("number of starts = " + std::to_string(o.starts) + ": must be in [1, 16]", "number of starts");
+  if (o.min_box_height && !(std::isfinite(*o.min_box_height) && *o.min_box_height >= 0 && *o.min_box_height <= 5))
+    throw InputError("minimum box height = " + fmt(*o.min_box_height) +
+                         " m: must be a finite height in [0, 5] m (the box ends above the floor, within the workspace)",
+                     "minimum box height");
   if (!s.has_articulated)
     throw InputError("optimize: the scenario has no articulated robot: add the [legs], [torso] and [arms] sections (see data/hrp2_box.toml)");
   const auto t0 = std::chrono::steady_clock::now();
@@ -560,8 +564,9 @@ OptimizeResult optimizePosture(const Scenario& s, const OptimizeOptions& o) {
   const std::map<std::string, nlopt::algorithm> global = {
       {"crs2", nlopt::GN_CRS2_LM}, {"direct", nlopt::GN_DIRECT_L}, {"isres", nlopt::GN_ISRES}};
   if (o.algorithm != "cobyla" && !local.count(o.algorithm) && !global.count(o.algorithm))
-    throw InputError("--algorithm = " + o.algorithm + ": must be cobyla, sbplx, bobyqa, neldermead, crs2, direct or isres");
-  r.required_box_height = std::isnan(o.min_box_height) ? r.start_margins.box_height_end : o.min_box_height;
+    throw InputError("search algorithm = '" + o.algorithm + "': must be cobyla, sbplx, bobyqa, neldermead, crs2, direct or isres",
+                     "search algorithm");
+  r.required_box_height = o.min_box_height ? *o.min_box_height : r.start_margins.box_height_end;
   Search search(s, r.bounds, o, u0, r.required_box_height);
   search.at(u0.data());
   nlopt::srand(o.seed);
@@ -653,7 +658,11 @@ std::string formatScenarioToml(const Scenario& s, const std::string& header) {
 
 namespace {
 
-nlohmann::json numberOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+// A value that does not apply (NaN: a margin without a time, a constraint that never applied)
+// is left out of its object, never written as null.
+void setIfFinite(nlohmann::json& j, const std::string& key, double v) {
+  if (std::isfinite(v)) j[key] = v;
+}
 
 nlohmann::json variablesJson(const PostureVariables& x) {
   return {{"torso_com", toJson(x.torso_com)}, {"torso_pitch_deg", x.torso_pitch_deg}, {"path_length", x.path_length}};
@@ -671,14 +680,18 @@ nlohmann::json toJson(const PostureMargins& m) {
   }
   j["worst"] = m.worst;
   j["binding"] = m.binding;
-  j["binding_time"] = numberOrNull(m.binding_time);
+  setIfFinite(j, "binding_time", m.binding_time);
   nlohmann::json margins = nlohmann::json::object();
-  for (const NamedMargin& nm : m.margins)
-    margins[nm.id] = {{"value", numberOrNull(nm.value)}, {"raw", numberOrNull(nm.raw)}, {"unit", nm.unit},
-                      {"time", numberOrNull(nm.time)}, {"what", nm.what}};
+  for (const NamedMargin& nm : m.margins) {
+    nlohmann::json one = {{"unit", nm.unit}, {"what", nm.what}};
+    setIfFinite(one, "value", nm.value);
+    setIfFinite(one, "raw", nm.raw);
+    setIfFinite(one, "time", nm.time);
+    margins[nm.id] = one;
+  }
   j["margins"] = margins;
   nlohmann::json policy = nlohmann::json::object();
-  for (int i = 0; i < 6; ++i) policy[std::to_string(15 + i)] = numberOrNull(m.policy_min[i]);
+  for (int i = 0; i < 6; ++i) setIfFinite(policy, std::to_string(15 + i), m.policy_min[i]);
   j["policy_min_margins"] = policy;
   j["policy_infeasible_samples"] = m.policy_infeasible_samples;
   j["split_infeasible_samples"] = m.split_infeasible_samples;
@@ -704,7 +717,7 @@ nlohmann::json toJson(const OptimizeResult& r) {
   j["dt"] = r.options.final_dt;
   j["search_worst"] = r.search_worst;
   j["leximin_held"] = r.leximin_held;
-  j["leximin_value"] = numberOrNull(r.leximin_value);
+  setIfFinite(j, "leximin_value", r.leximin_value);
   j["required_box_height"] = r.required_box_height;
   j["box_height_met"] = r.box_height_met;
   j["wall_time"] = r.wall_time;
@@ -794,13 +807,17 @@ void writeOptimizeOutputs(const OptimizeResult& r, const std::string& dir) {
                 "so that --mode paper reproduces the same motion. Every other value is the input scenario's.\n"
                 "Check it with: dynlift verify --mode exact --scenario optimized.toml",
                 r.optimum_margins.worst, r.optimum_margins.binding.c_str(), r.start_margins.worst);
+  // Every document is checked before the first file is written.
+  const std::string optimize_json = checkedJson(toJson(r), "optimize.json");
+  const std::string default_summary = checkedJson(summarize(r.start_motion), "default/summary.json");
+  const std::string optimum_summary = checkedJson(summarize(r.optimum_motion), "optimum/summary.json");
   writeFileAtomically(dir, "optimized.toml", formatScenarioToml(r.optimum, head));
-  writeFileAtomically(dir, "optimize.json", toJson(r).dump(2) + "\n");
+  writeFileAtomically(dir, "optimize.json", optimize_json);
   const std::string sep = "/";
   writeFileAtomically(dir + sep + "default", "motion.csv", formatMotionCsv(r.start_motion.samples));
-  writeFileAtomically(dir + sep + "default", "summary.json", summarize(r.start_motion).dump(2) + "\n");
+  writeFileAtomically(dir + sep + "default", "summary.json", default_summary);
   writeFileAtomically(dir + sep + "optimum", "motion.csv", formatMotionCsv(r.optimum_motion.samples));
-  writeFileAtomically(dir + sep + "optimum", "summary.json", summarize(r.optimum_motion).dump(2) + "\n");
+  writeFileAtomically(dir + sep + "optimum", "summary.json", optimum_summary);
 }
 
 }  // namespace dynlift

@@ -36,6 +36,7 @@
 
 #include <array>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -151,9 +152,9 @@ struct OptimizeOptions {
   std::string algorithm = "cobyla";
   unsigned seed = 20070410;    ///< NLopt's random seed (the stochastic global stages)
   /// The task (paper Fig. 10: the hand ends at C_s, z_lift): the box must end at least this high
-  /// [m]. NaN: as high as the starting design's simulated lift takes it. Without it the widest
-  /// margins belong to postures that hardly lift at all (A barely ahead of B, φ_A → 0).
-  double min_box_height = std::numeric_limits<double>::quiet_NaN();
+  /// [m], in [0, 5]. Unset: as high as the starting design's simulated lift takes it. Without it
+  /// the widest margins belong to postures that hardly lift at all (A barely ahead of B, φ_A → 0).
+  std::optional<double> min_box_height;
 };
 
 struct OptimizeResult {
@@ -175,7 +176,9 @@ struct OptimizeResult {
 };
 
 /// The posture search.
-/// @throws InputError when the options are out of range, the scenario has no articulated
+/// @throws InputError when the options are out of range (InputError::quantity() names the
+///         option: "evaluation budget", "sample spacing dt", "search sample spacing dt",
+///         "number of starts", "minimum box height", "search algorithm"), the scenario has no articulated
 ///         robot, or the starting design itself cannot be simulated.
 OptimizeResult optimizePosture(const Scenario& s, const OptimizeOptions& options = {});
 

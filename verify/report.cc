@@ -15,6 +15,7 @@
 
 #include "model/cam_curve.h"
 #include "verify/design_report.h"
+#include "verify/json_output.h"
 #include "verify/simulate_report.h"
 #include "verify/verify_report.h"
 
@@ -613,6 +614,8 @@ void writeExactSection(Doc& doc, const Study& st) {
 std::string failureReason(const nlohmann::json& j) {
   std::string why;
   if (j["outcome"].get<std::string>() == "fell_back") why += ", the pendulum falls back";
+  if (j.contains("left_floor_time"))
+    why += ", infeasible: the robot leaves the floor at t = " + num(j["left_floor_time"].get<double>(), "%.4g") + " s";
   if (!j["zmp_inside_support"].get<bool>()) why += ", the ZMP leaves the support";
   if (!j["constraints_hold"].get<bool>()) why += ", no hand force meets (15)-(20) at some samples";
   return ": the lift fails" + (why.empty() ? std::string() : " (" + why.substr(2) + ")");
@@ -640,9 +643,15 @@ void writeSimulateSection(Doc& doc, const Study& st) {
     }
     const WholeMotion& w = *r.motion;
     const nlohmann::json j = summarize(w);
+    if (!j.contains("zmp_range_preliminary") || !j.contains("zmp_range_after")) {
+      rows.push_back({toString(m), std::string(toString(w.outcome)) + ": the lift fails", "", "", "", "", ""});
+      continue;
+    }
     std::string margins;
-    for (auto& [k, v] : j["min_margins"].items())
-      margins += "(" + k + ") " + (v.is_null() ? std::string("n/a") : num(v.get<double>(), "%.3g")) + " ";
+    for (int c = 15; c <= 20; ++c) {
+      const std::string k = std::to_string(c);
+      margins += "(" + k + ") " + (j["min_margins"].contains(k) ? num(j["min_margins"][k].get<double>(), "%.3g") : std::string("n/a")) + " ";
+    }
     rows.push_back({toString(m),
                     std::string(toString(w.outcome)) + (j["success"].get<bool>() ? ": the lift succeeds" : failureReason(j)),
                     "[" + num(j["zmp_range_preliminary"][0].get<double>(), "%.3f") + ", " +
@@ -825,15 +834,15 @@ void writeReport(const Scenario& scenario, DesignMode mode, const RunDescription
   for (DesignMode m : kModeList) {
     const auto& r = st.run(m);
     if (!r.verification) continue;
-    writeFileAtomically(root + "/design", std::string(toString(m)) + ".json", toJson(r.verification->design).dump(2) + "\n");
-    writeFileAtomically(root + "/verify", std::string(toString(m)) + ".json", toJson(*r.verification).dump(2) + "\n");
+    writeFileAtomically(root + "/design", std::string(toString(m)) + ".json", checkedJson(toJson(r.verification->design), "design/" + std::string(toString(m)) + ".json"));
+    writeFileAtomically(root + "/verify", std::string(toString(m)) + ".json", checkedJson(toJson(*r.verification), "verify/" + std::string(toString(m)) + ".json"));
     if (!r.motion) continue;
     const std::string dir = root + "/simulate/" + toString(m);
     writeFileAtomically(dir, "motion.csv", formatMotionCsv(r.motion->samples));
-    writeFileAtomically(dir, "summary.json", summarize(*r.motion).dump(2) + "\n");
+    writeFileAtomically(dir, "summary.json", checkedJson(summarize(*r.motion), "simulate/" + std::string(toString(m)) + "/summary.json"));
   }
   writeFileAtomically(root + "/simulate/static", "static_lift.csv", formatMotionCsv(st.static_lift->samples));
-  writeFileAtomically(root + "/simulate/static", "static_summary.json", summarize(*st.static_lift, scenario).dump(2) + "\n");
+  writeFileAtomically(root + "/simulate/static", "static_summary.json", checkedJson(summarize(*st.static_lift, scenario), "simulate/static/static_summary.json"));
   say("JSON and CSV outputs written");
   std::vector<FigureData> figs = calcFigureData(st);
   figs.push_back(makeFeasibilityMapFigure(runFeasibilityMap(scenario), scenario));

@@ -39,8 +39,10 @@ nlohmann::json minMargins(const std::vector<MotionSample>& samples) {
     for (int i = 0; i < 6; ++i)
       if (!std::isnan(v[i])) m[i] = std::min(m[i], v[i]);
   }
-  nlohmann::json j;
-  for (int i = 0; i < 6; ++i) j[std::to_string(15 + i)] = std::isinf(m[i]) ? nlohmann::json(nullptr) : nlohmann::json(m[i]);
+  // A constraint that never applied (no sample had it) is left out, never written as null.
+  nlohmann::json j = nlohmann::json::object();
+  for (int i = 0; i < 6; ++i)
+    if (!std::isinf(m[i])) j[std::to_string(15 + i)] = m[i];
   return j;
 }
 
@@ -87,6 +89,11 @@ nlohmann::json summarize(const WholeMotion& w) {
   nlohmann::json j;
   j["mode"] = toString(w.design.mode);
   j["outcome"] = toString(w.outcome);
+  if (w.outcome == LiftOutcome::left_floor) {
+    j["left_floor_time"] = w.left_floor_time;
+    j["left_floor_phase"] = w.left_floor_phase;
+    j["left_floor_reaction_z"] = w.left_floor_reaction_z;
+  }
   bool zmp_inside = true;
   for (const MotionSample& m : w.samples) {
     const bool on_floor = std::string(m.phase) == "preliminary";
@@ -94,19 +101,22 @@ nlohmann::json summarize(const WholeMotion& w) {
   }
   j["zmp_inside_support"] = zmp_inside;
   j["constraints_hold"] = infeasible == 0;
-  j["success"] = w.outcome != LiftOutcome::fell_back && zmp_inside && infeasible == 0;
+  j["success"] = w.outcome != LiftOutcome::fell_back && w.outcome != LiftOutcome::left_floor && zmp_inside &&
+                 infeasible == 0;
   j["rigid_during_impact"] =
       "arms (J5, J6; J4 and J7 are always fixed), the grasp, and the torso's point at B; the leg joints follow";
-  j["zmp_range_preliminary"] = pre.json();
-  j["zmp_range_after"] = after.json();
-  j["zmp_jump_at_impact"] = w.zmp_after_impact - w.zmp_before_impact;
-  j["foot_impulse"] = toJson(i.foot_impulse);
+  // A range no sample fell in (a motion that left the floor before that phase) is left out.
+  if (pre.lo <= pre.hi) j["zmp_range_preliminary"] = pre.json();
+  if (after.lo <= after.hi) j["zmp_range_after"] = after.json();
   j["min_margins"] = minMargins(w.samples);
-  j["arm_stretch_at_impact"] = i.arm_stretch;
   j["samples"] = w.samples.size();
   j["dt"] = w.dt;
   j["samples_support_infeasible"] = infeasible;
   j["final_angle"] = w.final_angle;
+  if (w.outcome == LiftOutcome::left_floor && !w.pendulum_reached) return j;
+  j["zmp_jump_at_impact"] = w.zmp_after_impact - w.zmp_before_impact;
+  j["foot_impulse"] = toJson(i.foot_impulse);
+  j["arm_stretch_at_impact"] = i.arm_stretch;
   j["impact"] = {{"linear_momentum_pre", toJson(i.linear_momentum_pre)},
                  {"linear_momentum_post", toJson(i.linear_momentum_post)},
                  {"L_B_pre", i.L_B_pre},
@@ -136,8 +146,13 @@ nlohmann::json summarize(const StaticLift& st, const Scenario& s) {
   nlohmann::json j;
   j["static_lift_possible"] = !st.zmp_left_foot;
   j["zmp_leaves_foot"] = st.zmp_left_foot;
-  j["leave_time"] = std::isnan(st.leave_time) ? nlohmann::json(nullptr) : nlohmann::json(st.leave_time);
-  j["leave_hand_force_z"] = std::isnan(st.leave_hand_force) ? nlohmann::json(nullptr) : nlohmann::json(st.leave_hand_force);
+  // When the CoP never leaves the foot there is no time and no force to give: left out.
+  if (st.zmp_left_foot) {
+    j["leave_time"] = st.leave_time;
+    j["leave_hand_force_z"] = st.leave_hand_force;
+  }
+  j["left_floor"] = st.left_floor;
+  if (st.left_floor) j["left_floor_time"] = st.left_floor_time;
   j["start_hand_force_z"] = st.start_hand_force;
   j["box_weight"] = s.object.mass * s.world.gravity;
   j["toe"] = s.robot.toe;
@@ -152,26 +167,40 @@ std::string formatSimulateSummary(const WholeMotion& w, const Scenario& s) {
   char buf[1024];
   std::string out = std::string("dynlift simulate (mode ") + toString(w.design.mode) + "): " + toString(w.outcome) +
                     (j["success"].get<bool>() ? "  -- the lift succeeds\n" : "  -- THE LIFT FAILS\n");
+  if (w.outcome == LiftOutcome::left_floor) {
+    std::snprintf(buf, sizeof buf,
+                  "  infeasible: the robot leaves the floor at t = %.4g s (%s phase): the motion asks for a vertical "
+                  "floor reaction of %.4g N, and the floor cannot pull\n",
+                  w.left_floor_time, w.left_floor_phase.c_str(), w.left_floor_reaction_z);
+    out += buf;
+    if (!w.pendulum_reached) return out;
+  }
   if (!j["zmp_inside_support"].get<bool>()) out += "  the whole-system ZMP leaves the support area\n";
   if (!j["constraints_hold"].get<bool>())
     out += "  no hand force meets (15)-(20) with the foot CoP in the foot at " +
            std::to_string(j["samples_support_infeasible"].get<int>()) + " samples\n";
+  // A phase the motion did not reach (it left the floor first) has no ZMP range.
+  const auto range = [&j](const char* key) {
+    if (!j.contains(key)) return std::string("none (not reached)");
+    char r[64];
+    std::snprintf(r, sizeof r, "[%.4f, %.4f] m", j[key][0].get<double>(), j[key][1].get<double>());
+    return std::string(r);
+  };
   std::snprintf(buf, sizeof buf,
-                "  ZMP, preliminary: [%.4f, %.4f] m   (support [S_h, S_b] = [%.4f, %.4f])\n"
-                "  ZMP, after impact: [%.4f, %.4f] m  (foot [S_h, S_t] = [%.4f, %.4f])\n"
+                "  ZMP, preliminary: %s   (support [S_h, S_b] = [%.4f, %.4f])\n"
+                "  ZMP, after impact: %s  (foot [S_h, S_t] = [%.4f, %.4f])\n"
                 "  ZMP jump at impact: %.3g m; foot impulse [%.4g, %.4g] N s\n"
                 "  arm stretch at impact: %.4f of full reach\n",
-                j["zmp_range_preliminary"][0].get<double>(), j["zmp_range_preliminary"][1].get<double>(),
-                s.robot.heel, s.objectFarEdgeX(), j["zmp_range_after"][0].get<double>(),
-                j["zmp_range_after"][1].get<double>(), s.robot.heel, s.robot.toe,
-                j["zmp_jump_at_impact"].get<double>(), w.impact.foot_impulse.x(), w.impact.foot_impulse.y(),
-                w.impact.arm_stretch);
+                range("zmp_range_preliminary").c_str(), s.robot.heel, s.objectFarEdgeX(),
+                range("zmp_range_after").c_str(), s.robot.heel, s.robot.toe, j["zmp_jump_at_impact"].get<double>(),
+                w.impact.foot_impulse.x(), w.impact.foot_impulse.y(), w.impact.arm_stretch);
   out += buf;
   out += "  smallest margins:";
-  for (auto& [k, v] : j["min_margins"].items()) {
+  for (int c = 15; c <= 20; ++c) {
     char val[32] = "n/a";
-    if (!v.is_null()) std::snprintf(val, sizeof val, "%.4g", v.get<double>());
-    std::snprintf(buf, sizeof buf, " (%s) %s", k.c_str(), val);
+    const nlohmann::json& mm = j["min_margins"];
+    if (mm.contains(std::to_string(c))) std::snprintf(val, sizeof val, "%.4g", mm[std::to_string(c)].get<double>());
+    std::snprintf(buf, sizeof buf, " (%d) %s", c, val);
     out += buf;
   }
   out += "\n";

@@ -80,7 +80,8 @@ SweepAxis parseSweepAxis(const std::string& spec, const Scenario& base) {
     const long nl = std::stol(n, &used);
     if (used != n.size()) throw std::invalid_argument(n);
     if (nl < 1) throw InputError("sweep axis '" + spec + "': N = " + n + ": must be >= 1");
-    if (nl > 1000000) throw InputError("sweep axis '" + spec + "': N = " + n + ": must be <= 1000000");
+    if (nl > static_cast<long>(kMaxSweepPoints))
+      throw InputError("sweep axis '" + spec + "': N = " + n + ": must be <= " + std::to_string(kMaxSweepPoints));
     a.n = static_cast<int>(nl);
   } catch (const InputError&) {
     throw;
@@ -107,7 +108,7 @@ SweepPoint evaluateSweepPoint(const Scenario& s, DesignMode mode, SweepWorkspace
   try {
     validateScenario(s);
     d = calcDesign(s, mode);
-  } catch (const InputError& e) {
+  } catch (const std::runtime_error& e) {  // InputError, NumericalError
     // The static check needs only D0; without a design there is no D0, hence no static lift.
     return failed(p, std::string("invalid: ") + e.what());
   }
@@ -136,9 +137,11 @@ SweepPoint evaluateSweepPoint(const Scenario& s, DesignMode mode, SweepWorkspace
                           d.m_rob * g * ts.position.x()};
     const SupportSharing sh = calcSupportSharing(s, L, d.C);
     sharing_ok = sharing_ok && sh.feasible;
-    const double z = calcZmpX({{d.m_rob, d.I_rob, ts.position, ts.acceleration, ts.alpha_dot},
-                               {d.m_obj, d.I_obj, d.C, Vec2(0, 0), 0}},
-                              g);
+    const std::vector<BodyMotion> bodies = {{d.m_rob, d.I_rob, ts.position, ts.acceleration, ts.alpha_dot},
+                                            {d.m_obj, d.I_obj, d.C, Vec2(0, 0), 0}};
+    // The floor cannot pull: a motion that asks it to is infeasible, and that is a result.
+    if (!(calcFloorReactionZ(bodies, g) > 0)) return failed(p, "the robot leaves the floor at t = " + fmt(t) + " s");
+    const double z = calcZmpX(bodies, g);
     zmin = std::min(zmin, z);
     zmax = std::max(zmax, z);
     const Vec2 f_foot = sh.f_foot;
@@ -206,9 +209,19 @@ SweepPoint evaluateSweepPoint(const Scenario& s, DesignMode mode, SweepWorkspace
   return p;
 }
 
+void checkSweepGrid(const SweepAxis& x, const std::optional<SweepAxis>& y) {
+  const double total = static_cast<double>(x.n) * (y ? y->n : 1);
+  if (total > static_cast<double>(kMaxSweepPoints))
+    throw InputError("sweep grid " + x.key + " (" + std::to_string(x.n) + ")" +
+                     (y ? " x " + y->key + " (" + std::to_string(y->n) + ")" : std::string()) + " = " + fmt(total) +
+                     " points: must be at most " + std::to_string(kMaxSweepPoints) +
+                     " points (about 0.5 kB and 0.3 ms of one core each)");
+}
+
 SweepResult runSweep(const Scenario& base, DesignMode mode, const SweepAxis& x,
                      const std::optional<SweepAxis>& y, int threads,
                      const std::function<void(std::size_t, std::size_t)>& progress) {
+  checkSweepGrid(x, y);
   SweepResult r{x, y, mode, {}, 0, 0};
   const int ny = y ? y->n : 1;
   const std::size_t total = static_cast<std::size_t>(x.n) * ny;

@@ -34,8 +34,17 @@ struct SweepAxis {
   double value(int i) const { return n == 1 ? from : from + (to - from) * i / (n - 1); }
 };
 
-/// @throws InputError naming the spec and the rule (unknown key, N < 1, FROM > TO, not finite).
+/// The most points a sweep may have. A point costs about 0.3 ms of one core (Simbody's impact
+/// on a new scenario, the CVODE pendulum) and about 0.5 kB (the point and its CSV row), so 10^6
+/// points stay below ~0.5 GB and ~3 min on 2 cores; 10^7 would not.
+constexpr std::size_t kMaxSweepPoints = 1000000;
+
+/// @throws InputError naming the spec and the rule (unknown key, N < 1, N > kMaxSweepPoints,
+///         FROM > TO, not finite).
 SweepAxis parseSweepAxis(const std::string& spec, const Scenario& base);
+
+/// @throws InputError when the grid has more than kMaxSweepPoints points (naming the cap).
+void checkSweepGrid(const SweepAxis& x, const std::optional<SweepAxis>& y);
 
 enum class PointClass { dynamic_lift, static_lift, infeasible };
 const char* toString(PointClass c);
