@@ -314,7 +314,9 @@ Scenario parseScenario(const std::string& toml_text, const std::string& origin,
       throw InputError("--set '" + o + "': malformed, expected KEY=VALUE (e.g. object.mass=6)");
     // One line, one value: a newline would let the value smuggle in TOML of its own.
     if (std::any_of(o.begin(), o.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; }))
-      throw InputError("--set '" + o + "': KEY=VALUE must be one line (no newline, tab or other control character)");
+      throw InputError("--set '" +
+                       o.substr(0, std::find_if(o.begin(), o.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; }) - o.begin()) +
+                       "...': KEY=VALUE must be one line (no newline, tab or other control character)");
     auto it = by_key.find(key);
     if (it == by_key.end()) throw InputError(unknownKeyMessage("--set: ", key, fields));
     toml::table v;

@@ -10,6 +10,8 @@
 
 #include <Eigen/Dense>
 
+#include "model/input_error.h"
+
 namespace dynlift {
 namespace {
 
@@ -153,12 +155,12 @@ ImpactSolver::ImpulseSolution ImpactSolver::solvePlasticImpact(Entry& entry,
   // exceeded 1/impulseRankTolerance(m), which happens for I_obj > 0 many orders of magnitude
   // below the other inertias (its spin row of M⁻¹ dominates W). Refuse rather than report it.
   if (!(out.constraint_error_post <= kResidualFailure * maxAbs(verr))) {
-    throw std::runtime_error(
-        "ImpactSolver: the impulse solve did not satisfy the constraints (residual " +
+    throw NumericalError(
+        "impact: the impulse solve did not satisfy the constraints (residual " +
         std::to_string(out.constraint_error_post) + " of a pre-impact violation " +
         std::to_string(maxAbs(verr)) +
         "): Simbody judged G M^-1 G^T rank-deficient; an I_obj far below the other inertias "
-        "does this, use I_obj = 0 for a point mass");
+        "(scenario key object.inertia) does this, use I_obj = 0 for a point mass");
   }
   return out;
 }

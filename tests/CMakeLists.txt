@@ -41,3 +41,8 @@ dynlift_test(figures_test dynlift_verify PNG::PNG EXPAT::EXPAT nlohmann_json::nl
 add_dependencies(figures_test dynlift)
 dynlift_test(report_test dynlift_verify PNG::PNG EXPAT::EXPAT nlohmann_json::nlohmann_json)
 add_dependencies(report_test dynlift)
+
+# Hostile input through the real binary (exit status, one stderr line, no stdout, no folder),
+# the exception-to-exit-status mapping, and seeded random overrides through the library.
+dynlift_test(hostile_input_test dynlift_verify nlohmann_json::nlohmann_json)
+add_dependencies(hostile_input_test dynlift)

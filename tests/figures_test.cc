@@ -70,7 +70,8 @@ class FiguresCommand : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new std::string(tempDir("figures") + "/out");
-    result_ = new testing::CommandResult(runDynlift("figures --out " + *dir_));
+    // On a terminal, so that any gnuplot warning (a progress-stream line) is shown.
+    result_ = new testing::CommandResult(testing::runDynliftOnTty("figures --out " + *dir_));
   }
   static void TearDownTestSuite() {
     std::error_code ec;

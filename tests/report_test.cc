@@ -97,7 +97,8 @@ class ReportCommand : public ::testing::Test {
     parent_ = new std::string(tempDir("report"));
     dir_ = new std::string(*parent_ + "/rep");
     const auto t0 = std::chrono::steady_clock::now();
-    result_ = new testing::CommandResult(runDynlift("report --out " + *dir_));
+    // On a terminal, so that the progress lines (and any gnuplot warning) are printed.
+    result_ = new testing::CommandResult(testing::runDynliftOnTty("report --out " + *dir_));
     seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   static void TearDownTestSuite() {
@@ -127,9 +128,11 @@ void ReportCommand::WritesEveryOutput() {
   RecordProperty("report_seconds", std::to_string(seconds_));
   std::cout << "dynlift report took " << seconds_ << " s\n";
   EXPECT_EQ(result_->err.find("warning"), std::string::npos) << result_->err;
-  // One progress line per stage, each with its elapsed time; the last one names the page.
-  const auto out = lines(result_->out);
-  ASSERT_GE(out.size(), 7u) << result_->out;
+  // One progress line per stage on stderr, each with its elapsed time; the last one names the
+  // page. stdout carries the result only: one line naming the page.
+  const auto out = lines(result_->err);
+  ASSERT_GE(out.size(), 7u) << result_->err;
+  EXPECT_EQ(result_->out, "dynlift report: wrote " + *dir_ + "/report.html\n");
   for (const std::string& l : out) {
     double t = -1;
     char stage[2] = {0};
@@ -251,12 +254,13 @@ void ReportCommand::RendersInChromiumWithoutFetchingAnything() {
 
 // Runs `dynlift report --out dir`, kills it with SIGKILL right after its first progress line.
 void killAfterFirstLine(const std::string& dir) {
-  int fds[2];
-  ASSERT_EQ(pipe(fds), 0);
+  int fds[2], slave = -1;
+  ASSERT_EQ(openpty(&fds[0], &slave, nullptr, nullptr, nullptr), 0);
+  fds[1] = dup(slave);
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
-    dup2(fds[1], 1);
+    dup2(fds[1], 2);  // progress goes to stderr when it is a terminal
     close(fds[0]);
     close(fds[1]);
     execl(DYNLIFT_BINARY, "dynlift", "report", "--out", dir.c_str(), static_cast<char*>(nullptr));
@@ -270,6 +274,7 @@ void killAfterFirstLine(const std::string& dir) {
   int status;
   waitpid(pid, &status, 0);
   close(fds[0]);
+  close(slave);
   EXPECT_TRUE(WIFSIGNALED(status)) << "it finished before it was killed: " << got;
   EXPECT_NE(got.find("dynlift report: ["), std::string::npos) << got;
 }

@@ -2,6 +2,7 @@
 // the key, the value and the rule, and return nothing).
 #include "model/scenario.h"
 
+#include <cmath>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -125,31 +126,32 @@ TEST(ScenarioRejects, WrongTypes) {
 }
 
 TEST(ScenarioRejects, NonPositiveMass) {
-  expectRejected(defaultWith("mass", "0"), {"robot.mass = 0", "must be > 0"});
+  expectRejected(defaultWith("mass", "0"), {"robot.mass = 0", "must be in [1, 1000] kg"});
 }
 
 TEST(ScenarioRejects, NonPositiveObjectMass) {
-  expectRejected(defaultScenarioToml(), {"object.mass = -4.5", "must be > 0"}, {"object.mass=-4.5"});
+  expectRejected(defaultScenarioToml(), {"object.mass = -4.5", "must be in [0.001, 1000] kg"}, {"object.mass=-4.5"});
 }
 
 TEST(ScenarioRejects, NonPositiveInertia) {
-  expectRejected(defaultScenarioToml(), {"robot.inertia = 0", "must be > 0"}, {"robot.inertia=0"});
-  expectRejected(defaultScenarioToml(), {"object.inertia = -1", ">= 0"}, {"object.inertia=-1"});
+  expectRejected(defaultScenarioToml(), {"robot.inertia = 0", "must be in (0, 1000] kg m^2"}, {"robot.inertia=0"});
+  expectRejected(defaultScenarioToml(), {"object.inertia = -1", "must be in [0, 1000] kg m^2"}, {"object.inertia=-1"});
 }
 
 TEST(ScenarioRejects, NonPositiveFinishTime) {
-  expectRejected(defaultScenarioToml(), {"preliminary.finish_time = -1", "must be > 0"},
+  expectRejected(defaultScenarioToml(), {"preliminary.finish_time = -1", "must be in [0.05, 30] s"},
                  {"preliminary.finish_time=-1"});
 }
 
 TEST(ScenarioRejects, NonPositivePathLength) {
-  expectRejected(defaultScenarioToml(), {"preliminary.path_length = 0", "must be > 0"},
+  expectRejected(defaultScenarioToml(), {"preliminary.path_length = 0", "must be in (0, 2] m"},
                  {"preliminary.path_length=0"});
 }
 
 TEST(ScenarioRejects, NanOrInfinityAnywhere) {
-  for (const auto& [key, count] : scenarioSchema()) {
-    const bool vec = count == 2;
+  for (const ScenarioKey& k : scenarioSchema()) {
+    const std::string& key = k.key;
+    const bool vec = k.count == 2;
     for (const char* bad : {"nan", "inf", "-inf"}) {
       const std::string value = vec ? std::string("[0.5, ") + bad + "]" : bad;
       expectRejected(defaultScenarioToml(), {key + " = ", "must be finite"}, {key + "=" + value});
@@ -224,10 +226,73 @@ TEST(Scenario, ArticulatedSectionsAreOptionalAsAWhole) {
 }
 
 TEST(ScenarioRejects, BadArticulatedValues) {
-  expectRejected(defaultScenarioToml(), {"legs.shank_length = -0.3", "must be > 0"}, {"legs.shank_length=-0.3"});
+  expectRejected(defaultScenarioToml(), {"legs.shank_length = -0.3", "must be in (0, 5] m"}, {"legs.shank_length=-0.3"});
   expectRejected(defaultScenarioToml(), {"arms.forearm_com = 1.5", "[0, 1]"}, {"arms.forearm_com=1.5"});
   expectRejected(defaultScenarioToml(), {"robot.mass", "limb masses"}, {"legs.thigh_mass=60"});
   expectRejected(defaultScenarioToml(), {"torso.inertia = 0"}, {"torso.inertia=0"});
+}
+
+// Each key's range comes from the schema table: just inside both ends is accepted (where no
+// cross-key rule binds), just outside is rejected naming the key and the range.
+TEST(ScenarioRanges, EveryKeyRejectsJustOutsideItsRange) {
+  for (const ScenarioKey& k : scenarioSchema()) {
+    SCOPED_TRACE(k.key);
+    const double below = k.min_open ? k.min : std::nextafter(k.min, -1e308);
+    const double above = k.max_open ? k.max : std::nextafter(k.max, 1e308);
+    for (double bad : {below, above}) {
+      Scenario s = loadScenario("");
+      if (k.count == 1) {
+        setScenarioValue(s, k.key, bad);
+      } else {
+        setScenarioValue(s, k.key + ".x", bad);
+      }
+      try {
+        validateScenario(s);
+        ADD_FAILURE() << k.key << " = " << bad << " was accepted";
+      } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(k.key), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("must be in"), std::string::npos) << e.what();
+      }
+    }
+  }
+}
+
+TEST(ScenarioRanges, SchemaCarriesUnitRangeDefaultAndRule) {
+  const std::vector<ScenarioKey>& schema = scenarioSchema();
+  const Scenario d = loadScenario("");
+  for (const ScenarioKey& k : schema) {
+    SCOPED_TRACE(k.key);
+    EXPECT_LT(k.min, k.max);
+    EXPECT_NE(k.rule.find("must be in"), std::string::npos);
+    for (int i = 0; i < k.count; ++i) {  // the default scenario lies inside every range
+      EXPECT_TRUE(k.min_open ? k.default_value[i] > k.min : k.default_value[i] >= k.min);
+      EXPECT_TRUE(k.max_open ? k.default_value[i] < k.max : k.default_value[i] <= k.max);
+    }
+  }
+  EXPECT_EQ(schema.front().key, "world.gravity");
+  EXPECT_EQ(schema.front().unit, "m/s^2");
+  EXPECT_EQ(schema.front().default_value[0], d.world.gravity);
+}
+
+// A link's inertia about its CoM cannot exceed m L^2 (all its mass at its length from the CoM).
+TEST(ScenarioRejects, LinkInertiaAboveMassTimesLengthSquared) {
+  expectRejected(defaultScenarioToml(), {"arms.forearm_inertia = 180", "m L^2 = 0.32856"}, {"arms.forearm_inertia=180"});
+  expectRejected(defaultScenarioToml(), {"legs.thigh_inertia = 0.73", "m L^2 = 0.72"}, {"legs.thigh_inertia=0.73"});
+  EXPECT_NO_THROW(loadScenario("", {"legs.thigh_inertia=0.7"}));
+}
+
+// Below ~1e-10 I_allB Simbody's factorization of G M^-1 G^T gives up (measured); the rule keeps
+// a factor 1000 above that and leaves 0, the point mass, allowed.
+TEST(ScenarioRejects, ObjectInertiaThatTheImpactCannotResolve) {
+  expectRejected(defaultScenarioToml(), {"object.inertia = 1e-09", "point mass", "I_allB"}, {"object.inertia=1e-9"});
+  EXPECT_NO_THROW(loadScenario("", {"object.inertia=0"}));
+  EXPECT_NO_THROW(loadScenario("", {"object.inertia=1e-5"}));
+}
+
+// A --set value is one line: a newline could carry TOML of its own.
+TEST(ScenarioRejects, OverrideWithANewline) {
+  expectRejected(defaultScenarioToml(), {"must be one line"}, {"object.mass=6\nrobot.mass = 1"});
+  expectRejected(defaultScenarioToml(), {"'object.mass...'", "must be one line"}, {"object.mass\n=6"});
 }
 
 TEST(ScenarioRejects, HandleThatIsNotTheGrasp) {

@@ -161,6 +161,15 @@ SweepPoint evaluateSweepPoint(const Scenario& s, DesignMode mode, SweepWorkspace
   } catch (const std::exception& e) {
     return failed(p, std::string("impact solve failed: ") + e.what());
   }
+  // Right after the impact the whole system turns about B with ω and α = −m_all g A_x / I_allB;
+  // the floor must push it up with m_all (g + α A_x − ω² A_z). Both terms shrink in magnitude as
+  // the pendulum rises towards upright, so this instant is where it would first leave the floor.
+  {
+    const double omega = pin.omega, alpha = -d.m_all * g * d.A.x() / d.I_allB;
+    const double f_z = d.m_all * (g + alpha * d.A.x() - omega * omega * d.A.y());
+    if (!(f_z > 0))
+      return failed(p, "the robot leaves the floor at t = " + fmt(d.finish_time / 2) + " s (right after the impact)");
+  }
   p.foot_impulse_x = pin.foot_impulse.x();
   p.foot_impulse_z = pin.foot_impulse.y();
   p.L_B_pre_ratio = pin.L_B_pre / d.L_B;

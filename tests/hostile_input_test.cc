@@ -1,0 +1,310 @@
+// Hostile input through the real binary: every rejection is a documented exit status, exactly one
+// stderr line `dynlift: error: ...` naming the key (or flag) and the rule, nothing on stdout, no
+// output folder, and it ends (each command runs under a kill timeout, so a hang fails the test).
+// The exit-4 mapping is tested on the mapping function itself (verify/exit_code.h), and a seeded
+// random test drives values across and far outside every key's range through the library.
+#include <cmath>
+#include <filesystem>
+#include <new>
+#include <random>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "model/closed_form.h"
+#include "model/scenario.h"
+#include "solver/whole_motion.h"
+#include "tests/run_command.h"
+#include "verify/design_report.h"
+#include "verify/error_line.h"
+#include "verify/exit_code.h"
+#include "verify/json_output.h"
+#include "verify/sweep.h"
+
+namespace dynlift {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::CommandResult;
+using testing::runDynlift;
+
+// A rejected command must be killed long before this (the slowest rejection here is a
+// validation after parsing, milliseconds); a run that reaches it has hung.
+constexpr int kTimeoutSeconds = 60;
+
+struct Hostile {
+  std::string name;
+  std::string args;  ///< "{D}" stands for an output folder that must not appear
+  int exit_code;
+  std::string fragment;  ///< must appear in the one stderr line
+};
+
+void PrintTo(const Hostile& h, std::ostream* os) { *os << h.args; }
+
+std::string withDir(std::string args, const std::string& dir) {
+  for (std::size_t p; (p = args.find("{D}")) != std::string::npos;) args.replace(p, 3, dir);
+  return args;
+}
+
+class HostileInput : public ::testing::TestWithParam<Hostile> {};
+
+TEST_P(HostileInput, OneLineNoStdoutNoFolder) {
+  const Hostile& h = GetParam();
+  const std::string parent = testing::tempDir("hostile");
+  const std::string dir = parent + "/out";
+  const CommandResult r = runDynlift(withDir(h.args, dir), kTimeoutSeconds);
+  EXPECT_EQ(r.exit_code, h.exit_code) << h.args << "\n" << r.err;
+  EXPECT_EQ(r.errLines(), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("dynlift: error: ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find(h.fragment), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "") << r.out;
+  EXPECT_FALSE(fs::exists(dir)) << "a rejected run created " << dir;
+  std::error_code ec;
+  fs::remove_all(parent, ec);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, HostileInput,
+    ::testing::Values(
+        // Values the physics cannot hold: each names its key.
+        Hostile{"tiny_object_inertia", "verify --set object.inertia=1e-9", 2, "object.inertia = 1e-09"},
+        Hostile{"huge_object_mass", "verify --set object.mass=1e20", 2, "object.mass = 1e+20"},
+        Hostile{"huge_path_length", "verify --set preliminary.path_length=1e308", 2, "preliminary.path_length"},
+        Hostile{"short_finish_time", "simulate --set preliminary.finish_time=0.01 --out {D}", 2,
+                "preliminary.finish_time = 0.01"},
+        Hostile{"weak_gravity", "simulate --set world.gravity=0.01 --out {D}", 2, "world.gravity = 0.01"},
+        Hostile{"forearm_inertia", "simulate --set arms.forearm_inertia=180 --out {D}", 2, "m L^2"},
+        Hostile{"huge_finish_time", "simulate --set preliminary.finish_time=1e12 --out {D}", 2,
+                "preliminary.finish_time"},
+        Hostile{"design_gravity", "design --json --set world.gravity=1e308", 2, "world.gravity"},
+        Hostile{"design_robot_mass", "design --json --set robot.mass=1e308", 2, "robot.mass"},
+        Hostile{"design_torso_com", "design --json --set 'impact.torso_com=[1e300, 0.7]'", 2, "impact.torso_com"},
+        Hostile{"design_finish_time", "design --json --set preliminary.finish_time=2e-308", 2,
+                "preliminary.finish_time"},
+        // Work that would not end or would not fit: the cap is named.
+        Hostile{"sweep_1e12", "sweep --x object.mass=1:10:1000000 --y object.grasp.x=0.3:0.9:1000000 --out {D}", 2,
+                "at most 1000000 points"},
+        Hostile{"sweep_1e7", "sweep --x object.mass=1:10:10000 --y object.grasp.x=0.3:0.9:1000 --out {D}", 2,
+                "at most 1000000 points"},
+        Hostile{"sweep_threads", "sweep --x object.mass=1:10:3 --threads 2147483647 --out {D}", 2, "--threads"},
+        Hostile{"sweep_negative_threads", "sweep --x object.mass=1:10:3 --threads -1 --out {D}", 2, "--threads"},
+        Hostile{"sweep_nan_axis", "sweep --x object.mass=nan:10:3 --out {D}", 2, "finite"},
+        Hostile{"dt_row_cap", "simulate --dt 1e-9 --out {D}", 2, "cap of 1000000 samples"},
+        Hostile{"dt_nan", "simulate --dt nan --out {D}", 2, "--dt"},
+        Hostile{"dt_inf", "simulate --dt inf --out {D}", 2, "--dt"},
+        Hostile{"dt_static", "simulate --static --dt 1e-9 --out {D}", 2, "--dt"},
+        // A key or a value with a newline still gives one line.
+        Hostile{"newline_in_key", "design --set \"$(printf 'object.mass\\n=6')\"", 2, "one line"},
+        Hostile{"newline_in_value", "design --set \"$(printf 'object.mass=6\\nrobot.mass = 1')\"", 2, "one line"},
+        Hostile{"control_in_key", "design --set \"$(printf 'obj\\033[2Jct.mass=6')\"", 2, "--set"},
+        // Commands that write folders: bad input leaves stdout empty and no folder.
+        Hostile{"report_bad_mass", "report --out {D} --set object.mass=-1", 2, "object.mass = -1"},
+        Hostile{"figures_bad_mass", "figures --out {D} --set object.mass=-1", 2, "object.mass = -1"},
+        Hostile{"figures_jobs", "figures --out {D} --jobs -1", 2, "--jobs"},
+        // Every numeric flag of optimize.
+        Hostile{"min_box_height_nan", "optimize --min-box-height nan --out {D}", 2, "--min-box-height"},
+        Hostile{"min_box_height_inf", "optimize --min-box-height inf --out {D}", 2, "--min-box-height"},
+        Hostile{"min_box_height_negative", "optimize --min-box-height -1 --out {D}", 2, "--min-box-height"},
+        Hostile{"optimize_search_dt_nan", "optimize --search-dt nan --out {D}", 2, "--search-dt"},
+        Hostile{"optimize_dt_nan", "optimize --dt nan --out {D}", 2, "--dt"},
+        Hostile{"optimize_max_evals", "optimize --max-evals 1000000000 --out {D}", 2, "--max-evals"},
+        Hostile{"optimize_starts", "optimize --starts 17 --out {D}", 2, "--starts"},
+        Hostile{"optimize_algorithm", "optimize --algorithm simplex --out {D}", 2, "--algorithm"},
+        Hostile{"verify_perturb_nan", "verify --test-perturb copn.foot_impulse=nan", 2, "--test-perturb"}),
+    [](const auto& info) { return info.param.name; });
+
+// A motion that asks the floor to pull is a result: exit 0, the outcome and its time in
+// summary.json, the human summary says it.
+TEST(LeftFloor, IsAnOutcomeWithItsTime) {
+  const std::string parent = testing::tempDir("leftfloor");
+  const CommandResult r = runDynlift("simulate --set preliminary.finish_time=0.05 --out " + parent, kTimeoutSeconds);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_NE(r.out.find("infeasible: the robot leaves the floor at t = "), std::string::npos) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(testing::readFile(parent + "/summary.json"));
+  EXPECT_EQ(j.at("outcome"), "left_floor");
+  EXPECT_FALSE(j.at("success").get<bool>());
+  const double t = j.at("left_floor_time").get<double>();
+  EXPECT_GT(t, 0);
+  EXPECT_LE(t, 0.05);
+  EXPECT_LE(j.at("left_floor_reaction_z").get<double>(), 0);
+  EXPECT_NO_THROW(checkFiniteJson(j, "summary.json"));
+
+  const CommandResult js = runDynlift("simulate --json --set preliminary.finish_time=0.05 --out " + parent, kTimeoutSeconds);
+  ASSERT_EQ(js.exit_code, 0) << js.err;
+  EXPECT_EQ(nlohmann::json::parse(js.out), j);  // stdout is exactly the one JSON object
+  std::error_code ec;
+  fs::remove_all(parent, ec);
+}
+
+// First principles: right after the impact the upper body (torso, arms, box: nearly all the mass)
+// turns about B with ω and angular acceleration α = −m_u g A_x / I_uB (gravity's moment about B).
+// Its CoM's vertical acceleration is α A_x − ω² A_z, so it asks the floor for
+// m_u (g + α A_x − ω² A_z): negative means it is flung upwards, and the motion must stop there.
+TEST(LeftFloor, TheUpperBodyIsFlungUpAtTheReportedInstant) {
+  Scenario s = loadScenario("", {"preliminary.finish_time=0.05"});
+  const WholeMotion w = simulateWholeMotion(s, DesignMode::paper);
+  ASSERT_EQ(w.outcome, LiftOutcome::left_floor);
+  ASSERT_TRUE(w.impact_reached);
+  EXPECT_EQ(w.left_floor_phase, "pendulum");
+  EXPECT_NEAR(w.left_floor_time, w.design.finish_time / 2, 1e-3 + 1e-12);
+  const ArticulatedImpact& i = w.impact;
+  const double g = s.world.gravity, omega = i.omega_post;
+  const double alpha = -i.m_upper * g * i.A_upper.x() / i.I_upperB;
+  const double f_z_upper = i.m_upper * (g + alpha * i.A_upper.x() - omega * omega * i.A_upper.y());
+  EXPECT_LT(f_z_upper, 0);
+  EXPECT_LE(w.left_floor_reaction_z, 0);
+  for (const MotionSample& m : w.samples) EXPECT_LT(m.t, w.left_floor_time);
+  // The default scenario stays on the floor.
+  EXPECT_NE(simulateWholeMotion(loadScenario(""), DesignMode::paper).outcome, LiftOutcome::left_floor);
+}
+
+TEST(LeftFloor, SweepClassifiesItAsInfeasible) {
+  const Scenario base = loadScenario("");
+  const SweepResult r = runSweep(base, DesignMode::paper, parseSweepAxis("preliminary.finish_time=0.05:1:2", base),
+                                 std::nullopt, 1);
+  ASSERT_EQ(r.points.size(), 2u);
+  EXPECT_EQ(r.points[0].cls, PointClass::infeasible);
+  EXPECT_NE(r.points[0].reason.find("the robot leaves the floor at t = "), std::string::npos) << r.points[0].reason;
+  EXPECT_EQ(r.points[1].reason.find("leaves the floor"), std::string::npos) << r.points[1].reason;
+}
+
+// The one sample-spacing rule, for every caller.
+TEST(SampleSpacing, OneRuleNamingTheQuantityAndTheCap) {
+  try {
+    checkSampleSpacing(1e-9, 2.0, "sample spacing dt");
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.quantity(), "sample spacing dt");
+    const std::string m = e.what();
+    EXPECT_EQ(m.rfind("sample spacing dt = 1e-09 s", 0), 0u) << m;
+    EXPECT_NE(m.find(std::to_string(kMaxSamples)), std::string::npos) << m;
+    EXPECT_NE(m.find("dt must be >= 2e-06 s"), std::string::npos) << m;
+    EXPECT_EQ(m.find("--"), std::string::npos) << "the library names no flag: " << m;
+  }
+  EXPECT_NO_THROW(checkSampleSpacing(2e-6, 2.0));
+  EXPECT_THROW(checkSampleSpacing(0.03, 0), InputError);
+  EXPECT_THROW(checkSampleSpacing(std::nan(""), 0), InputError);
+  EXPECT_THROW(simulateStaticLift(loadScenario(""), DesignMode::paper, 1e-9), InputError);
+}
+
+// ---- The mapping of every exception to its exit status and line -----------------------------
+
+int codeOf(std::exception_ptr e, std::string& line) { return exitCodeFor(std::move(e), line); }
+
+template <typename E>
+int codeOf(const E& e, std::string& line) {
+  return exitCodeFor(std::make_exception_ptr(e), line);
+}
+
+struct SimbodyLikeError : SimTK::Exception::Base {
+  SimbodyLikeError() : Base("impact.cc", 42) { setMessage("factorization failed\n  (rank 3 of 4)"); }
+};
+
+TEST(ExitCodes, EveryExceptionMapsToItsStatusAndOneLine) {
+  std::string line;
+  EXPECT_EQ(codeOf(InputError("object.mass = -1: must be in [0.001, 1000] kg"), line), 2);
+  EXPECT_EQ(line, "dynlift: error: object.mass = -1: must be in [0.001, 1000] kg\n");
+  EXPECT_EQ(codeOf(ToolError("gnuplot failed"), line), 3);
+  EXPECT_EQ(codeOf(std::filesystem::filesystem_error("cannot write", std::make_error_code(std::errc::no_space_on_device)), line), 3);
+  EXPECT_EQ(codeOf(std::bad_alloc(), line), 3);
+  EXPECT_EQ(line, "dynlift: error: out of memory\n");
+  EXPECT_EQ(codeOf(NumericalError("L_B is nan"), line), 4);
+  EXPECT_EQ(line, "dynlift: error: numerical failure: L_B is nan\n");
+  EXPECT_EQ(codeOf(SimbodyLikeError(), line), 4);
+  EXPECT_EQ(line.rfind("dynlift: error: numerical failure: Simbody: ", 0), 0u) << line;
+  EXPECT_NE(line.find("factorization failed\\n  (rank 3 of 4)"), std::string::npos) << line;
+  for (std::exception_ptr e : {std::make_exception_ptr(std::runtime_error("r")), std::make_exception_ptr(std::logic_error("l")),
+                               std::make_exception_ptr(std::domain_error("d")), std::make_exception_ptr(std::invalid_argument("i")),
+                               std::make_exception_ptr(std::out_of_range("o"))}) {
+    EXPECT_EQ(codeOf(e, line), 4);
+    EXPECT_EQ(line.rfind("dynlift: error: numerical failure: ", 0), 0u) << line;
+  }
+  EXPECT_EQ(codeOf(std::make_exception_ptr(42), line), 4);
+  EXPECT_EQ(line, "dynlift: error: numerical failure: an exception of unknown type\n");
+}
+
+TEST(ErrorLine, EscapesControlCharactersAndCapsTheLength) {
+  EXPECT_EQ(sanitizeErrorMessage("a\nb\rc\td\x01" "e\x7f" "f\\g"), "a\\nb\\rc\\td\\x01e\\x7ff\\g");
+  EXPECT_EQ(sanitizeErrorMessage("naïve"), "naïve");  // UTF-8 stays readable
+  const std::string line = errorLine(std::string(5000, 'x') + "\n");
+  EXPECT_EQ(std::count(line.begin(), line.end(), '\n'), 1);
+  EXPECT_LE(line.size(), kMaxErrorMessage + 64);
+  EXPECT_NE(line.find("(3001 more characters)"), std::string::npos);
+}
+
+TEST(JsonOutput, NamesThePathOfANonFiniteNumberOrNull) {
+  nlohmann::json j = {{"a", {{"b", {1.0, std::nan("")}}}}};
+  try {
+    checkFiniteJson(j, "summary.json");
+    ADD_FAILURE() << "accepted";
+  } catch (const NumericalError& e) {
+    EXPECT_NE(std::string(e.what()).find("summary.json: output /a/b/1 is nan"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(checkFiniteJson({{"x", nullptr}}, "x"), NumericalError);
+  EXPECT_THROW(checkFiniteJson({{"x", -INFINITY}}, "x"), NumericalError);
+  EXPECT_NO_THROW(checkFiniteJson({{"x", 1e308}, {"s", "text"}, {"b", true}, {"n", 3}}, "x"));
+}
+
+// ---- Seeded random values across and far outside every key's range --------------------------
+
+// 2000 draws: one to three keys set at once to a value inside the key's range, at or just past
+// an end, or far outside (±1e300, ±1e-300, 0, huge multiples). Every draw is either an
+// InputError or a design whose every number is finite, in every mode.
+TEST(RandomOverrides, AreRejectedOrGiveAFiniteDesign) {
+  std::mt19937_64 rng(20070410);
+  const std::vector<ScenarioKey>& schema = scenarioSchema();
+  std::uniform_int_distribution<std::size_t> pick(0, schema.size() - 1);
+  std::uniform_real_distribution<double> U(0, 1);
+  auto draw = [&](const ScenarioKey& k) {
+    const double span = k.max - k.min;
+    switch (static_cast<int>(U(rng) * 8)) {
+      case 0: return k.min + U(rng) * span;                     // inside
+      case 1: return k.min;                                       // the ends
+      case 2: return k.max;
+      case 3: return k.min - U(rng) * span;                     // just outside
+      case 4: return k.max + U(rng) * span;
+      case 5: return (U(rng) < 0.5 ? -1 : 1) * std::pow(10.0, -300 + 600 * U(rng));  // anywhere
+      case 6: return U(rng) < 0.5 ? 0.0 : (U(rng) < 0.5 ? 1e300 : -1e-300);
+      default: return k.default_value[0] * std::pow(10.0, -12 + 24 * U(rng));  // scaled default
+    }
+  };
+  char buf[128];
+  int rejected = 0, accepted = 0;
+  for (int n = 0; n < 2000; ++n) {
+    std::vector<std::string> sets;
+    const int keys = 1 + static_cast<int>(U(rng) * 3);
+    for (int i = 0; i < keys; ++i) {
+      const ScenarioKey& k = schema[pick(rng)];
+      if (k.count == 1)
+        std::snprintf(buf, sizeof buf, "%s=%.17g", k.key.c_str(), draw(k));
+      else
+        std::snprintf(buf, sizeof buf, "%s=[%.17g, %.17g]", k.key.c_str(), draw(k), draw(k));
+      sets.emplace_back(buf);
+    }
+    SCOPED_TRACE(::testing::PrintToString(sets));
+    Scenario s;
+    try {
+      s = parseScenario(defaultScenarioToml(), "random", sets);
+    } catch (const InputError&) {
+      ++rejected;
+      continue;
+    }
+    for (DesignMode mode : {DesignMode::paper, DesignMode::printed, DesignMode::exact}) {
+      try {
+        const Design d = calcDesign(s, mode);
+        EXPECT_NO_THROW(checkFiniteJson(toJson(d), "design")) << toString(mode);
+        ++accepted;
+      } catch (const InputError&) {
+        ++rejected;
+      }
+    }
+  }
+  // Both sides are exercised.
+  EXPECT_GT(rejected, 200);
+  EXPECT_GT(accepted, 200);
+}
+
+}  // namespace
+}  // namespace dynlift
