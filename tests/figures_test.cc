@@ -93,7 +93,9 @@ testing::CommandResult* FiguresCommand::result_ = nullptr;
 void FiguresCommand::WritesEveryFileValid() {
   ASSERT_EQ(result_->exit_code, 0) << result_->err;
   EXPECT_EQ(result_->err.find("warning"), std::string::npos) << "gnuplot warned:\n" << result_->err;
-  EXPECT_NE(result_->out.find("done:"), std::string::npos) << result_->out;
+  // Progress (on the terminal's stderr) ends with "done:"; stdout carries the result only.
+  EXPECT_NE(result_->err.find("done:"), std::string::npos) << result_->err;
+  EXPECT_EQ(result_->out.rfind("dynlift figures: wrote ", 0), 0u) << result_->out;
   ASSERT_EQ(figureNames().size(), kRows.size());
   for (const std::string& name : figureNames()) {
     SCOPED_TRACE(name);
