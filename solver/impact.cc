@@ -10,6 +10,8 @@
 
 #include <Eigen/Dense>
 
+#include "model/input_error.h"
+
 namespace dynlift {
 namespace {
 

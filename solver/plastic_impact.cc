@@ -9,6 +9,8 @@
 
 #include <Eigen/Dense>
 
+#include "model/input_error.h"
+
 namespace dynlift {
 namespace {
 
@@ -71,12 +73,12 @@ PlasticImpactSolve completePlasticImpact(const SimTK::MultibodySystem& system, S
   system.realize(s, SimTK::Stage::Velocity);
   out.constraint_error_post = maxAbs(matter.getUErr(s));
   if (!(out.constraint_error_post <= kImpactResidualFailure * maxAbs(verr))) {
-    throw std::runtime_error(
+    throw NumericalError(
         "impact: the impulse solve did not satisfy the constraints (residual " +
         std::to_string(out.constraint_error_post) + " of a pre-impact violation " +
         std::to_string(maxAbs(verr)) +
         "): Simbody judged G M^-1 G^T rank-deficient, as an inertia many orders of magnitude "
-        "below the others does (use 0 for a point mass)");
+        "below the others does (scenario key object.inertia: use 0 for a point mass)");
   }
   return out;
 }

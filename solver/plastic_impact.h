@@ -64,7 +64,7 @@ constexpr double kImpactResidualFailure = 1e-9;
 /// @param lambda the impulses that solve \f$G M^{-1} G^T \lambda = G u^-\f$.
 /// @param cross_check_kkt also solve the dense KKT system and report the largest difference.
 /// @return the impulses and the residuals.
-/// @throws std::runtime_error when the residual exceeds kImpactResidualFailure × max |verr|.
+/// @throws NumericalError when the residual exceeds kImpactResidualFailure × max |verr|.
 PlasticImpactSolve completePlasticImpact(const SimTK::MultibodySystem& system, SimTK::State& s,
                                          const SimTK::Vector& u_pre, const SimTK::Vector& verr,
                                          SimTK::Vector lambda, bool cross_check_kkt);
@@ -76,7 +76,7 @@ PlasticImpactSolve completePlasticImpact(const SimTK::MultibodySystem& system, S
 /// @param cross_check_kkt also solve the dense KKT system (Eigen, rank-revealing) and report
 ///        the largest difference.
 /// @return the impulses and the residuals.
-/// @throws std::runtime_error as completePlasticImpact().
+/// @throws NumericalError as completePlasticImpact().
 PlasticImpactSolve applyPlasticImpact(const SimTK::MultibodySystem& system, SimTK::State& s,
                                       bool cross_check_kkt);
 

@@ -21,6 +21,7 @@
 /// Newton–Euler about B. Forces are in N in Σ (conventions §7): f_foot is the force of the
 /// foot on the floor, f_hand that of the hand on the box.
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -61,7 +62,9 @@ enum class LiftOutcome {
   reached_upright,        ///< stops at upright, or turns back within 2 % of φ_A of it
   braked_after_upright,   ///< crossed upright and was braked behind it
   held_short_of_upright,  ///< turned back short of upright with its CoM over the foot, held there
-  fell_back               ///< turned back with its CoM ahead of the toe: the lift fails
+  fell_back,              ///< turned back with its CoM ahead of the toe: the lift fails
+  left_floor              ///< the motion asks for a vertical floor reaction ≤ 0 (the floor cannot
+                          ///< pull): the robot would leave the floor, and the simulation stops there
 };
 /// @param outcome a lift outcome.
 /// @return its name as in summary.json, e.g. "reached_upright".
@@ -97,6 +100,22 @@ struct Braking {
   double torque = 0;              ///< braking torque about B, I_uB × deceleration [N m]
 };
 
+/// The most samples (CSV rows) one motion may have: the memory of a simulation is about 0.5 kB
+/// per sample (the sample and its CSV row), so 10^6 samples stay below 0.6 GB and ~10 s.
+constexpr std::size_t kMaxSamples = 1000000;
+/// The coarsest sample spacing [s]: coarser than 20 ms under-samples the impact's neighbourhood
+/// and the braking (tens of ms) and a 50 ms preliminary motion.
+constexpr double kMaxSampleSpacing = 0.02;
+
+/// The one rule of a sample spacing: 0 < dt ≤ kMaxSampleSpacing, and a motion of `duration`
+/// seconds sampled at dt has at most kMaxSamples samples (dt ≥ duration / kMaxSamples).
+/// @param quantity the name in the message ("sample spacing dt").
+/// @param duration the length of the sampled motion [s] (0: check the range only).
+/// @throws InputError naming the quantity (also as InputError::quantity()), the cap and the
+///         smallest allowed dt.
+/// @param dt the sample spacing [s].
+void checkSampleSpacing(double dt, double duration, const std::string& quantity = "sample spacing dt");
+
 /// The whole lift of simulateWholeMotion().
 struct WholeMotion {
   Design design;                      ///< the closed-form design it realises
@@ -112,14 +131,24 @@ struct WholeMotion {
   double heel;           ///< S_h [m]
   double toe;            ///< S_t [m]
   double support_front;  ///< S_b, the box's far edge [m]
+  /// outcome left_floor: when and in which phase the floor reaction fails, and the vertical
+  /// floor reaction the motion asks for then [N] (≤ 0). The samples end before that instant; the
+  /// impact and pendulum fields are set only if those phases were reached.
+  double left_floor_time = 0;
+  std::string left_floor_phase;       ///< "preliminary", "impact" or "pendulum"
+  double left_floor_reaction_z = 0;   ///< [N]
+  bool impact_reached = false;        ///< the impact happened before the floor failed
+  bool pendulum_reached = false;      ///< the pendulum phase began before the floor failed
 };
 
 /// @param s scenario with the articulated sections.
 /// @param mode design mode.
-/// @param dt sample spacing [s], > 0.
+/// @param dt sample spacing [s] (checkSampleSpacing() against the whole motion's duration).
 /// @return the samples, the impact, the pendulum and the outcome.
 /// @throws InputError when the scenario has no articulated robot, or a pose is out of reach
-///         (naming the phase and the time), or the design is infeasible.
+///         (naming the phase and the time), or the design is infeasible, or dt breaks
+///         checkSampleSpacing(). A motion that leaves the floor is a result
+///         (LiftOutcome::left_floor), not an error.
 WholeMotion simulateWholeMotion(const Scenario& s, DesignMode mode, double dt = 1e-3);
 
 /// The paper's Fig. 1(b) case, quasi-statically: in the initial posture (t = 0 of the
@@ -134,6 +163,10 @@ struct StaticLift {
   double leave_time;        ///< when the foot's CoP passes the toe [s] (NaN if never)
   double leave_hand_force;  ///< vertical hand force then [N]
   double zmp_final;         ///< whole-system ZMP = common CoM [m]
+  /// The robot would leave the floor: its vertical foot force (robot weight + the hand force)
+  /// is ≤ 0 at left_floor_time (pushing down on the box harder than it weighs); the samples end there.
+  bool left_floor = false;
+  double left_floor_time = 0;  ///< when the robot would leave the floor [s]
 };
 /// Simulates the static attempt of Fig. 1(b).
 /// @param s scenario with the articulated sections.

@@ -70,7 +70,8 @@ class FiguresCommand : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new std::string(tempDir("figures") + "/out");
-    result_ = new testing::CommandResult(runDynlift("figures --out " + *dir_));
+    // On a terminal, so that any gnuplot warning (a progress-stream line) is shown.
+    result_ = new testing::CommandResult(testing::runDynliftOnTty("figures --out " + *dir_));
   }
   static void TearDownTestSuite() {
     std::error_code ec;
@@ -92,7 +93,9 @@ testing::CommandResult* FiguresCommand::result_ = nullptr;
 void FiguresCommand::WritesEveryFileValid() {
   ASSERT_EQ(result_->exit_code, 0) << result_->err;
   EXPECT_EQ(result_->err.find("warning"), std::string::npos) << "gnuplot warned:\n" << result_->err;
-  EXPECT_NE(result_->out.find("done:"), std::string::npos) << result_->out;
+  // Progress (on the terminal's stderr) ends with "done:"; stdout carries the result only.
+  EXPECT_NE(result_->err.find("done:"), std::string::npos) << result_->err;
+  EXPECT_EQ(result_->out.rfind("dynlift figures: wrote ", 0), 0u) << result_->out;
   ASSERT_EQ(figureNames().size(), kRows.size());
   for (const std::string& name : figureNames()) {
     SCOPED_TRACE(name);
