@@ -13,6 +13,7 @@ add_library(dynlift_model STATIC
   scenario.cc
   static_balance.cc
   support_sharing.cc
+  text_file.cc
   torso_trajectory.cc
   two_link_ik.cc
   zmp.cc)

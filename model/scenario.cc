@@ -11,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include "default_scenario.h"
+#include "model/text_file.h"
 
 namespace dynlift {
 namespace {
@@ -295,11 +296,7 @@ Scenario parseScenario(const std::string& toml_text, const std::string& origin,
 
 Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides) {
   if (path.empty()) return parseScenario(defaultScenarioToml(), "built-in default", overrides);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("--scenario " + path + ": cannot read the file (missing or unreadable)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseScenario(text.str(), path, overrides);
+  return parseScenario(readTextFile(path, kMaxScenarioBytes, "scenario file"), path, overrides);
 }
 
 void validateScenario(const Scenario& s) {

@@ -41,3 +41,9 @@ dynlift_test(figures_test dynlift_verify PNG::PNG EXPAT::EXPAT nlohmann_json::nl
 add_dependencies(figures_test dynlift)
 dynlift_test(report_test dynlift_verify PNG::PNG EXPAT::EXPAT nlohmann_json::nlohmann_json)
 add_dependencies(report_test dynlift)
+
+# Files and folders through the real binary: hostile scenario files, --out rules, a full disk,
+# a read-only folder, a report target that appears meanwhile, stale staging folders, and the
+# README's own command lines.
+dynlift_test(output_safety_test dynlift_verify)
+add_dependencies(output_safety_test dynlift)

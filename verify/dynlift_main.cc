@@ -1,6 +1,7 @@
 // The `dynlift` command line (spec/cli.md). Exit status: 0 success, 1 a verification identity
 // failed (`verify`), 2 bad input, with one line on stderr naming the key, value and rule, 3 an
 // external tool or the file system failed (`figures`, `report`: gnuplot's own message).
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -91,13 +92,13 @@ int runSimulate(const CommonOptions& o, const SimulateOptions& so) {
   const dynlift::Scenario s = dynlift::loadScenario(o.scenario_path, o.overrides);
   if (!(so.dt > 0) || so.dt > 0.1)
     throw dynlift::InputError("--dt = " + std::to_string(so.dt) + ": must be in (0, 0.1] s");
+  dynlift::StagingFolder::checkTarget(so.out_dir, dynlift::StagingFolder::Commit::merge);
   // Everything is computed before anything is written: a rejected input leaves no file.
   if (so.static_lift) {
     const dynlift::StaticLift st = dynlift::simulateStaticLift(s, mode, so.dt);
     const nlohmann::json summary = dynlift::summarize(st, s);
     const std::string csv = dynlift::formatMotionCsv(st.samples);
-    dynlift::writeFileAtomically(so.out_dir, "static_lift.csv", csv);
-    dynlift::writeFileAtomically(so.out_dir, "static_summary.json", summary.dump(2) + "\n");
+    dynlift::writeResultFiles(so.out_dir, {{"static_lift.csv", csv}, {"static_summary.json", summary.dump(2) + "\n"}});
     if (o.json)
       std::cout << summary.dump(2) << "\n";
     else
@@ -114,8 +115,7 @@ int runSimulate(const CommonOptions& o, const SimulateOptions& so) {
   const dynlift::WholeMotion w = dynlift::simulateWholeMotion(s, mode, so.dt);
   const nlohmann::json summary = dynlift::summarize(w);
   const std::string csv = dynlift::formatMotionCsv(w.samples);
-  dynlift::writeFileAtomically(so.out_dir, "motion.csv", csv);
-  dynlift::writeFileAtomically(so.out_dir, "summary.json", summary.dump(2) + "\n");
+  dynlift::writeResultFiles(so.out_dir, {{"motion.csv", csv}, {"summary.json", summary.dump(2) + "\n"}});
   if (o.json)
     std::cout << summary.dump(2) << "\n";
   else
@@ -172,6 +172,7 @@ int runSweepCommand(const CommonOptions& o, const SweepOptions& so) {
   std::optional<dynlift::SweepAxis> y;
   if (!so.y.empty()) y = dynlift::parseSweepAxis(so.y, s);
   if (y && y->key == x.key) throw dynlift::InputError("--y " + so.y + ": the same key as --x");
+  dynlift::StagingFolder::checkTarget(so.out_dir, dynlift::StagingFolder::Commit::merge);
   const bool tty = isatty(2) && !o.json;
   const auto progress = [tty](std::size_t done, std::size_t total) {
     if (!tty) return;
@@ -181,7 +182,6 @@ int runSweepCommand(const CommonOptions& o, const SweepOptions& so) {
     if (done == total) std::fprintf(stderr, "\n");
   };
   const dynlift::SweepResult r = dynlift::runSweep(s, mode, x, y, so.threads, progress);
-  dynlift::writeFileAtomically(so.out_dir, "sweep.csv", dynlift::formatSweepCsv(r));
   std::size_t counts[3] = {0, 0, 0};
   for (const dynlift::SweepPoint& p : r.points) ++counts[static_cast<int>(p.cls)];
   nlohmann::json j = {{"points", r.points.size()},
@@ -198,8 +198,7 @@ int runSweepCommand(const CommonOptions& o, const SweepOptions& so) {
   for (const auto& [xv, yv] : dynlift::largestDynamicY(r))
     largest.push_back({xv, std::isnan(yv) ? nlohmann::json(nullptr) : nlohmann::json(yv)});
   if (y) j["largest_dynamic_y"] = largest;
-  dynlift::writeFileAtomically(so.out_dir, "sweep_summary.json", j.dump(2) + "\n");
-  dynlift::drawFigures({dynlift::makeSweepHeatmapFigure(r)}, so.out_dir, 1);
+  dynlift::writeSweepOutputs(r, j.dump(2) + "\n", so.out_dir);
   if (o.json)
     std::cout << j.dump(2) << "\n";
   else
@@ -220,6 +219,7 @@ int runOptimize(const CommonOptions& o, const OptimizeCliOptions& oo) {
   if (dynlift::parseDesignMode(o.mode) != dynlift::DesignMode::exact)
     throw dynlift::InputError("--mode " + o.mode + ": optimize searches the exact design only (phi and t_f follow from the posture)");
   const dynlift::Scenario s = dynlift::loadScenario(o.scenario_path, o.overrides);
+  if (!oo.out_dir.empty()) dynlift::StagingFolder::checkTarget(oo.out_dir, dynlift::StagingFolder::Commit::merge);
   const dynlift::OptimizeResult r = dynlift::optimizePosture(s, oo.search);
   if (!oo.out_dir.empty()) dynlift::writeOptimizeOutputs(r, oo.out_dir);
   if (o.json)
@@ -233,6 +233,9 @@ int runOptimize(const CommonOptions& o, const OptimizeCliOptions& oo) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A file-size limit (RLIMIT_FSIZE) then fails the write with EFBIG, reported as exit 3 with
+  // everything staged removed, instead of killing the process mid-write.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"dynlift: verification of Arisumi et al., Dynamic Lifting Motion of Humanoid Robots (ICRA 2007)"};
   app.require_subcommand(1);
   CommonOptions design_opts;

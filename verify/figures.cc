@@ -1,18 +1,9 @@
 #include "verify/figures.h"
 
-#include <fcntl.h>
-#include <signal.h>
-#include <sys/prctl.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -25,6 +16,7 @@
 #include "model/torso_trajectory.h"
 #include "solver/impact.h"
 #include "solver/pendulum_cvode.h"
+#include "verify/io/gnuplot_runner.h"
 #include "verify/simulate_report.h"
 
 namespace fs = std::filesystem;
@@ -806,40 +798,7 @@ FigureData staticFigure(const Study& st) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Running gnuplot
-
-std::string findExecutable(const std::string& name) {
-  if (name.find('/') != std::string::npos) return access(name.c_str(), X_OK) == 0 ? name : "";
-  const char* path = std::getenv("PATH");
-  std::stringstream ss(path ? path : "/usr/bin:/bin");
-  std::string dir;
-  while (std::getline(ss, dir, ':')) {
-    const std::string p = (dir.empty() ? "." : dir) + "/" + name;
-    if (access(p.c_str(), X_OK) == 0) return p;
-  }
-  return "";
-}
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// gnuplot reports an error as the offending line, a caret line and then `"file" line N: what`.
-std::string gnuplotErrorLine(const std::string& err) {
-  std::vector<std::string> lines;
-  std::stringstream ss(err);
-  std::string l;
-  while (std::getline(ss, l)) {
-    const auto b = l.find_first_not_of(" \t^");
-    if (b != std::string::npos) lines.push_back(l.substr(l.find_first_not_of(" \t")));
-  }
-  for (auto it = lines.rbegin(); it != lines.rend(); ++it)
-    if (it->find(" line ") != std::string::npos) return *it;
-  return lines.empty() ? "no message" : lines.back();
-}
+// Drawing
 
 // The canvas a script asks for in a `# canvas: WxH` comment (layout belongs to the script).
 std::pair<int, int> scriptCanvas(const std::string& script) {
@@ -848,11 +807,6 @@ std::pair<int, int> scriptCanvas(const std::string& script) {
   if (p != std::string::npos) std::sscanf(script.c_str() + p, "# canvas: %dx%d", &w, &h);
   return {w, h};
 }
-
-struct Child {
-  pid_t pid;
-  std::string name, log;
-};
 
 }  // namespace
 
@@ -958,45 +912,18 @@ std::string figureScript(const std::string& name) {
   return it->second;
 }
 
-std::vector<std::string> drawFigures(const std::vector<FigureData>& figures, const std::string& dir, int jobs) {
-  const char* env = std::getenv("DYNLIFT_GNUPLOT");
-  const std::string gnuplot = findExecutable(env && *env ? env : "gnuplot");
-  if (gnuplot.empty())
-    throw ToolError("gnuplot not found on PATH: install the Debian package gnuplot-nox (scripts/deps.sh does)");
-  std::vector<std::pair<std::string, std::pair<int, int>>> todo;
+std::vector<std::string> drawFigures(const std::vector<FigureData>& figures, StagingFolder& stage,
+                                     const std::string& subfolder, int jobs) {
+  findGnuplot();  // before any file is written: a missing gnuplot is reported alone
+  const std::string dir = (fs::path(stage.path()) / subfolder).lexically_normal().string();
+  std::vector<GnuplotRun> runs;
   for (const FigureData& f : figures) {
     const std::string script = figureScript(f.name);
-    writeFileAtomically(dir, f.name + ".csv", f.csv);
-    writeFileAtomically(dir, f.name + ".gp", script);
-    todo.push_back({f.name, scriptCanvas(script)});
-  }
-  std::vector<std::string> warnings;
-  std::vector<Child> running;
-  std::string failure;
-  auto reap = [&]() {
-    int status = 0;
-    const pid_t pid = waitpid(-1, &status, 0);
-    if (pid < 0) throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
-    auto it = std::find_if(running.begin(), running.end(), [&](const Child& c) { return c.pid == pid; });
-    if (it == running.end()) return;  // not one of ours (cannot happen: we start no others)
-    const std::string err = readText(it->log);
-    std::remove(it->log.c_str());
-    const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-    if (!ok && failure.empty())
-      failure = "gnuplot failed on " + it->name + ": " +
-                (WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status)) : gnuplotErrorLine(err));
-    if (ok) {
-      std::stringstream ss(err);
-      std::string l;
-      while (std::getline(ss, l))
-        if (l.find("arning") != std::string::npos) warnings.push_back(it->name + ": " + l);
-    }
-    running.erase(it);
-  };
-  for (const auto& [name, canvas] : todo) {
-    while (static_cast<int>(running.size()) >= std::max(1, jobs)) reap();
-    if (!failure.empty()) break;
-    const auto [w, h] = canvas;
+    const std::string rel = subfolder.empty() ? f.name : (fs::path(subfolder) / f.name).string();
+    stage.writeFile(rel + ".csv", f.csv);
+    stage.writeFile(rel + ".gp", script);
+    const auto [w, h] = scriptCanvas(script);
+    const std::string& name = f.name;
     // Both formats in one process: the script runs once per terminal. The PNG is drawn at
     // 1.25 x the SVG's size so that it stays sharp on a laptop screen.
     const std::string svg = "datafile='" + name + ".csv'; set terminal svg size " + std::to_string(w) + "," +
@@ -1008,150 +935,11 @@ std::vector<std::string> drawFigures(const std::vector<FigureData>& figures, con
     const std::string png = "set output; reset; set terminal pngcairo size " + std::to_string(w * 5 / 4) + "," +
                             std::to_string(h * 5 / 4) +
                             " enhanced font 'DejaVu Sans,11' background rgb 'white'; set output '" + name + ".png'";
-    const std::string log = dir + "/." + name + ".log";
-    const std::string script = name + ".gp";
-    const pid_t pid = fork();
-    if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
-    if (pid == 0) {
-      // Dies with us, so a killed run leaves no gnuplot writing into a folder being removed.
-      prctl(PR_SET_PDEATHSIG, SIGKILL);
-      if (chdir(dir.c_str()) != 0) _exit(126);
-      const int devnull = open("/dev/null", O_RDWR);
-      const int errfd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      if (devnull < 0 || errfd < 0) _exit(126);
-      dup2(devnull, 0);
-      dup2(devnull, 1);
-      dup2(errfd, 2);
-      execl(gnuplot.c_str(), "gnuplot", "-e", svg.c_str(), script.c_str(), "-e", png.c_str(), script.c_str(), "-e",
-            "set output", static_cast<char*>(nullptr));
-      _exit(127);
-    }
-    running.push_back({pid, name, log});
+    const std::string gp = name + ".gp";
+    runs.push_back({name, dir, {"-e", svg, gp, "-e", png, gp, "-e", "set output"}, {name + ".svg", name + ".png"},
+                    (fs::path(stage.target()) / subfolder).lexically_normal().string()});
   }
-  while (!running.empty()) reap();
-  if (!failure.empty()) throw ToolError(failure);
-  return warnings;
-}
-
-// ---------------------------------------------------------------------------------------------
-// StagingDir
-
-namespace {
-
-bool processAlive(long pid) { return pid > 0 && (kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM); }
-
-std::string partialPrefix(const fs::path& target) { return "." + target.filename().string() + ".partial-"; }
-
-}  // namespace
-
-StagingDir::StagingDir(const std::string& target) {
-  fs::path t = fs::absolute(target).lexically_normal();
-  if (t.filename().empty()) t = t.parent_path();
-  target_ = t.string();
-  const fs::path parent = t.parent_path();
-  fs::create_directories(parent);
-  const std::string prefix = partialPrefix(t);
-  // Leftovers of runs that died before their watchdog could act (e.g. the machine stopped).
-  for (const auto& e : fs::directory_iterator(parent)) {
-    const std::string n = e.path().filename().string();
-    if (n.rfind(prefix, 0) != 0) continue;
-    char* end = nullptr;
-    const long pid = std::strtol(n.c_str() + prefix.size(), &end, 10);
-    if (end && *end == '\0' && !processAlive(pid)) {
-      std::error_code ec;
-      fs::remove_all(e.path(), ec);
-    }
-  }
-  path_ = (parent / (prefix + std::to_string(getpid()))).string();
-  std::error_code ec;
-  fs::remove_all(path_, ec);
-  fs::create_directory(path_);
-
-  int fds[2];
-  if (pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
-  if (pid == 0) {
-    // The watchdog: it outlives us only to remove the staging folder. It must not hold our
-    // stdout (a reader would wait for it) and must survive the Ctrl-C that killed us.
-    signal(SIGINT, SIG_IGN);
-    signal(SIGTERM, SIG_IGN);
-    signal(SIGHUP, SIG_IGN);
-    const int devnull = open("/dev/null", O_RDWR);
-    if (devnull >= 0) {
-      dup2(devnull, 0);
-      dup2(devnull, 1);
-      dup2(devnull, 2);
-    }
-    close(fds[1]);
-    char c;
-    while (read(fds[0], &c, 1) < 0 && errno == EINTR) {
-    }
-    // Our gnuplot children die with us (PR_SET_PDEATHSIG) but may take a moment: retry.
-    for (int i = 0; i < 50; ++i) {
-      std::error_code e2;
-      fs::remove_all(path_, e2);
-      if (!fs::exists(path_, e2)) break;
-      usleep(100000);
-    }
-    _exit(0);
-  }
-  close(fds[0]);
-  watchdog_fd_ = fds[1];
-  watchdog_pid_ = pid;
-}
-
-StagingDir::~StagingDir() {
-  std::error_code ec;
-  fs::remove_all(path_, ec);
-  finish();
-}
-
-void StagingDir::finish() {
-  if (watchdog_fd_ >= 0) {
-    close(watchdog_fd_);
-    watchdog_fd_ = -1;
-  }
-  if (watchdog_pid_ > 0) {
-    int status;
-    while (waitpid(watchdog_pid_, &status, 0) < 0 && errno == EINTR) {
-    }
-    watchdog_pid_ = -1;
-  }
-}
-
-void StagingDir::checkReplaceable(const std::string& target, const std::string& marker) {
-  std::error_code ec;
-  if (!fs::exists(target, ec)) return;
-  if (!fs::is_directory(target, ec))
-    throw InputError("--out = " + target + ": exists and is not a folder");
-  if (fs::is_empty(target, ec) || fs::exists(fs::path(target) / marker, ec)) return;
-  throw InputError("--out = " + target + ": the folder exists and is not one this command wrote (no " + marker +
-                   " in it); refusing to replace it: name a new folder or remove it");
-}
-
-void StagingDir::commitReplace() {
-  std::error_code ec;
-  if (fs::exists(target_, ec)) {
-    // renameat2(RENAME_EXCHANGE): the target is never missing, the old report ends up here.
-    if (renameat2(AT_FDCWD, path_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) != 0)
-      throw std::runtime_error("cannot move the report into " + target_ + ": " + std::strerror(errno));
-  } else {
-    fs::rename(path_, target_);
-  }
-  fs::remove_all(path_, ec);
-  finish();
-}
-
-void StagingDir::commitMerge() {
-  fs::create_directories(target_);
-  for (const auto& e : fs::directory_iterator(path_)) {
-    if (!e.is_regular_file()) continue;
-    fs::rename(e.path(), fs::path(target_) / e.path().filename());
-  }
-  std::error_code ec;
-  fs::remove_all(path_, ec);
-  finish();
+  return runGnuplot(runs, jobs);
 }
 
 }  // namespace dynlift

@@ -24,16 +24,11 @@
 #include "model/closed_form.h"
 #include "model/scenario.h"
 #include "solver/whole_motion.h"
+#include "verify/io/staging_folder.h"
+#include "verify/io/tool_error.h"
 #include "verify/verification.h"
 
 namespace dynlift {
-
-/// An external tool failed or is missing (gnuplot). Exit status 3: neither a verification
-/// failure (1) nor bad input (2). The message is one line, gnuplot's own where it gave one.
-class ToolError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 /// Everything the figures and the report are computed from, computed once.
 struct Study {
@@ -89,48 +84,12 @@ std::vector<FigureData> calcFigureData(const Study& study);
 /// @throws ToolError when the variable is set and the file cannot be read.
 std::string figureScript(const std::string& name);
 
-/// Writes NAME.csv and NAME.gp of every figure into `dir` (which must exist) and runs gnuplot
-/// there, `jobs` processes at a time, to make NAME.svg and NAME.png.
-/// @throws ToolError when gnuplot is missing or fails (its message, one line).
+/// Writes NAME.csv and NAME.gp of every figure into `subfolder` of a staging folder ("" for
+/// its top) and runs gnuplot there, `jobs` processes at a time, to make NAME.svg and NAME.png.
+/// @throws ToolError when gnuplot is missing or fails (its message, one line), or a file
+///         cannot be written.
 /// @return gnuplot's warnings, one line each (empty when it gave none).
-std::vector<std::string> drawFigures(const std::vector<FigureData>& figures, const std::string& dir,
-                                     int jobs);
-
-/// A folder that is written off to the side and only appears under its final name when done.
-///
-/// It is created as `<parent>/.<name>.partial-<pid>` next to the target, so the final rename
-/// stays on one file system. A watchdog process removes it if this process dies before
-/// commit() (SIGKILL included: it waits on a pipe that the kernel closes when we die), so an
-/// interrupted run never leaves a half-written folder behind; stale partial folders of dead
-/// runs are removed on the next run as well.
-class StagingDir {
- public:
-  /// @param target the final folder.
-  explicit StagingDir(const std::string& target);
-  ~StagingDir();
-  StagingDir(const StagingDir&) = delete;
-  StagingDir& operator=(const StagingDir&) = delete;
-
-  const std::string& path() const { return path_; }
-
-  /// Replaces `target` by the staging folder as a whole: an atomic rename, or an atomic
-  /// exchange when the target exists (the old folder is then deleted).
-  /// @pre checkReplaceable(target, ...) passed.
-  void commitReplace();
-  /// Moves every file of the staging folder into `target` (created if needed), one atomic
-  /// rename per file, keeping what else the target holds.
-  void commitMerge();
-
-  /// Throws InputError unless `target` is absent, an empty folder, or a folder holding the
-  /// file `marker` (one that this command wrote): replacing anything else could destroy a
-  /// user's files. Call it before any work, so bad input writes nothing.
-  static void checkReplaceable(const std::string& target, const std::string& marker);
-
- private:
-  void finish();
-  std::string target_, path_;
-  int watchdog_fd_ = -1;
-  int watchdog_pid_ = -1;
-};
+std::vector<std::string> drawFigures(const std::vector<FigureData>& figures, StagingFolder& stage,
+                                     const std::string& subfolder, int jobs);
 
 }  // namespace dynlift

@@ -12,6 +12,7 @@
 #include <nlopt.hpp>
 
 #include "verify/design_report.h"
+#include "verify/io/staging_folder.h"
 #include "verify/simulate_report.h"
 #include "verify/verify_report.h"
 
@@ -794,13 +795,12 @@ void writeOptimizeOutputs(const OptimizeResult& r, const std::string& dir) {
                 "so that --mode paper reproduces the same motion. Every other value is the input scenario's.\n"
                 "Check it with: dynlift verify --mode exact --scenario optimized.toml",
                 r.optimum_margins.worst, r.optimum_margins.binding.c_str(), r.start_margins.worst);
-  writeFileAtomically(dir, "optimized.toml", formatScenarioToml(r.optimum, head));
-  writeFileAtomically(dir, "optimize.json", toJson(r).dump(2) + "\n");
-  const std::string sep = "/";
-  writeFileAtomically(dir + sep + "default", "motion.csv", formatMotionCsv(r.start_motion.samples));
-  writeFileAtomically(dir + sep + "default", "summary.json", summarize(r.start_motion).dump(2) + "\n");
-  writeFileAtomically(dir + sep + "optimum", "motion.csv", formatMotionCsv(r.optimum_motion.samples));
-  writeFileAtomically(dir + sep + "optimum", "summary.json", summarize(r.optimum_motion).dump(2) + "\n");
+  writeResultFiles(dir, {{"optimized.toml", formatScenarioToml(r.optimum, head)},
+                         {"optimize.json", toJson(r).dump(2) + "\n"},
+                         {"default/motion.csv", formatMotionCsv(r.start_motion.samples)},
+                         {"default/summary.json", summarize(r.start_motion).dump(2) + "\n"},
+                         {"optimum/motion.csv", formatMotionCsv(r.optimum_motion.samples)},
+                         {"optimum/summary.json", summarize(r.optimum_motion).dump(2) + "\n"}});
 }
 
 }  // namespace dynlift

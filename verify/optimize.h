@@ -188,7 +188,8 @@ nlohmann::json toJson(const OptimizeResult& r);
 std::string formatOptimizeTable(const OptimizeResult& r);
 
 /// Writes optimized.toml, optimize.json, and default/ and optimum/ each with motion.csv and
-/// summary.json (as `dynlift simulate`).
+/// summary.json (as `dynlift simulate`): all of them or none (writeResultFiles).
+/// @throws InputError when `dir` is not a folder, ToolError when the file system refuses.
 void writeOptimizeOutputs(const OptimizeResult& r, const std::string& dir);
 
 }  // namespace dynlift

@@ -817,58 +817,53 @@ void reportWarnings(const std::vector<std::string>& warnings, std::ostream& out)
 
 void writeReport(const Scenario& scenario, DesignMode mode, const RunDescription& run, const std::string& out_dir,
                  int jobs, std::ostream& progress) {
-  StagingDir::checkReplaceable(out_dir, kReportMarker);
+  StagingFolder::checkTarget(out_dir, StagingFolder::Commit::replace, kReportMarker);
   Progress say(progress, "report");
-  StagingDir stage(out_dir);
+  StagingFolder stage(out_dir, StagingFolder::Commit::replace, kReportMarker);
   const Study st = runStudy(scenario, mode, [&](const std::string& s) { say(s); });
-  const std::string root = stage.path();
   for (DesignMode m : kModeList) {
     const auto& r = st.run(m);
     if (!r.verification) continue;
-    writeFileAtomically(root + "/design", std::string(toString(m)) + ".json", toJson(r.verification->design).dump(2) + "\n");
-    writeFileAtomically(root + "/verify", std::string(toString(m)) + ".json", toJson(*r.verification).dump(2) + "\n");
+    const std::string name = std::string(toString(m)) + ".json";
+    stage.writeFile("design/" + name, toJson(r.verification->design).dump(2) + "\n");
+    stage.writeFile("verify/" + name, toJson(*r.verification).dump(2) + "\n");
     if (!r.motion) continue;
-    const std::string dir = root + "/simulate/" + toString(m);
-    writeFileAtomically(dir, "motion.csv", formatMotionCsv(r.motion->samples));
-    writeFileAtomically(dir, "summary.json", summarize(*r.motion).dump(2) + "\n");
+    const std::string dir = std::string("simulate/") + toString(m) + "/";
+    stage.writeFile(dir + "motion.csv", formatMotionCsv(r.motion->samples));
+    stage.writeFile(dir + "summary.json", summarize(*r.motion).dump(2) + "\n");
   }
-  writeFileAtomically(root + "/simulate/static", "static_lift.csv", formatMotionCsv(st.static_lift->samples));
-  writeFileAtomically(root + "/simulate/static", "static_summary.json", summarize(*st.static_lift, scenario).dump(2) + "\n");
+  stage.writeFile("simulate/static/static_lift.csv", formatMotionCsv(st.static_lift->samples));
+  stage.writeFile("simulate/static/static_summary.json", summarize(*st.static_lift, scenario).dump(2) + "\n");
   say("JSON and CSV outputs written");
   std::vector<FigureData> figs = calcFigureData(st);
   figs.push_back(makeFeasibilityMapFigure(runFeasibilityMap(scenario), scenario));
   say("figure data (" + std::to_string(figs.size()) + " figures, the feasibility map's sweep included)");
-  fs::create_directories(root + "/figures");
-  const auto warnings = drawFigures(figs, root + "/figures", jobs);
+  const auto warnings = drawFigures(figs, stage, "figures", jobs);
   reportWarnings(warnings, progress);
   say("gnuplot: SVG and PNG of every figure");
-  const ReportDocuments docs = formatReport(st, figs, readSvgs(figs, root + "/figures"), run);
-  writeFileAtomically(root, "report.html", docs.html);
-  writeFileAtomically(root, "report.md", docs.md);
-  writeFileAtomically(root, kReportMarker, "This folder was written by `dynlift report`, which may replace it.\n");
+  const ReportDocuments docs = formatReport(st, figs, readSvgs(figs, stage.path() + "/figures"), run);
+  stage.writeFile("report.html", docs.html);
+  stage.writeFile("report.md", docs.md);
+  stage.writeFile(kReportMarker, "This folder was written by `dynlift report`, which may replace it.\n");
   say("report.html and report.md written");
-  stage.commitReplace();
-  say("done: the report is " + (fs::absolute(out_dir).lexically_normal() / "report.html").string());
+  stage.commit();
+  say("done: the report is " + (fs::path(stage.target()) / "report.html").string());
 }
 
 std::vector<std::string> writeFigures(const Scenario& scenario, DesignMode mode, const std::string& out_dir, int jobs,
                                       std::ostream& progress) {
+  StagingFolder::checkTarget(out_dir, StagingFolder::Commit::merge);
   Progress say(progress, "figures");
-  {
-    std::error_code ec;
-    if (fs::exists(out_dir, ec) && !fs::is_directory(out_dir, ec))
-      throw InputError("--out = " + out_dir + ": exists and is not a folder");
-  }
-  StagingDir stage(out_dir);
+  StagingFolder stage(out_dir, StagingFolder::Commit::merge);
   const Study st = runStudy(scenario, mode, [&](const std::string& s) { say(s); });
   std::vector<FigureData> figs = calcFigureData(st);
   figs.push_back(makeFeasibilityMapFigure(runFeasibilityMap(scenario), scenario));
   say("figure data (" + std::to_string(figs.size()) + " figures, the feasibility map's sweep included)");
-  const auto warnings = drawFigures(figs, stage.path(), jobs);
+  const auto warnings = drawFigures(figs, stage, "", jobs);
   reportWarnings(warnings, progress);
   say("gnuplot: SVG and PNG of every figure");
-  stage.commitMerge();
-  say("done: " + fs::absolute(out_dir).lexically_normal().string());
+  stage.commit();
+  say("done: " + stage.target());
   std::vector<std::string> names;
   for (const FigureData& f : figs) names.push_back(f.name);
   return names;

@@ -12,8 +12,9 @@
 /// - `report.md`, the same text in Markdown (figures linked from `figures/`);
 /// - `design/`, `verify/` (JSON, as `dynlift design|verify --json`), `simulate/` (CSV and
 ///   JSON, as `dynlift simulate`) and `figures/` (CSV, gnuplot script, SVG, PNG).
-/// The folder is written off to the side and moved into place at the end (StagingDir), so an
-/// interrupted run leaves no half-written report, and a previous report is replaced only then.
+/// The folder is written off to the side and moved into place at the end (StagingFolder,
+/// Commit::replace), so an interrupted run leaves no half-written report, a previous report
+/// is replaced only then, and a folder that someone else created meanwhile is never removed.
 
 #include <ostream>
 #include <string>
@@ -43,12 +44,13 @@ ReportDocuments formatReport(const Study& study, const std::vector<FigureData>& 
 /// `dynlift report --out DIR`.
 /// @param progress one line per stage with the elapsed time.
 /// @param jobs gnuplot processes at a time.
-/// @throws InputError (bad input: nothing is written), ToolError (gnuplot).
+/// @throws InputError (bad input: nothing is written), ToolError (gnuplot, the file system;
+///         nothing is left behind, or the finished report beside a target that appeared).
 void writeReport(const Scenario& scenario, DesignMode mode, const RunDescription& run,
                  const std::string& out_dir, int jobs, std::ostream& progress);
 
 /// `dynlift figures --out DIR`: the study, every figure's CSV, script, SVG and PNG, moved into
-/// DIR file by file at the end (other files in DIR are kept).
+/// DIR at the end, all of them or none (other files in DIR are kept).
 /// @return the figure names written.
 std::vector<std::string> writeFigures(const Scenario& scenario, DesignMode mode, const std::string& out_dir,
                                       int jobs, std::ostream& progress);

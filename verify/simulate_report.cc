@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <limits>
 #include <stdexcept>
 
@@ -186,18 +184,6 @@ std::string formatSimulateSummary(const WholeMotion& w, const Scenario& s) {
     out += buf;
   }
   return out;
-}
-
-void writeFileAtomically(const std::string& dir, const std::string& name, const std::string& text) {
-  std::filesystem::create_directories(dir);
-  const std::filesystem::path final_path = std::filesystem::path(dir) / name;
-  const std::filesystem::path tmp = final_path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  std::filesystem::rename(tmp, final_path);
 }
 
 }  // namespace dynlift

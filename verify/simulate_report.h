@@ -25,8 +25,4 @@ nlohmann::json summarize(const StaticLift& st, const Scenario& s);
 /// One-glance human summary.
 std::string formatSimulateSummary(const WholeMotion& w, const Scenario& s);
 
-/// Writes `text` to dir/name through a temporary file and a rename, so a reader never sees a
-/// half-written file. Creates dir.
-void writeFileAtomically(const std::string& dir, const std::string& name, const std::string& text);
-
 }  // namespace dynlift

@@ -281,6 +281,34 @@ FigureData makeSweepHeatmapFigure(const SweepResult& r) {
   return {"sweep_heatmap", "dynlift sweep: " + r.x.key + (r.y ? " x " + r.y->key : ""), caption, formatSweepCsv(r), false};
 }
 
+FigureData makeSweepLineFigure(const SweepResult& r) {
+  std::string caption = "Each point along " + r.x.key + " runs the closed-form design, Simbody's pinned impact, the CVODE "
+                        "pendulum and (15)-(20) along the reduced model's preliminary motion (mode " +
+                        std::string(toString(r.mode)) +
+                        "). The steps give each point's class (sweep.csv says why a point is infeasible); the line is "
+                        "the smallest normalised margin of (15)-(20) before the impact, where the design exists.";
+  // A grid one value wide in x is a line along y: that axis goes first, where the script reads it.
+  if (r.x.n == 1 && r.y && r.y->n > 1) {
+    SweepResult along_y = r;
+    std::swap(along_y.x, *along_y.y);
+    for (SweepPoint& p : along_y.points) std::swap(p.x, p.y);
+    return makeSweepLineFigure(along_y);
+  }
+  return {"sweep_line", "dynlift sweep: " + r.x.key, caption, formatSweepCsv(r), false};
+}
+
+FigureData makeSweepFigure(const SweepResult& r) {
+  return r.y && r.y->n > 1 && r.x.n > 1 ? makeSweepHeatmapFigure(r) : makeSweepLineFigure(r);
+}
+
+void writeSweepOutputs(const SweepResult& r, const std::string& summary_json, const std::string& out_dir) {
+  StagingFolder stage(out_dir, StagingFolder::Commit::merge);
+  stage.writeFile("sweep.csv", formatSweepCsv(r));
+  stage.writeFile("sweep_summary.json", summary_json);
+  drawFigures({makeSweepFigure(r)}, stage, "", 1);
+  stage.commit();
+}
+
 SweepResult runFeasibilityMap(const Scenario& base, int nx, int ny, int threads) {
   const SweepAxis x{"object.grasp.x", base.robot.toe + base.object.com_from_edge + 0.05, 0.9, nx};
   const SweepAxis y{"object.mass", 0.5, 30, ny};

@@ -84,6 +84,19 @@ struct FigureData;
 /// The heat map of a sweep (paper-figures/sweep_heatmap.gp).
 FigureData makeSweepHeatmapFigure(const SweepResult& r);
 
+/// The line plot of a sweep along one axis (paper-figures/sweep_line.gp): each point's class
+/// and its smallest margin of (15)-(20).
+FigureData makeSweepLineFigure(const SweepResult& r);
+
+/// The sweep's figure: the heat map for a grid, the line plot when only one axis has more than
+/// one value (a one-pixel image has no range to draw).
+FigureData makeSweepFigure(const SweepResult& r);
+
+/// `dynlift sweep --out DIR`: sweep.csv, sweep_summary.json and the figure's CSV, script, SVG
+/// and PNG, moved into DIR all together or not at all (other files in DIR are kept).
+/// @throws InputError when DIR is not a folder, ToolError (gnuplot, the file system).
+void writeSweepOutputs(const SweepResult& r, const std::string& summary_json, const std::string& out_dir);
+
 /// The feasibility map of the report: object mass against object distance in `exact` mode,
 /// with the largest liftable mass per distance and the paper's own box marked.
 /// @param nx, ny grid size (distance from the toe + 5 cm to 0.9 m, mass 0.5 to 30 kg).

@@ -1,0 +1,42 @@
+#pragma once
+/// @file
+/// Writing one file so that a reader never sees it half-written: the text goes to a fresh
+/// temporary file beside it, which is renamed over the final name only when it is complete.
+/// Every failure of the file system (ENOSPC, EFBIG, EACCES, EROFS, ...) is a ToolError naming
+/// the file and the system's reason, and the temporary file is removed first.
+
+#include <string>
+
+#include "verify/io/tool_error.h"
+
+namespace dynlift {
+
+/// When the written data must be on the disk.
+enum class Sync {
+  now,        ///< fsync the file and its folder before returning
+  by_caller,  ///< inside a staging folder: StagingFolder::commit() syncs the whole tree
+};
+
+/// Writes `text` to dir/name through `.name.tmp-PID` and a rename. Creates dir (and its
+/// missing parents).
+/// @throws ToolError naming dir/name and the system's reason; nothing is left behind.
+void writeFileAtomically(const std::string& dir, const std::string& name, const std::string& text,
+                         Sync sync = Sync::now);
+
+/// writeFileAtomically without the exception: 0, or the errno of the step that failed (the
+/// temporary file is then removed). For callers that name the file differently in their message.
+int tryWriteFileAtomically(const std::string& dir, const std::string& name, const std::string& text, Sync sync);
+
+/// `mkdir -p`.
+/// @throws ToolError naming the folder that could not be created.
+void createFolders(const std::string& path);
+
+/// fsync of one file or folder (opened read-only).
+/// @throws ToolError naming it.
+void syncPath(const std::string& path);
+
+/// fsync of every regular file and folder under `root`, the folders after their contents.
+/// @throws ToolError naming the first one that fails.
+void syncTree(const std::string& root);
+
+}  // namespace dynlift
