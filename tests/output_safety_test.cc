@@ -463,7 +463,7 @@ TEST(Readme, EveryDynliftLineRunsAsPrinted) {
   removeTree(work);
 }
 
-TEST(Sweep, OneAxisDrawsALinePlot) {
+TEST(SweepOutput, OneAxisDrawsALinePlot) {
   const std::string work = readmeWorkspace();
   // Relative --out from the working folder, as a user types it.
   const TimedResult r = runDynliftTimed("sweep --x object.mass=1:10:100 --out out/s", kCommandTimeout, "", work);
