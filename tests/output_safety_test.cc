@@ -223,6 +223,37 @@ void expectFailsWholeUnderLimit(const std::string& prefix, const std::string& pa
   }
 }
 
+// A move into place that fails midway is undone: here motion.csv goes in first, then
+// summary.json meets a folder of that name, and motion.csv goes back to its earlier version.
+TEST(FullDisk, AMoveThatFailsMidwayIsUndone) {
+  const std::string parent = tempDir("undo");
+  const std::string out = parent + "/sim";
+  fs::create_directories(out + "/summary.json");
+  std::ofstream(out + "/summary.json/user.txt") << "user data";
+  std::ofstream(out + "/motion.csv") << "earlier motion";
+  std::ofstream(out + "/notes.txt") << "kept";
+  const auto before = snapshot(parent);
+  const TimedResult r = runDynliftTimed("simulate --out " + out, kCommandTimeout);
+  expectRejected(r, 3, "simulate");
+  EXPECT_NE(r.err.find(out + "/summary.json"), std::string::npos) << r.err;
+  EXPECT_EQ(snapshot(parent), before);
+  EXPECT_TRUE(leftovers(parent).empty()) << leftovers(parent).front();
+  removeTree(parent);
+}
+
+// ProcessIdentity's text form is all a marker holds: it must parse back, and nothing else may.
+TEST(StaleStaging, MarkerTextParsesBackAndNothingElse) {
+  const ProcessIdentity me = currentProcess();
+  const auto back = ProcessIdentity::parse(me.toString() + "\n");
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->pid, me.pid);
+  EXPECT_EQ(back->start_time, me.start_time);
+  EXPECT_TRUE(isRunning(me));
+  for (const char* bad : {"", "pid=12", "pid=12 start=", "pid=0 start=5", "pid=-3 start=5", "pid=12 start=5 x",
+                          "start=5 pid=12", "pid=12start=5"})
+    EXPECT_FALSE(ProcessIdentity::parse(bad)) << bad;
+}
+
 // RLIMIT_FSIZE in the child: every write past it fails with EFBIG (dynlift ignores SIGXFSZ).
 TEST(FullDisk, AFileSizeLimitFailsEveryCommandWhole) {
   const std::string parent = tempDir("fsize");

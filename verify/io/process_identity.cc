@@ -17,16 +17,12 @@ std::string ProcessIdentity::toString() const {
 }
 
 std::optional<ProcessIdentity> ProcessIdentity::parse(const std::string& text) {
+  std::string t = text;
+  while (!t.empty() && (t.back() == '\n' || t.back() == '\r' || t.back() == ' ' || t.back() == '\t')) t.pop_back();
   ProcessIdentity p;
-  char tail = 0;
-  int used = 0;
-  if (std::sscanf(text.c_str(), "pid=%ld start=%llu%n", &p.pid, &p.start_time, &used) != 2) return std::nullopt;
-  // Only trailing white space may follow.
-  for (std::size_t i = static_cast<std::size_t>(used); i < text.size(); ++i) {
-    tail = text[i];
-    if (tail != '\n' && tail != ' ' && tail != '\t' && tail != '\r') return std::nullopt;
-  }
-  if (p.pid <= 0) return std::nullopt;
+  if (std::sscanf(t.c_str(), "pid=%ld start=%llu", &p.pid, &p.start_time) != 2 || p.pid <= 0) return std::nullopt;
+  // Exactly toString()'s form: sscanf alone would take "pid=12start=5", "+12" or a tail.
+  if (p.toString() != t) return std::nullopt;
   return p;
 }
 
