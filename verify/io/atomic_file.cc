@@ -39,7 +39,10 @@ void createFolders(const std::string& path) {
 void syncPath(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW);
   if (fd < 0) throw fileError("cannot open", path, errno);
-  const int rc = ::fsync(fd);
+  // fdatasync: the data and the size, not the access time (reading a file back after writing it,
+  // as the report does with its SVGs, would otherwise cost a journal commit per file). Names are
+  // made durable by syncing their folder.
+  const int rc = ::fdatasync(fd);
   const int err = errno;
   ::close(fd);
   // Some file systems cannot fsync a folder (EINVAL): the data itself was synced.
@@ -47,18 +50,25 @@ void syncPath(const std::string& path) {
 }
 
 void syncTree(const std::string& root) {
+  std::vector<std::string> files, dirs;
   std::error_code ec;
   for (auto it = fs::recursive_directory_iterator(root, ec); !ec && it != fs::recursive_directory_iterator();
        it.increment(ec)) {
     const fs::file_status st = it->symlink_status(ec);
-    if (!ec && fs::is_regular_file(st)) syncPath(it->path().string());
+    if (ec) break;
+    if (fs::is_regular_file(st)) files.push_back(it->path().string());
+    if (fs::is_directory(st)) dirs.push_back(it->path().string());
   }
   if (ec) throw fileError("cannot read the folder", root, ec.value());
+  // One syncfs first: a single journal commit writes every file and folder of the tree (and
+  // whatever else is pending on that file system). The syncs that follow then find their
+  // inodes clean and return at once, yet still report a write-back error per file.
+  if (const int fd = ::open(root.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC); fd >= 0) {
+    ::syncfs(fd);
+    ::close(fd);
+  }
+  for (const std::string& f : files) syncPath(f);
   // Folders after their files, deepest first: a rename inside is durable once its folder is.
-  std::vector<std::string> dirs;
-  for (auto it = fs::recursive_directory_iterator(root, ec); !ec && it != fs::recursive_directory_iterator();
-       it.increment(ec))
-    if (fs::is_directory(it->symlink_status(ec))) dirs.push_back(it->path().string());
   for (auto d = dirs.rbegin(); d != dirs.rend(); ++d) syncPath(*d);
   syncPath(root);
 }
@@ -72,7 +82,7 @@ int tryWriteFileAtomically(const std::string& dir, const std::string& name, cons
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) return errno;
   int err = writeAll(fd, text.data(), text.size());
-  if (err == 0 && sync == Sync::now && ::fsync(fd) != 0) err = errno;
+  if (err == 0 && sync == Sync::now && ::fdatasync(fd) != 0) err = errno;
   if (::close(fd) != 0 && err == 0) err = errno;  // NFS and quotas may report only here
   if (err == 0 && ::rename(tmp.c_str(), final_path.c_str()) != 0) err = errno;
   if (err != 0) {

@@ -31,11 +31,12 @@ int tryWriteFileAtomically(const std::string& dir, const std::string& name, cons
 /// @throws ToolError naming the folder that could not be created.
 void createFolders(const std::string& path);
 
-/// fsync of one file or folder (opened read-only).
+/// fdatasync of one file or folder (opened read-only): its data and size, and for a folder its
+/// entries.
 /// @throws ToolError naming it.
 void syncPath(const std::string& path);
 
-/// fsync of every regular file and folder under `root`, the folders after their contents.
+/// syncPath of every regular file and folder under `root`, the folders after their contents.
 /// @throws ToolError naming the first one that fails.
 void syncTree(const std::string& root);
 
