@@ -48,3 +48,8 @@ add_dependencies(report_test dynlift)
 # the exception-to-exit-status mapping, and seeded random overrides through the library.
 dynlift_test(hostile_input_test dynlift_verify nlohmann_json::nlohmann_json)
 add_dependencies(hostile_input_test dynlift)
+# Files and folders through the real binary: hostile scenario files, --out rules, a full disk,
+# a read-only folder, a report target that appears meanwhile, stale staging folders, and the
+# README's own command lines.
+dynlift_test(output_safety_test dynlift_verify)
+add_dependencies(output_safety_test dynlift)

@@ -3,9 +3,11 @@
 // status, stdout and stderr.
 #include <fcntl.h>
 #include <pty.h>
+#include <signal.h>
 #include <sys/wait.h>
 
 #include <chrono>
+#include <thread>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -18,6 +20,7 @@ struct CommandResult {
   int exit_code;  ///< -1 when it did not exit (a signal: a crash, or the timeout's kill)
   std::string out, err;
   double seconds = 0;  ///< wall time
+  bool timed_out = false;  ///< killed at its deadline
   /// Lines of stderr (a rejected input must produce exactly one).
   int errLines() const {
     int n = 0;
@@ -33,26 +36,63 @@ inline std::string readFile(const std::string& path) {
   return s.str();
 }
 
-/// Runs `args` (already shell-quoted) with the dynlift binary under test.
-/// @param timeout_seconds > 0: the command is killed (SIGKILL) after this long, and exit_code is
-///        then -1 (the shell reports 137, which dynlift never returns).
-inline CommandResult runDynlift(const std::string& args, int timeout_seconds = 0) {
+/// The same result: runShellTimed() and runDynliftTimed() fill `timed_out` too.
+using TimedResult = CommandResult;
+
+/// Runs the shell command line `line` (`sh -c`) in its own process group, killing the whole
+/// group (SIGKILL) if it is not done within `timeout_s`; `cwd` (if not empty) is its working
+/// folder.
+inline TimedResult runShellTimed(const std::string& line, double timeout_s, const std::string& cwd = "") {
   char out_tmpl[] = "/tmp/dynlift_out_XXXXXX";
   char err_tmpl[] = "/tmp/dynlift_err_XXXXXX";
   const int fo = mkstemp(out_tmpl), fe = mkstemp(err_tmpl);
   close(fo);
   close(fe);
-  const std::string limit = timeout_seconds > 0 ? "timeout -s KILL " + std::to_string(timeout_seconds) + " " : "";
-  const std::string cmd = limit + std::string(DYNLIFT_BINARY) + " " + args + " >" + out_tmpl + " 2>" + err_tmpl + " </dev/null";
+  const std::string cmd = (cwd.empty() ? "" : "cd '" + cwd + "' && ") + "{ " + line + "\n} >" + out_tmpl + " 2>" +
+                          err_tmpl + " </dev/null";
   const auto t0 = std::chrono::steady_clock::now();
-  const int status = std::system(cmd.c_str());
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  if (code == 137) code = -1;
-  CommandResult r{code, readFile(out_tmpl), readFile(err_tmpl), seconds};
+  const pid_t pid = fork();
+  if (pid < 0) std::abort();
+  if (pid == 0) {
+    setpgid(0, 0);
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  setpgid(pid, pid);
+  TimedResult r;
+  int status = 0;
+  for (;;) {
+    const pid_t w = waitpid(pid, &status, WNOHANG);
+    if (w == pid) break;
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (r.seconds > timeout_s) {
+      r.timed_out = true;
+      kill(-pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = readFile(out_tmpl);
+  r.err = readFile(err_tmpl);
   std::remove(out_tmpl);
   std::remove(err_tmpl);
   return r;
+}
+
+/// runShellTimed of `<prefix> DYNLIFT <args>`: `prefix` may set limits, e.g. "ulimit -f 20; exec".
+inline TimedResult runDynliftTimed(const std::string& args, double timeout_s, const std::string& prefix = "",
+                                   const std::string& cwd = "") {
+  return runShellTimed(prefix + " " + DYNLIFT_BINARY + " " + args, timeout_s, cwd);
+}
+
+/// Runs `args` (already shell-quoted) with the dynlift binary under test.
+/// @param timeout_seconds > 0: the command's process group is killed (SIGKILL) after this long,
+///        and exit_code is then -1; 0: a 10-minute safety limit.
+inline CommandResult runDynlift(const std::string& args, int timeout_seconds = 0) {
+  return runDynliftTimed(args, timeout_seconds > 0 ? timeout_seconds : 600);
 }
 
 /// As runDynlift(), with stderr on a pseudo-terminal (dynlift prints progress only to a

@@ -4,14 +4,15 @@
 // one line on stderr (verify/error_line.h) and nothing on stdout. Only this file names flags:
 // the library names quantities (InputError::quantity()), mapped to flags here.
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <map>
-#include <thread>
 #include <optional>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <unistd.h>
@@ -22,8 +23,9 @@
 #include "model/scenario.h"
 #include "verify/design_report.h"
 #include "verify/exit_code.h"
-#include "verify/json_output.h"
 #include "verify/figures.h"
+#include "verify/io/staging_folder.h"
+#include "verify/json_output.h"
 #include "verify/optimize.h"
 #include "verify/report.h"
 #include "verify/simulate_report.h"
@@ -123,13 +125,13 @@ int runSimulate(const CommonOptions& o, const SimulateOptions& so) {
   const dynlift::DesignMode mode = designMode(o);
   const dynlift::Scenario s = dynlift::loadScenario(o.scenario_path, o.overrides);
   return withFlags({{"sample spacing dt", "--dt"}}, [&] {
+    dynlift::StagingFolder::checkTarget(so.out_dir, dynlift::StagingFolder::Commit::merge);
     // Everything is computed and checked before anything is written: a rejected input leaves no file.
     if (so.static_lift) {
       const dynlift::StaticLift st = dynlift::simulateStaticLift(s, mode, so.dt);
       const std::string summary = dynlift::checkedJson(dynlift::summarize(st, s), "static_summary.json");
       const std::string csv = dynlift::formatMotionCsv(st.samples);
-      dynlift::writeFileAtomically(so.out_dir, "static_lift.csv", csv);
-      dynlift::writeFileAtomically(so.out_dir, "static_summary.json", summary);
+      dynlift::writeResultFiles(so.out_dir, {{"static_lift.csv", csv}, {"static_summary.json", summary}});
       if (o.json) {
         std::cout << summary;
         return 0;
@@ -152,8 +154,7 @@ int runSimulate(const CommonOptions& o, const SimulateOptions& so) {
     const dynlift::WholeMotion w = dynlift::simulateWholeMotion(s, mode, so.dt);
     const std::string summary = dynlift::checkedJson(dynlift::summarize(w), "summary.json");
     const std::string csv = dynlift::formatMotionCsv(w.samples);
-    dynlift::writeFileAtomically(so.out_dir, "motion.csv", csv);
-    dynlift::writeFileAtomically(so.out_dir, "summary.json", summary);
+    dynlift::writeResultFiles(so.out_dir, {{"motion.csv", csv}, {"summary.json", summary}});
     if (o.json)
       std::cout << summary;
     else
@@ -219,6 +220,7 @@ int runSweepCommand(const CommonOptions& o, const SweepOptions& so) {
   if (!so.y.empty()) y = dynlift::parseSweepAxis(so.y, s);
   if (y && y->key == x.key) throw dynlift::InputError("--y " + so.y + ": the same key as --x");
   dynlift::checkSweepGrid(x, y);
+  dynlift::StagingFolder::checkTarget(so.out_dir, dynlift::StagingFolder::Commit::merge);
   const bool tty = isatty(2);
   const auto progress = [tty](std::size_t done, std::size_t total) {
     if (!tty) return;
@@ -249,9 +251,7 @@ int runSweepCommand(const CommonOptions& o, const SweepOptions& so) {
   }
   if (y) j["largest_dynamic_y"] = largest;
   const std::string summary = dynlift::checkedJson(j, "sweep_summary.json");
-  dynlift::writeFileAtomically(so.out_dir, "sweep.csv", dynlift::formatSweepCsv(r));
-  dynlift::writeFileAtomically(so.out_dir, "sweep_summary.json", summary);
-  dynlift::drawFigures({dynlift::makeSweepHeatmapFigure(r)}, so.out_dir, 1);
+  dynlift::writeSweepOutputs(r, summary, so.out_dir);
   if (o.json)
     std::cout << summary;
   else
@@ -279,6 +279,8 @@ int runOptimize(const CommonOptions& o, const OptimizeCliOptions& oo) {
                     {"minimum box height", "--min-box-height"},
                     {"search algorithm", "--algorithm"}},
                    [&] {
+                     if (!oo.out_dir.empty())
+                       dynlift::StagingFolder::checkTarget(oo.out_dir, dynlift::StagingFolder::Commit::merge);
                      const dynlift::OptimizeResult r = dynlift::optimizePosture(s, oo.search);
                      const std::string json = dynlift::checkedJson(dynlift::toJson(r), "optimize");
                      if (!oo.out_dir.empty()) dynlift::writeOptimizeOutputs(r, oo.out_dir);
@@ -294,6 +296,9 @@ int runOptimize(const CommonOptions& o, const OptimizeCliOptions& oo) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A file-size limit (RLIMIT_FSIZE) then fails the write with EFBIG, reported as exit 3 with
+  // everything staged removed, instead of killing the process mid-write.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"dynlift: verification of Arisumi et al., Dynamic Lifting Motion of Humanoid Robots (ICRA 2007)"};
   app.require_subcommand(1);
   CommonOptions design_opts;

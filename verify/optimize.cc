@@ -14,6 +14,7 @@
 #include "model/support_sharing.h"
 #include "verify/design_report.h"
 #include "verify/json_output.h"
+#include "verify/io/staging_folder.h"
 #include "verify/simulate_report.h"
 #include "verify/verify_report.h"
 
@@ -709,16 +710,12 @@ void writeOptimizeOutputs(const OptimizeResult& r, const std::string& dir) {
                 "Check it with: dynlift verify --mode exact --scenario optimized.toml",
                 r.optimum_margins.worst, r.optimum_margins.binding.c_str(), r.start_margins.worst);
   // Every document is checked before the first file is written.
-  const std::string optimize_json = checkedJson(toJson(r), "optimize.json");
-  const std::string default_summary = checkedJson(summarize(r.start_motion), "default/summary.json");
-  const std::string optimum_summary = checkedJson(summarize(r.optimum_motion), "optimum/summary.json");
-  writeFileAtomically(dir, "optimized.toml", formatScenarioToml(r.optimum, head));
-  writeFileAtomically(dir, "optimize.json", optimize_json);
-  const std::string sep = "/";
-  writeFileAtomically(dir + sep + "default", "motion.csv", formatMotionCsv(r.start_motion.samples));
-  writeFileAtomically(dir + sep + "default", "summary.json", default_summary);
-  writeFileAtomically(dir + sep + "optimum", "motion.csv", formatMotionCsv(r.optimum_motion.samples));
-  writeFileAtomically(dir + sep + "optimum", "summary.json", optimum_summary);
+  writeResultFiles(dir, {{"optimized.toml", formatScenarioToml(r.optimum, head)},
+                         {"optimize.json", checkedJson(toJson(r), "optimize.json")},
+                         {"default/motion.csv", formatMotionCsv(r.start_motion.samples)},
+                         {"default/summary.json", checkedJson(summarize(r.start_motion), "default/summary.json")},
+                         {"optimum/motion.csv", formatMotionCsv(r.optimum_motion.samples)},
+                         {"optimum/summary.json", checkedJson(summarize(r.optimum_motion), "optimum/summary.json")}});
 }
 
 }  // namespace dynlift
