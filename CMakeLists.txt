@@ -13,6 +13,21 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(DYNLIFT_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+# A separate clang tree (scripts/fuzz.sh) with only the libFuzzer targets of tests/fuzz and the
+# sources they reach: no tests, benchmarks, figures or command line.
+option(DYNLIFT_FUZZ "Build only the libFuzzer targets of tests/fuzz (needs clang)" OFF)
+if(DYNLIFT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "DYNLIFT_FUZZ needs clang (libFuzzer): -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Every project source gets coverage feedback and the sanitizers; the fuzz targets add
+  # libFuzzer's main (tests/fuzz/CMakeLists.txt). libstdc++'s assertions (ABI-neutral) turn an
+  # empty std::optional dereferenced or an index out of range into an abort the fuzzer sees.
+  # Line tables keep the stack traces readable.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -gline-tables-only -D_GLIBCXX_ASSERTIONS)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(DYNLIFT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -24,13 +39,15 @@ endif()
 find_package(Simbody REQUIRED CONFIG)
 find_package(SUNDIALS REQUIRED CONFIG)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(GTest REQUIRED)
 find_package(tomlplusplus REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
-find_package(CLI11 REQUIRED)
-find_package(TBB REQUIRED)
-# NLopt ships two configs (nlopt, nlopt_cxx) naming different targets; both set NLOPT_LIBRARIES.
-find_package(NLopt REQUIRED CONFIG)
+if(NOT DYNLIFT_FUZZ)
+  find_package(GTest REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
+  find_package(CLI11 REQUIRED)
+  find_package(TBB REQUIRED)
+  # NLopt ships two configs (nlopt, nlopt_cxx) naming different targets; both set NLOPT_LIBRARIES.
+  find_package(NLopt REQUIRED CONFIG)
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # Position-independent code (needed by the shared dynlift_cvode) otherwise lets GCC assume any
@@ -45,5 +62,9 @@ add_subdirectory(model)
 add_subdirectory(solver)
 add_subdirectory(verify)
 
-enable_testing()
-add_subdirectory(tests)
+if(DYNLIFT_FUZZ)
+  add_subdirectory(tests/fuzz)
+else()
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -5,26 +5,22 @@ configure_file(${PROJECT_SOURCE_DIR}/model/default_scenario.h.in
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
              ${PROJECT_SOURCE_DIR}/data/hrp2_box.toml)
 
-add_library(dynlift_model STATIC
-  cam_curve.cc
-  articulated_kinematics.cc
-  closed_form.cc
-  constraints.cc
-  scenario.cc
-  static_balance.cc
-  support_sharing.cc
-  torso_trajectory.cc
-  two_link_ik.cc
-  zmp.cc)
+# The fuzz tree (DYNLIFT_FUZZ) builds only what the design and `verify` reach: the scenario,
+# the closed form and the torso trajectory of the reduced model; the articulated robot is left out.
+set(DYNLIFT_MODEL_SOURCES cam_curve.cc closed_form.cc scenario.cc torso_trajectory.cc)
+set(DYNLIFT_SIMBODY_MODEL_SOURCES impact_model.cc pin_pendulum_model.cc)
+if(NOT DYNLIFT_FUZZ)
+  list(APPEND DYNLIFT_MODEL_SOURCES articulated_kinematics.cc constraints.cc static_balance.cc
+       support_sharing.cc two_link_ik.cc zmp.cc)
+  list(APPEND DYNLIFT_SIMBODY_MODEL_SOURCES articulated_model.cc)
+endif()
+add_library(dynlift_model STATIC ${DYNLIFT_MODEL_SOURCES})
 target_include_directories(dynlift_model PUBLIC ${PROJECT_SOURCE_DIR}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(dynlift_model PUBLIC Eigen3::Eigen PRIVATE tomlplusplus::tomlplusplus)
 
 # Simbody models (planar: Σ's x ↦ Simbody X, Σ's z ↦ Simbody Y, rotations about +Z).
-add_library(dynlift_simbody_models STATIC
-  impact_model.cc
-  articulated_model.cc
-  pin_pendulum_model.cc)
+add_library(dynlift_simbody_models STATIC ${DYNLIFT_SIMBODY_MODEL_SOURCES})
 target_include_directories(dynlift_simbody_models PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dynlift_simbody_models PUBLIC dynlift_model Eigen3::Eigen SimTKsimbody SimTKmath SimTKcommon)
 # Debian's Simbody 3.7 is built without NDEBUG, and SimTKcommon's CacheEntryInfo has

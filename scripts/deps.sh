@@ -14,7 +14,8 @@ DYNLIFT_PACKAGES=(
 # gnuplot-nox draws the figures of `dynlift figures` / `report`; libpng and expat let the tests
 # decode the PNGs and parse the SVGs. Only the test suite needs a browser (it renders
 # report.html in headless Chromium), so setup.sh does not install it: test.sh asks for --tests.
-DYNLIFT_TEST_PACKAGES=(chromium)
+# clang and its runtimes build the libFuzzer targets of scripts/fuzz.sh.
+DYNLIFT_TEST_PACKAGES=(chromium clang libclang-rt-14-dev)
 
 dynlift_install_deps() {
   local wanted=("${DYNLIFT_PACKAGES[@]}")

@@ -18,6 +18,11 @@ target_link_libraries(dynlift_cvode PRIVATE
 target_link_options(dynlift_cvode PRIVATE -Wl,--exclude-libs,ALL -Wl,-Bsymbolic -Wl,--as-needed)
 
 # Impact solving on the Simbody models.
-add_library(dynlift_solver STATIC impact.cc plastic_impact.cc whole_motion.cc)
+# The fuzz tree leaves out the articulated whole motion (see model/CMakeLists.txt).
+set(DYNLIFT_SOLVER_SOURCES impact.cc plastic_impact.cc)
+if(NOT DYNLIFT_FUZZ)
+  list(APPEND DYNLIFT_SOLVER_SOURCES whole_motion.cc)
+endif()
+add_library(dynlift_solver STATIC ${DYNLIFT_SOLVER_SOURCES})
 target_include_directories(dynlift_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dynlift_solver PUBLIC dynlift_simbody_models dynlift_cvode Eigen3::Eigen)

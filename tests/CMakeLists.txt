@@ -20,6 +20,8 @@ dynlift_test(two_integrators_test dynlift_cvode dynlift_simbody_models)
 dynlift_test(impact_test dynlift_solver)
 dynlift_test(verify_test dynlift_verify)
 add_dependencies(verify_test dynlift)
+# The fuzz targets' seeds and regression inputs under their contract (tests/fuzz/).
+dynlift_test(fuzz_regression_test dynlift_verify)
 
 # Timings of the hot paths (Google Benchmark), built by default but run by hand, not by ctest:
 #   build/tests/dynlift_benchmarks --benchmark_min_time=0.5

@@ -1,3 +1,10 @@
+# The fuzz tree builds `verify`'s computation alone: the design against Simbody and CVODE.
+if(DYNLIFT_FUZZ)
+  add_library(dynlift_verify STATIC verification.cc)
+  target_include_directories(dynlift_verify PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(dynlift_verify PUBLIC dynlift_model dynlift_solver)
+  return()
+endif()
 add_library(dynlift_verify STATIC
   design_report.cc
   verification.cc
