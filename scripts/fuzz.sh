@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets of tests/fuzz with clang in build-fuzz/ (DYNLIFT_FUZZ=ON) and
-# runs each for SECONDS (default 60) on a copy of its seed corpus in build-fuzz/corpus/, so the
-# repository is not modified. Prints one line per target (executions, crashes); crash, hang
+# runs both side by side for SECONDS (default 60) each, on a copy of its seed corpus in
+# build-fuzz/corpus/, so the repository is not modified. Prints one line per target (executions, crashes); crash, hang
 # and out-of-memory inputs go to build-fuzz/artifacts/TARGET/. Exits 1 if any target crashed.
 # Installs nothing: clang and libclang-rt-14-dev come from scripts/deps.sh (--tests).
 #   bash scripts/fuzz.sh [SECONDS]
@@ -29,29 +29,37 @@ if ! clang++ -fsanitize=fuzzer,address,undefined "$probe/probe.cc" -o "$probe/pr
   exit 3
 fi
 
-build=build-fuzz
+build="build-fuzz"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_C_COMPILER=clang \
   -DCMAKE_CXX_COMPILER=clang++ -DDYNLIFT_FUZZ=ON >/dev/null
 cmake --build "$build" -j"$(nproc)"
 
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-failed=0
-# target, per-input time limit [s] (a slower input is a hang), extra libFuzzer flags
-run_target() {
-  local target="$1" timeout="$2"
-  shift 2
-  local corpus="$build/corpus/$target" artifacts="$build/artifacts/$target"
-  local log="$build/fuzz_$target.log"
+targets=(scenario verify)
+# Per-input time limit [s] (a slower input is a hang) and extra flags, per target.
+declare -A timeout=([scenario]=1 [verify]=5)
+declare -A flags=([scenario]="-dict=tests/fuzz/scenario.dict" [verify]="")
+# The targets run side by side, one per core; each summary line follows when both are done.
+declare -A pid
+for target in "${targets[@]}"; do
+  corpus="$build/corpus/$target" artifacts="$build/artifacts/$target" log="$build/fuzz_$target.log"
   mkdir -p "$corpus" "$artifacts"
   cp -R "tests/fuzz/corpus/$target/." "$corpus/"
-  local rc=0
-  "$build/tests/fuzz/fuzz_$target" "$corpus" -max_total_time="$seconds" -timeout="$timeout" \
-    -rss_limit_mb=2048 -max_len=4096 -print_final_stats=1 -artifact_prefix="$artifacts/" "$@" \
-    >"$log" 2>&1 || rc=$?
-  local execs crashes
+  touch "$log.start"
+  # shellcheck disable=SC2086 # flags[] holds whole words
+  "$build/tests/fuzz/fuzz_$target" "$corpus" -max_total_time="$seconds" -timeout="${timeout[$target]}" \
+    -rss_limit_mb=2048 -max_len=4096 -print_final_stats=1 -artifact_prefix="$artifacts/" \
+    ${flags[$target]} >"$log" 2>&1 &
+  pid[$target]=$!
+done
+failed=0
+for target in "${targets[@]}"; do
+  rc=0
+  wait "${pid[$target]}" || rc=$?
+  log="$build/fuzz_$target.log"
   execs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)"
-  crashes="$(find "$artifacts" -type f \( -name 'crash-*' -o -name 'timeout-*' -o -name 'oom-*' \
-    -o -name 'leak-*' \) -newer "$log.start" | wc -l)"
+  crashes="$(find "$build/artifacts/$target" -type f \( -name 'crash-*' -o -name 'timeout-*' \
+    -o -name 'oom-*' -o -name 'leak-*' \) -newer "$log.start" | wc -l)"
   echo "fuzz_$target: ${execs:-?} executions, $crashes crashes (${seconds} s, log $log)"
   if [ "$rc" -ne 0 ] || [ "$crashes" -ne 0 ]; then
     failed=1
@@ -59,11 +67,5 @@ run_target() {
       | sed "s/^/fuzz_$target: /" >&2 || true
     grep -m 1 'Test unit written to' "$log" | sed "s/^/fuzz_$target: /" >&2 || true
   fi
-}
-for target in scenario verify; do
-  mkdir -p "$build/artifacts/$target"
-  touch "$build/fuzz_$target.log.start"
 done
-run_target scenario 1 -dict=tests/fuzz/scenario.dict
-run_target verify 5
 exit "$failed"
