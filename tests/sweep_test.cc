@@ -68,9 +68,11 @@ TEST(Sweep, LargestLiftableMassAgreesWithBisection) {
   const double dy = (y.to - y.from) / (y.n - 1);
   for (const auto& [xv, m_grid] : largest) {
     ASSERT_FALSE(std::isnan(m_grid)) << "x = " << xv;
-    // Bisection on the mass at this distance, on the same per-point evaluation.
+    // Bisection on the mass at this distance, on the same per-point evaluation. A lambda may
+    // not capture a structured binding before C++20 (clang 14 refuses it): capture a copy.
+    const double x_c = xv;
     auto ok = [&](double m) {
-      const SweepResult one = runSweep(withValue(base, "object.grasp.x", xv), DesignMode::exact,
+      const SweepResult one = runSweep(withValue(base, "object.grasp.x", x_c), DesignMode::exact,
                                        parseSweepAxis("object.mass=" + std::to_string(m) + ":" + std::to_string(m) + ":1", base),
                                        std::nullopt, 1);
       return one.points[0].dynamic_ok;
