@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -169,12 +171,19 @@ std::string unknownKeyMessage(const std::string& where, const std::string& key,
   return msg + ": keys are not ignored, every key must be one of the schema's (see data/hrp2_box.toml)";
 }
 
+// A TOML number as a double. toml++ gives no double for an integer that no double holds
+// exactly (beyond 2^53); such an integer is read as the nearest double, which its range then judges.
+double numberOf(const toml::node& n) {
+  if (const std::optional<double> d = n.value<double>()) return *d;
+  return static_cast<double>(*n.value<std::int64_t>());
+}
+
 // Reads one value into a field. `shown` is how the user wrote the key (for the message).
 void assign(const Field& f, const toml::node& n, const std::string& where) {
   if (f.count == 1) {
     if (!n.is_number())
       throw InputError(where + f.key + " = " + typeName(n) + ": must be a number");
-    *f.target = *n.value<double>();
+    *f.target = numberOf(n);
     return;
   }
   const toml::array* a = n.as_array();
@@ -183,8 +192,8 @@ void assign(const Field& f, const toml::node& n, const std::string& where) {
                                                       " element(s)"
                                                 : typeName(n)) +
                      ": must be an array of 2 numbers [x, z]");
-  f.target[0] = *(*a)[0].value<double>();
-  f.target[1] = *(*a)[1].value<double>();
+  f.target[0] = numberOf((*a)[0]);
+  f.target[1] = numberOf((*a)[1]);
 }
 
 void fail(const std::string& key, const std::string& value, const std::string& rule) {

@@ -225,6 +225,20 @@ TEST(ExitCodes, EveryExceptionMapsToItsStatusAndOneLine) {
   EXPECT_EQ(line, "dynlift: error: numerical failure: an exception of unknown type\n");
 }
 
+// The library's own messages are one line already: they quote what the user wrote.
+TEST(ErrorLine, LibraryErrorsEscapeTheUsersText) {
+  EXPECT_STREQ(InputError("key 'a\nb' = \"x\ry\"").what(), "key 'a\\nb' = \"x\\ry\"");
+  EXPECT_STREQ(NumericalError("a\tb\x01").what(), "a\\tb\\x01");
+  try {
+    parseScenario(defaultScenarioToml() + "\n[\"wor\nld\"]\ngravity = 1\n", "t");
+    ADD_FAILURE() << "accepted an unknown section";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+  }
+  // An integer beyond 2^53 has no exact double: it is read as the nearest one and judged by its range.
+  EXPECT_THROW(parseScenario(defaultScenarioToml(), "t", {"robot.mass=9223372036854775807"}), InputError);
+}
+
 TEST(ErrorLine, EscapesControlCharactersAndCapsTheLength) {
   EXPECT_EQ(sanitizeErrorMessage("a\nb\rc\td\x01" "e\x7f" "f\\g"), "a\\nb\\rc\\td\\x01e\\x7ff\\g");
   EXPECT_EQ(sanitizeErrorMessage("naïve"), "naïve");  // UTF-8 stays readable

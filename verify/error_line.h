@@ -10,6 +10,8 @@
 #include <cstdio>
 #include <string>
 
+#include "model/input_error.h"
+
 namespace dynlift {
 
 /// Longest message errorLine() keeps [characters]; the rest is cut and marked.
@@ -22,25 +24,10 @@ constexpr std::size_t kMaxErrorMessage = 2000;
 /// @param message any text.
 /// @return the one-line text.
 inline std::string sanitizeErrorMessage(const std::string& message) {
-  std::string out;
-  out.reserve(std::min(message.size(), kMaxErrorMessage) + 16);
-  std::size_t i = 0;
-  for (; i < message.size() && out.size() < kMaxErrorMessage; ++i) {
-    const unsigned char c = static_cast<unsigned char>(message[i]);
-    if (c == '\n')
-      out += "\\n";
-    else if (c == '\r')
-      out += "\\r";
-    else if (c == '\t')
-      out += "\\t";
-    else if (c < 0x20 || c == 0x7f) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", c);
-      out += buf;
-    } else
-      out += static_cast<char>(c);
-  }
-  if (i < message.size()) out += "... (" + std::to_string(message.size() - i) + " more characters)";
+  const std::string kept = message.substr(0, kMaxErrorMessage);
+  std::string out = escapeControlCharacters(kept);
+  if (kept.size() < message.size())
+    out += "... (" + std::to_string(message.size() - kept.size()) + " more characters)";
   return out;
 }
 

@@ -19,13 +19,19 @@ struct GnuplotRun {
 };
 
 /// The gnuplot executable: `$DYNLIFT_GNUPLOT` when set, else `gnuplot` on PATH.
+/// @return the path of an executable gnuplot (as given when `$DYNLIFT_GNUPLOT` holds a '/').
 /// @throws ToolError when it is missing.
 std::string findGnuplot();
 
-/// Runs every process, `jobs` at a time (at least 1), and waits for all of them.
+/// Runs every process, `jobs` at a time (at least 1), and waits for all of them. After the
+/// first failure no further process is started; those already running are still waited for.
+/// Each child dies with this process (PR_SET_PDEATHSIG).
+/// @param runs the processes, started in this order; their folders must exist.
+/// @param jobs how many run at once; below 1 counts as 1.
 /// @return gnuplot's warnings, one line each, prefixed with the run's name.
 /// @throws ToolError on the first failure: gnuplot's own message line (`"NAME.gp" line N: ...`),
-///         the signal that killed it, or the output file it left incomplete.
+///         the signal that killed it, or the output file it left incomplete; also when gnuplot
+///         is missing (findGnuplot) or a process cannot be started (memfd_create, fork).
 std::vector<std::string> runGnuplot(const std::vector<GnuplotRun>& runs, int jobs);
 
 }  // namespace dynlift

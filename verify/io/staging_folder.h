@@ -34,15 +34,25 @@ namespace dynlift {
 /// The marker file of a staging folder.
 constexpr const char* kStagingMarker = ".dynlift-staging";
 
+/// One result being written: a staging folder beside the target with its marker and its
+/// watchdog, moved into place by commit() and removed otherwise (see the file comment).
 class StagingFolder {
  public:
-  enum class Commit { merge, replace };
+  /// How commit() puts the result in place.
+  enum class Commit {
+    merge,    ///< move each file into the target, keeping its other files
+    replace   ///< put the whole staging folder in place of the target
+  };
 
   /// Checks the target (checkTarget), creates its missing parent folders, removes stale staging
   /// folders of dead runs, and creates the staging folder with its marker and its watchdog.
+  /// @param target the folder that receives the result; relative to the working folder or
+  ///        absolute.
+  /// @param commit how commit() will put the result in place.
   /// @param owner_marker for Commit::replace: the file by which a folder is one that this
   ///        command wrote (and so may be replaced); it must be written into the staging folder.
-  /// @throws InputError (checkTarget), ToolError (the file system refused).
+  /// @throws InputError (checkTarget), ToolError (the file system refused, /proc unreadable, or
+  ///         the watchdog could not be started); the parent folders created are removed again.
   StagingFolder(const std::string& target, Commit commit, const std::string& owner_marker = "");
   /// Without commit(): removes the staging folder and the parent folders it created.
   ~StagingFolder();
@@ -53,14 +63,22 @@ class StagingFolder {
   /// folder (a symbolic link to one included), with no existing non-folder on its path; for
   /// Commit::replace, absent, an empty folder, or a folder holding `owner_marker`, and neither a
   /// symbolic link nor a mount point. Call it before any work, so bad input writes nothing.
+  /// @param target the folder that is to receive the result.
+  /// @param commit how the result will be put in place.
+  /// @param owner_marker for Commit::replace: the file that marks a folder as this command's.
+  /// @throws InputError naming the output folder and the rule it breaks; ToolError when the
+  ///         target cannot be inspected (lstat fails other than ENOENT / ENOTDIR).
   static void checkTarget(const std::string& target, Commit commit, const std::string& owner_marker = "");
 
-  /// The staging folder (absolute).
+  /// @return the staging folder (absolute), where files are written before commit().
   const std::string& path() const { return path_; }
-  /// The target (absolute).
+  /// @return the target (absolute, normalised; for Commit::merge a symbolic link is resolved).
   const std::string& target() const { return target_; }
 
   /// Writes `text` to `relative` (e.g. "design/paper.json") inside the staging folder.
+  /// Not synced here: commit() syncs the whole tree at once.
+  /// @param relative the file's path relative to the target; its folders are created.
+  /// @param text the whole content.
   /// @throws ToolError naming the file by its final path and the system's reason.
   void writeFile(const std::string& relative, const std::string& text);
 
@@ -84,15 +102,22 @@ class StagingFolder {
 
 /// One file of a result: its path relative to the target, and its text.
 struct ResultFile {
-  std::string relative, text;
+  std::string relative,  ///< path relative to the target, e.g. "design/paper.json"
+      text;              ///< the whole content
 };
 
 /// Writes `files` into `target` through a staging folder, all of them or none
 /// (Commit::merge: other files in `target` are kept).
+/// @param target the folder that receives the files; created with its parents when absent.
+/// @param files the files to write.
 /// @throws InputError (checkTarget), ToolError (the file system refused; nothing was changed).
 void writeResultFiles(const std::string& target, const std::vector<ResultFile>& files);
 
 /// Where commit() leaves a replace-result when the target appeared meanwhile.
+/// @param target the target, as given to StagingFolder.
+/// @param pid the PID of the process that ran the command.
+/// @return `<target>.dynlift-new-<pid>` with `target` absolute and normalised; commit() appends
+///         `.1`, `.2`, ... when that name is taken.
 std::string setAsidePath(const std::string& target, long pid);
 
 }  // namespace dynlift

@@ -18,6 +18,10 @@ class ToolError : public std::runtime_error {
 };
 
 /// A ToolError for a failed system call on `path`: "<what> <path>: <strerror(err)>".
+/// @param what what was being done ("cannot write").
+/// @param path the file or folder.
+/// @param err the errno of the failed call.
+/// @return the error, to throw.
 inline ToolError fileError(const std::string& what, const std::string& path, int err) {
   return ToolError(what + " " + path + ": " + std::strerror(err));
 }
