@@ -3,7 +3,7 @@
 /// The error types that leave the library on input: bad input (InputError, exit status 2) and
 /// a numerical method that failed on input that passed validation (NumericalError, exit status
 /// 4). The command line turns each into its exit status with its message as the single line on
-/// stderr (verify/exit_code.h).
+/// stderr (verify/cli/exit_code.h).
 
 #include <cstdio>
 #include <stdexcept>

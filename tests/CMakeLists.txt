@@ -19,8 +19,8 @@ dynlift_test(cli_test dynlift_model nlohmann_json::nlohmann_json)
 add_dependencies(cli_test dynlift)
 dynlift_test(pendulum_test dynlift_cvode dynlift_simbody_models)
 dynlift_test(two_integrators_test dynlift_cvode dynlift_simbody_models)
-dynlift_test(impact_test dynlift_solver)
-dynlift_test(verify_test dynlift_verify)
+dynlift_test(impact_test dynlift_impact)
+dynlift_test(verify_test dynlift_output)
 add_dependencies(verify_test dynlift)
 # The fuzz targets' seeds and regression inputs under their contract (tests/fuzz/).
 dynlift_test(fuzz_regression_test dynlift_verify)
@@ -29,29 +29,29 @@ dynlift_test(fuzz_regression_test dynlift_verify)
 #   build/tests/dynlift_benchmarks --benchmark_min_time=0.5
 find_package(benchmark REQUIRED)
 add_executable(dynlift_benchmarks benchmarks.cc)
-target_link_libraries(dynlift_benchmarks PRIVATE dynlift_verify benchmark::benchmark)
-dynlift_test(whole_motion_test dynlift_verify)
+target_link_libraries(dynlift_benchmarks PRIVATE dynlift_report dynlift_studies benchmark::benchmark)
+dynlift_test(whole_motion_test dynlift_motion dynlift_verify)
 add_dependencies(whole_motion_test dynlift)
-dynlift_test(optimize_test dynlift_verify)
+dynlift_test(optimize_test dynlift_studies)
 add_dependencies(optimize_test dynlift)
-dynlift_test(sweep_test dynlift_verify)
+dynlift_test(sweep_test dynlift_studies)
 add_dependencies(sweep_test dynlift)
 
 # `dynlift figures` and `dynlift report`: the drawn files are decoded (libpng), parsed (expat)
 # and the page rendered by headless Chromium (scripts/deps.sh installs it for the tests).
 find_package(PNG REQUIRED)
 find_package(EXPAT REQUIRED)
-dynlift_test(figures_test dynlift_verify PNG::PNG EXPAT::EXPAT nlohmann_json::nlohmann_json)
+dynlift_test(figures_test dynlift_report PNG::PNG EXPAT::EXPAT nlohmann_json::nlohmann_json)
 add_dependencies(figures_test dynlift)
-dynlift_test(report_test dynlift_verify PNG::PNG EXPAT::EXPAT nlohmann_json::nlohmann_json)
+dynlift_test(report_test dynlift_report PNG::PNG EXPAT::EXPAT nlohmann_json::nlohmann_json)
 add_dependencies(report_test dynlift)
 
 # Hostile input through the real binary (exit status, one stderr line, no stdout, no folder),
 # the exception-to-exit-status mapping, and seeded random overrides through the library.
-dynlift_test(hostile_input_test dynlift_verify nlohmann_json::nlohmann_json)
+dynlift_test(hostile_input_test dynlift_studies dynlift_output dynlift_io nlohmann_json::nlohmann_json)
 add_dependencies(hostile_input_test dynlift)
 # Files and folders through the real binary: hostile scenario files, --out rules, a full disk,
 # a read-only folder, a report target that appears meanwhile, stale staging folders, and the
 # README's own command lines.
-dynlift_test(output_safety_test dynlift_verify)
+dynlift_test(output_safety_test dynlift_report dynlift_io)
 add_dependencies(output_safety_test dynlift)

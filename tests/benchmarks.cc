@@ -14,11 +14,11 @@
 
 #include "model/closed_form.h"
 #include "model/scenario.h"
-#include "solver/impact.h"
-#include "solver/pendulum_cvode.h"
-#include "solver/whole_motion.h"
-#include "verify/report.h"
-#include "verify/sweep.h"
+#include "solver/impact/impact.h"
+#include "solver/cvode/pendulum_cvode.h"
+#include "solver/motion/whole_motion.h"
+#include "verify/report/report.h"
+#include "verify/studies/sweep.h"
 #include "verify/verification.h"
 
 #include <chrono>

@@ -15,7 +15,7 @@
 #include "model/constraints.h"
 #include "tests/image_checks.h"
 #include "tests/run_command.h"
-#include "verify/figures.h"
+#include "verify/report/figures.h"
 
 namespace dynlift {
 namespace {

@@ -1,7 +1,7 @@
 // Hostile input through the real binary: every rejection is a documented exit status, exactly one
 // stderr line `dynlift: error: ...` naming the key (or flag) and the rule, nothing on stdout, no
 // output folder, and it ends (each command runs under a kill timeout, so a hang fails the test).
-// The exit-4 mapping is tested on the mapping function itself (verify/exit_code.h), and a seeded
+// The exit-4 mapping is tested on the mapping function itself (verify/cli/exit_code.h), and a seeded
 // random test drives values across and far outside every key's range through the library.
 #include <cmath>
 #include <filesystem>
@@ -14,13 +14,13 @@
 
 #include "model/closed_form.h"
 #include "model/scenario.h"
-#include "solver/whole_motion.h"
+#include "solver/motion/whole_motion.h"
 #include "tests/run_command.h"
-#include "verify/design_report.h"
-#include "verify/error_line.h"
-#include "verify/exit_code.h"
-#include "verify/json_output.h"
-#include "verify/sweep.h"
+#include "verify/output/design_report.h"
+#include "verify/cli/error_line.h"
+#include "verify/cli/exit_code.h"
+#include "verify/output/json_output.h"
+#include "verify/studies/sweep.h"
 
 namespace dynlift {
 namespace {

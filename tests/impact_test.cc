@@ -1,4 +1,4 @@
-// Tests of the Simbody grasp impact (solver/impact.h) against the closed forms of
+// Tests of the Simbody grasp impact (solver/impact/impact.h) against the closed forms of
 // conventions §5, which only this file evaluates.
 //
 // Tolerances. Every number under test is a short chain of double operations (a 6×6 mass
@@ -15,8 +15,8 @@
 // inertia on a 20 kg body, cond(W) reaches 4e5 and the error 4e-12. ImpactIllConditioned
 // documents that with the ε cond(W) bound instead, and the default checks keep 1e-12.
 
-#include "solver/impact.h"
-#include "solver/plastic_impact.h"
+#include "solver/impact/impact.h"
+#include "solver/impact/plastic_impact.h"
 
 #include <algorithm>
 #include <cmath>

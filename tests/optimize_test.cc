@@ -1,7 +1,7 @@
 // The posture search (`dynlift optimize`, paper §VI future work): it improves the worst-case
 // margin, its result verifies (in process and through the CLI), its scenario file round-trips,
 // its best-split scoring is right, and bad inputs exit 2. Small budgets keep it to seconds.
-#include "verify/optimize.h"
+#include "verify/studies/optimize.h"
 
 #include <cmath>
 #include <filesystem>

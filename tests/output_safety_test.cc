@@ -21,7 +21,7 @@
 
 #include "tests/run_command.h"
 #include "verify/io/staging_folder.h"
-#include "verify/report.h"
+#include "verify/report/report.h"
 
 namespace dynlift {
 namespace {

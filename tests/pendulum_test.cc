@@ -1,6 +1,6 @@
-// Tests of the CVODE post-impact pendulum (solver/pendulum_cvode.h) against the invariants and
+// Tests of the CVODE post-impact pendulum (solver/cvode/pendulum_cvode.h) against the invariants and
 // closed forms of I_allB θ̈ = m_all g r_AB sin θ, against the paper's eq. (1), and against the
-// independent Simbody pin model (model/pin_pendulum_model.h).
+// independent Simbody pin model (solver/models/pin_pendulum_model.h).
 
 #include <gtest/gtest.h>
 
@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "model/pin_pendulum_model.h"
-#include "solver/pendulum_cvode.h"
+#include "solver/models/pin_pendulum_model.h"
+#include "solver/cvode/pendulum_cvode.h"
 
 namespace dynlift {
 namespace {

@@ -18,8 +18,8 @@
 
 #include "tests/image_checks.h"
 #include "tests/run_command.h"
-#include "verify/figures.h"
-#include "verify/report.h"
+#include "verify/report/figures.h"
+#include "verify/report/report.h"
 
 namespace dynlift {
 namespace {

@@ -1,6 +1,6 @@
 // `dynlift sweep`: the same numbers as individual design/verify runs, the same with 1 thread
 // and many, a map boundary that agrees with bisection, and bad specs rejected.
-#include "verify/sweep.h"
+#include "verify/studies/sweep.h"
 
 #include <cmath>
 #include <filesystem>

@@ -15,8 +15,8 @@
 #include <cmath>
 #include <vector>
 
-#include "model/pin_pendulum_model.h"
-#include "solver/pendulum_cvode.h"
+#include "solver/models/pin_pendulum_model.h"
+#include "solver/cvode/pendulum_cvode.h"
 
 namespace dynlift {
 namespace {

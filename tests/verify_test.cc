@@ -1,7 +1,7 @@
 // `dynlift verify`: every identity on the default and on random scenarios in all three modes,
 // the exact design's CoPn at B, eq. (1) against the integrated separatrix, and the exit codes.
 #include "verify/verification.h"
-#include "verify/verify_report.h"
+#include "verify/output/verify_report.h"
 
 #include <cmath>
 #include <random>

@@ -1,6 +1,6 @@
 // The whole lift on the articulated model: the light-limb model must collapse onto the reduced
 // model of `verify`; realistic limbs must differ; IK, bookkeeping and the static premise.
-#include "solver/whole_motion.h"
+#include "solver/motion/whole_motion.h"
 
 #include <cmath>
 #include <filesystem>
@@ -10,12 +10,12 @@
 #include <nlohmann/json.hpp>
 
 #include "model/articulated_kinematics.h"
-#include "model/articulated_model.h"
+#include "solver/models/articulated_model.h"
 #include "model/torso_trajectory.h"
 #include "model/two_link_ik.h"
 #include "model/zmp.h"
-#include "solver/impact.h"
-#include "solver/plastic_impact.h"
+#include "solver/impact/impact.h"
+#include "solver/impact/plastic_impact.h"
 #include "tests/run_command.h"
 #include "verify/verification.h"
 

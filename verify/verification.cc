@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "model/pin_pendulum_model.h"
+#include "solver/models/pin_pendulum_model.h"
 #include "model/torso_trajectory.h"
 
 namespace dynlift {

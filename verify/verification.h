@@ -2,10 +2,10 @@
 /// @file
 /// `dynlift verify`: the closed-form design set against what rigid-body mechanics does with it.
 ///
-/// The impact is measured on Simbody's planar model (solver/impact.h): a *free* impact (the
+/// The impact is measured on Simbody's planar model (solver/impact/impact.h): a *free* impact (the
 /// grasp alone) gives the foot velocity, a *pinned* impact (grasp plus the foot holding the
 /// body point at B) gives the foot impulse. The post-impact pendulum is integrated with CVODE
-/// (solver/pendulum_cvode.h) from the pinned post-impact state, and cross-checked against
+/// (solver/cvode/pendulum_cvode.h) from the pinned post-impact state, and cross-checked against
 /// Simbody's own integrator on a pin model. Every "simulated" number comes from those
 /// computations, never from the closed form.
 ///
@@ -19,8 +19,8 @@
 
 #include "model/closed_form.h"
 #include "model/scenario.h"
-#include "solver/impact.h"
-#include "solver/pendulum_cvode.h"
+#include "solver/impact/impact.h"
+#include "solver/cvode/pendulum_cvode.h"
 
 namespace dynlift {
 

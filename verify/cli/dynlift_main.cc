@@ -1,0 +1,386 @@
+// The `dynlift` command line (docs/cli.md). Exit status: 0 success, 1 a verification identity
+// failed (`verify`, `optimize`), 2 bad input, 3 an external tool, the file system or memory
+// failed, 4 a numerical method failed on validated input (verify/cli/exit_code.h). Every failure is
+// one line on stderr (verify/cli/error_line.h) and nothing on stdout. Only this file names flags:
+// the library names quantities (InputError::quantity()), mapped to flags here.
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+
+#include "model/closed_form.h"
+#include "model/scenario.h"
+#include "verify/output/design_report.h"
+#include "verify/cli/exit_code.h"
+#include "verify/report/figures.h"
+#include "verify/io/staging_folder.h"
+#include "verify/output/json_output.h"
+#include "verify/studies/optimize.h"
+#include "verify/report/report.h"
+#include "verify/output/simulate_report.h"
+#include "verify/report/sweep_figures.h"
+#include "verify/studies/sweep.h"
+#include "verify/output/verify_report.h"
+
+namespace {
+
+// Progress lines go to stderr, and only when it is a terminal: on failure stderr must hold
+// exactly one line, and stdout carries results only.
+std::ostream& progressStream() {
+  static std::ostream discard(nullptr);
+  return isatty(2) ? std::cerr : discard;
+}
+
+// Runs `body`; an InputError about a quantity that came from a flag is re-raised naming the flag.
+template <typename Body>
+int withFlags(const std::map<std::string, std::string>& flag_of, Body body) {
+  try {
+    return body();
+  } catch (const dynlift::InputError& e) {
+    const auto it = flag_of.find(e.quantity());
+    if (e.quantity().empty() || it == flag_of.end()) throw;
+    throw dynlift::InputError(it->second + ": " + e.what());
+  }
+}
+
+struct CommonOptions {
+  std::string scenario_path;
+  std::vector<std::string> overrides;
+  std::string mode = "paper";
+  bool json = false;
+};
+
+void addCommonOptions(CLI::App* cmd, CommonOptions& o) {
+  cmd->add_option("--scenario", o.scenario_path, "scenario TOML file (default: built-in HRP-2 box)");
+  cmd->add_option("--set", o.overrides, "override one value, KEY=VALUE (dotted key), repeatable")
+      ->take_all()
+      ->allow_extra_args(false);
+  cmd->add_option("--mode", o.mode, "paper | printed | exact");
+  cmd->add_flag("--json", o.json, "print one JSON object instead of the table");
+}
+
+dynlift::DesignMode designMode(const CommonOptions& o) {
+  try {
+    return dynlift::parseDesignMode(o.mode);
+  } catch (const dynlift::InputError&) {
+    throw dynlift::InputError("--mode = '" + o.mode + "': must be one of paper, printed, exact");
+  }
+}
+
+int runDesign(const CommonOptions& o) {
+  const dynlift::DesignMode mode = designMode(o);
+  const dynlift::Scenario s = dynlift::loadScenario(o.scenario_path, o.overrides);
+  const dynlift::Design d = dynlift::calcDesign(s, mode);
+  // The JSON is checked in both forms: a number the table would print is a number of the JSON.
+  const std::string json = dynlift::checkedJson(dynlift::toJson(d), "design");
+  std::cout << (o.json ? json : dynlift::formatDesignTable(d));
+  return 0;
+}
+
+// `--test-perturb ID=REL` (hidden, for tests): shifts one simulated value so that the exit-1
+// path of a failing identity can be exercised.
+dynlift::CheckPerturbations parsePerturbations(const std::vector<std::string>& specs) {
+  dynlift::CheckPerturbations out;
+  for (const std::string& spec : specs) {
+    const std::size_t eq = spec.find('=');
+    try {
+      if (eq == std::string::npos) throw std::invalid_argument("no =");
+      const double rel = std::stod(spec.substr(eq + 1));
+      if (!std::isfinite(rel)) throw std::invalid_argument("not finite");
+      out[spec.substr(0, eq)] = rel;
+    } catch (const std::exception&) {
+      throw dynlift::InputError("--test-perturb '" + spec + "': malformed, expected ID=REL");
+    }
+  }
+  return out;
+}
+
+int runVerify(const CommonOptions& o, const std::vector<std::string>& perturb) {
+  const dynlift::DesignMode mode = designMode(o);
+  const dynlift::CheckPerturbations perturbations = parsePerturbations(perturb);
+  const dynlift::Scenario s = dynlift::loadScenario(o.scenario_path, o.overrides);
+  const dynlift::Verification v = dynlift::calcVerification(s, mode, perturbations);
+  const std::string json = dynlift::checkedJson(dynlift::toJson(v), "verify");
+  std::cout << (o.json ? json : dynlift::formatVerifyTable(v));
+  return v.allIdentitiesHold() ? 0 : 1;
+}
+
+struct SimulateOptions {
+  std::string out_dir = "out/simulate";
+  double dt = 1e-3;
+  bool static_lift = false;
+};
+
+int runSimulate(const CommonOptions& o, const SimulateOptions& so) {
+  const dynlift::DesignMode mode = designMode(o);
+  const dynlift::Scenario s = dynlift::loadScenario(o.scenario_path, o.overrides);
+  return withFlags({{"sample spacing dt", "--dt"}}, [&] {
+    dynlift::StagingFolder::checkTarget(so.out_dir, dynlift::StagingFolder::Commit::merge);
+    // Everything is computed and checked before anything is written: a rejected input leaves no file.
+    if (so.static_lift) {
+      const dynlift::StaticLift st = dynlift::simulateStaticLift(s, mode, so.dt);
+      const std::string summary = dynlift::checkedJson(dynlift::summarize(st, s), "static_summary.json");
+      const std::string csv = dynlift::formatMotionCsv(st.samples);
+      dynlift::writeResultFiles(so.out_dir, {{"static_lift.csv", csv}, {"static_summary.json", summary}});
+      if (o.json) {
+        std::cout << summary;
+        return 0;
+      }
+      std::cout << "dynlift simulate --static: ";
+      if (st.left_floor)
+        std::cout << "infeasible: the robot leaves the floor at t = " << st.left_floor_time
+                  << " s (its foot would have to pull on the floor)";
+      else
+        std::cout << "the foot's CoP "
+                  << (st.zmp_left_foot ? "leaves the foot over the toe at t = " + std::to_string(st.leave_time) +
+                                             " s, when the hand force is " + std::to_string(st.leave_hand_force) +
+                                             " N (box weight " + std::to_string(s.object.mass * s.world.gravity) +
+                                             " N): a static lift is impossible"
+                                       : "stays in the foot: a static lift is possible");
+      std::cout << " (whole-system ZMP with the box lifted: " << st.zmp_final << " m, toe at " << s.robot.toe
+                << " m)\nwrote " << so.out_dir << "/static_lift.csv, static_summary.json\n";
+      return 0;
+    }
+    const dynlift::WholeMotion w = dynlift::simulateWholeMotion(s, mode, so.dt);
+    const std::string summary = dynlift::checkedJson(dynlift::summarize(w), "summary.json");
+    const std::string csv = dynlift::formatMotionCsv(w.samples);
+    dynlift::writeResultFiles(so.out_dir, {{"motion.csv", csv}, {"summary.json", summary}});
+    if (o.json)
+      std::cout << summary;
+    else
+      std::cout << dynlift::formatSimulateSummary(w, s) << "wrote " << so.out_dir << "/motion.csv, summary.json\n";
+    return 0;
+  });
+}
+
+struct OutputOptions {
+  std::string out_dir;
+  int jobs = 0;  // 0: one gnuplot per core
+};
+
+int checkedJobs(const OutputOptions& oo) {
+  if (oo.jobs < 0 || oo.jobs > 64)
+    throw dynlift::InputError("--jobs = " + std::to_string(oo.jobs) + ": must be in [1, 64]");
+  return oo.jobs > 0 ? oo.jobs : dynlift::defaultJobs();
+}
+
+int runFigures(const CommonOptions& o, const OutputOptions& oo) {
+  const dynlift::DesignMode mode = designMode(o);
+  const dynlift::Scenario s = dynlift::loadScenario(o.scenario_path, o.overrides);
+  const int jobs = checkedJobs(oo);
+  const std::vector<std::string> names = dynlift::writeFigures(s, mode, oo.out_dir, jobs, progressStream());
+  if (o.json)
+    std::cout << dynlift::checkedJson({{"out", oo.out_dir}, {"figures", names}}, "figures");
+  else
+    std::cout << "dynlift figures: wrote " << names.size() << " figures to " << oo.out_dir << "\n";
+  return 0;
+}
+
+int runReport(const CommonOptions& o, const OutputOptions& oo) {
+  const dynlift::DesignMode mode = designMode(o);
+  const dynlift::Scenario s = dynlift::loadScenario(o.scenario_path, o.overrides);
+  const int jobs = checkedJobs(oo);
+  dynlift::RunDescription run;
+  if (!o.scenario_path.empty()) run.scenario_origin = o.scenario_path;
+  run.overrides = o.overrides;
+  dynlift::writeReport(s, mode, run, oo.out_dir, jobs, progressStream());
+  const std::string page = (std::filesystem::path(oo.out_dir) / "report.html").string();
+  if (o.json)
+    std::cout << dynlift::checkedJson({{"out", oo.out_dir}, {"report", page}}, "report");
+  else
+    std::cout << "dynlift report: wrote " << page << "\n";
+  return 0;
+}
+
+struct SweepOptions {
+  std::string x, y, out_dir = "out/sweep";
+  int threads = 0;
+};
+
+int runSweepCommand(const CommonOptions& o, const SweepOptions& so) {
+  const dynlift::DesignMode mode = designMode(o);
+  const dynlift::Scenario s = dynlift::loadScenario(o.scenario_path, o.overrides);
+  const unsigned cores = std::thread::hardware_concurrency();
+  const int max_threads = cores > 0 ? static_cast<int>(cores) : 1;
+  if (so.threads < 0 || so.threads > max_threads)
+    throw dynlift::InputError("--threads = " + std::to_string(so.threads) + ": must be in [0, " + std::to_string(max_threads) +
+                              "], the cores of this machine (0: every core)");
+  const dynlift::SweepAxis x = dynlift::parseSweepAxis(so.x, s);
+  std::optional<dynlift::SweepAxis> y;
+  if (!so.y.empty()) y = dynlift::parseSweepAxis(so.y, s);
+  if (y && y->key == x.key) throw dynlift::InputError("--y " + so.y + ": the same key as --x");
+  dynlift::checkSweepGrid(x, y);
+  dynlift::StagingFolder::checkTarget(so.out_dir, dynlift::StagingFolder::Commit::merge);
+  const bool tty = isatty(2);
+  const auto progress = [tty](std::size_t done, std::size_t total) {
+    if (!tty) return;
+    const int width = 40, filled = static_cast<int>(width * done / total);
+    std::fprintf(stderr, "\r[%s%s] %3d%% (%zu/%zu)", std::string(filled, '#').c_str(),
+                 std::string(width - filled, '.').c_str(), static_cast<int>(100 * done / total), done, total);
+    if (done == total) std::fprintf(stderr, "\n");
+  };
+  const dynlift::SweepResult r = dynlift::runSweep(s, mode, x, y, so.threads, progress);
+  std::size_t counts[3] = {0, 0, 0};
+  for (const dynlift::SweepPoint& p : r.points) ++counts[static_cast<int>(p.cls)];
+  nlohmann::json j = {{"points", r.points.size()},
+                      {"threads", r.threads},
+                      {"seconds", r.seconds},
+                      {"seconds_per_point", r.seconds / r.points.size()},
+                      {"dynamic_lift", counts[0]},
+                      {"static_lift", counts[1]},
+                      {"infeasible", counts[2]},
+                      {"mode", dynlift::toString(mode)},
+                      {"x", x.key},
+                      {"y", y ? y->key : ""}};
+  // Per x: whether some y lifts dynamically, and the largest such y (left out when none does).
+  nlohmann::json largest = nlohmann::json::array();
+  for (const auto& [xv, yv] : dynlift::largestDynamicY(r)) {
+    nlohmann::json one = {{"x", xv}, {"dynamic_lift", !std::isnan(yv)}};
+    if (!std::isnan(yv)) one["largest_y"] = yv;
+    largest.push_back(one);
+  }
+  if (y) j["largest_dynamic_y"] = largest;
+  const std::string summary = dynlift::checkedJson(j, "sweep_summary.json");
+  dynlift::writeSweepOutputs(r, summary, so.out_dir);
+  if (o.json)
+    std::cout << summary;
+  else
+    std::printf("dynlift sweep: %zu points in %.3f s on %d threads (%.1f us/point): %zu dynamic lift, %zu static lift, %zu infeasible\nwrote %s/sweep.csv, sweep_summary.json\n",
+                r.points.size(), r.seconds, r.threads, 1e6 * r.seconds / r.points.size(), counts[0], counts[1],
+                counts[2], so.out_dir.c_str());
+  return 0;
+}
+
+struct OptimizeCliOptions {
+  std::string out_dir;  // empty: write nothing
+  dynlift::OptimizeOptions search;
+};
+
+// The posture search (paper §VI, future work): exact design only, since φ and t_f must follow
+// from the posture for the CoPn to stay at B. Exit 1 when the optimum fails a `verify` identity.
+int runOptimize(const CommonOptions& o, const OptimizeCliOptions& oo) {
+  if (designMode(o) != dynlift::DesignMode::exact)
+    throw dynlift::InputError("--mode " + o.mode + ": optimize searches the exact design only (phi and t_f follow from the posture)");
+  const dynlift::Scenario s = dynlift::loadScenario(o.scenario_path, o.overrides);
+  return withFlags({{"evaluation budget", "--max-evals"},
+                    {"sample spacing dt", "--dt"},
+                    {"search sample spacing dt", "--search-dt"},
+                    {"number of starts", "--starts"},
+                    {"minimum box height", "--min-box-height"},
+                    {"search algorithm", "--algorithm"}},
+                   [&] {
+                     if (!oo.out_dir.empty())
+                       dynlift::StagingFolder::checkTarget(oo.out_dir, dynlift::StagingFolder::Commit::merge);
+                     const dynlift::OptimizeResult r = dynlift::optimizePosture(s, oo.search);
+                     const std::string json = dynlift::checkedJson(dynlift::toJson(r), "optimize");
+                     if (!oo.out_dir.empty()) dynlift::writeOptimizeOutputs(r, oo.out_dir);
+                     if (o.json)
+                       std::cout << json;
+                     else
+                       std::cout << dynlift::formatOptimizeTable(r)
+                                 << (oo.out_dir.empty() ? "" : "wrote " + oo.out_dir + "/optimized.toml, optimize.json, {default,optimum}/{motion.csv,summary.json}\n");
+                     return r.verification.allIdentitiesHold() ? 0 : 1;
+                   });
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // A file-size limit (RLIMIT_FSIZE) then fails the write with EFBIG, reported as exit 3 with
+  // everything staged removed, instead of killing the process mid-write.
+  std::signal(SIGXFSZ, SIG_IGN);
+  CLI::App app{"dynlift: verification of Arisumi et al., Dynamic Lifting Motion of Humanoid Robots (ICRA 2007)"};
+  app.require_subcommand(1);
+  CommonOptions design_opts;
+  CLI::App* design = app.add_subcommand("design", "the closed-form design, eqs. (1)-(14)");
+  addCommonOptions(design, design_opts);
+  CommonOptions verify_opts;
+  std::vector<std::string> perturb;
+  CLI::App* verify = app.add_subcommand("verify", "the design measured: Simbody impact, CVODE pendulum");
+  addCommonOptions(verify, verify_opts);
+  verify->add_option("--test-perturb", perturb)->group("");  // hidden: tests only
+  CommonOptions sweep_opts;
+  SweepOptions sw;
+  CLI::App* sweep = app.add_subcommand("sweep", "design + verification over a grid, classified");
+  addCommonOptions(sweep, sweep_opts);
+  sweep->add_option("--x", sw.x, "KEY=FROM:TO:N (KEY dotted; [x, z] keys by component, e.g. object.grasp.x)")->required();
+  sweep->add_option("--y", sw.y, "a second axis, KEY=FROM:TO:N");
+  sweep->add_option("--out", sw.out_dir, "output folder (default out/sweep)");
+  sweep->add_option("--threads", sw.threads, "worker threads (default 0: every core)");
+  CommonOptions simulate_opts;
+  SimulateOptions sim;
+  CLI::App* simulate = app.add_subcommand("simulate", "the whole lift on the articulated Simbody model");
+  addCommonOptions(simulate, simulate_opts);
+  simulate->add_option("--out", sim.out_dir, "output folder (default out/simulate)");
+  simulate->add_option("--dt", sim.dt, "sample spacing [s] (default 0.001)");
+  simulate->add_flag("--static", sim.static_lift, "the static lift of Fig. 1(b) instead");
+  CommonOptions figures_opts;
+  OutputOptions figures_out{"out/figures"};
+  CLI::App* figures = app.add_subcommand("figures", "every figure as SVG and PNG with its CSV, drawn by gnuplot");
+  addCommonOptions(figures, figures_opts);
+  figures->add_option("--out", figures_out.out_dir, "output folder (default out/figures); its other files are kept");
+  figures->add_option("--jobs", figures_out.jobs, "gnuplot processes at a time (default: one per core)");
+  CommonOptions report_opts;
+  OutputOptions report_out{"out/report"};
+  CLI::App* report = app.add_subcommand("report", "design, verify, simulate in every mode and the figures, as report.html");
+  addCommonOptions(report, report_opts);
+  report->add_option("--out", report_out.out_dir, "output folder (default out/report), replaced as a whole at the end");
+  report->add_option("--jobs", report_out.jobs, "gnuplot processes at a time (default: one per core)");
+
+  CommonOptions optimize_opts;
+  optimize_opts.mode = "exact";
+  OptimizeCliOptions opt;
+  CLI::App* optimize = app.add_subcommand("optimize", "posture search: the impact posture with the largest worst-case margin (NLopt)");
+  addCommonOptions(optimize, optimize_opts);
+  optimize->add_option("--out", opt.out_dir, "write optimized.toml, optimize.json and the motions of both designs here");
+  optimize->add_option("--max-evals", opt.search.max_evaluations, "simulations the search may run (default 400)");
+  optimize->add_option("--starts", opt.search.starts, "local searches from fixed start points (default 3)");
+  optimize->add_option("--search-dt", opt.search.search_dt, "sample spacing during the search [s] (default 0.005)");
+  optimize->add_option("--dt", opt.search.final_dt, "sample spacing of the final scoring [s] (default 0.001)");
+  optimize->add_option("--algorithm", opt.search.algorithm, "cobyla (default) | sbplx | bobyqa | neldermead | crs2 | direct | isres");
+  double min_box_height = 0;
+  CLI::Option* min_box_height_flag = optimize->add_option(
+      "--min-box-height", min_box_height, "the box must end at least this high [m] (default: as high as the given design lifts it)");
+
+  // The one place where exceptions end: each maps to its exit status and one stderr line
+  // (verify/cli/exit_code.h); nothing reaches std::terminate.
+  try {
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+      return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+      return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+      std::cerr << dynlift::errorLine(std::string(e.what()) + " (see dynlift --help)");
+      return dynlift::kExitBadInput;
+    }
+    if (min_box_height_flag->count() > 0) opt.search.min_box_height = min_box_height;
+
+    if (design->parsed()) return runDesign(design_opts);
+    if (verify->parsed()) return runVerify(verify_opts, perturb);
+    if (simulate->parsed()) return runSimulate(simulate_opts, sim);
+    if (sweep->parsed()) return runSweepCommand(sweep_opts, sw);
+    if (figures->parsed()) return runFigures(figures_opts, figures_out);
+    if (report->parsed()) return runReport(report_opts, report_out);
+    if (optimize->parsed()) return runOptimize(optimize_opts, opt);
+  } catch (...) {
+    std::string line;
+    const int code = dynlift::exitCodeFor(std::current_exception(), line);
+    std::cout.flush();
+    std::cerr << line << std::flush;
+    return code;
+  }
+  return dynlift::kExitBadInput;
+}

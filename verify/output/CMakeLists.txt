@@ -1,0 +1,9 @@
+# What the commands print and write: the design, the verification and the motion as JSON, CSV
+# and tables, each JSON document checked for non-finite numbers.
+add_library(dynlift_output STATIC
+  design_report.cc
+  json_output.cc
+  simulate_report.cc
+  verify_report.cc)
+target_include_directories(dynlift_output PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dynlift_output PUBLIC dynlift_verify dynlift_motion nlohmann_json::nlohmann_json)
