@@ -68,6 +68,18 @@ std::vector<Field> bindFields(Scenario& s) {
       {"arms.forearm_mass", &s.arms.forearm_mass, 1, true, true},
       {"arms.forearm_inertia", &s.arms.forearm_inertia, 1, true, true},
       {"arms.forearm_com", &s.arms.forearm_com, 1, true, true},
+      // Forward dynamics: optional, defaults in scenario.h (validateForward()).
+      {"control.kp", &s.control.kp, 1, false},
+      {"control.kd", &s.control.kd, 1, false},
+      {"control.torque_limit", &s.control.torque_limit, 1, false},
+      {"control.foot_cop_target", &s.control.foot_cop_target, 1, false},
+      {"contact.stiffness", &s.contact.stiffness, 1, false},
+      {"contact.dissipation", &s.contact.dissipation, 1, false},
+      {"contact.transition_velocity", &s.contact.transition_velocity, 1, false},
+      {"contact.radius", &s.contact.radius, 1, false},
+      {"contact.lock_stiffness", &s.contact.lock_stiffness, 1, false},
+      {"contact.lock_damping", &s.contact.lock_damping, 1, false},
+      {"contact.accuracy", &s.contact.accuracy, 1, false},
   };
 }
 
@@ -183,6 +195,29 @@ void validateArticulated(const Scenario& s) {
     fail("torso.chest_angle_deg", fmt(s.torso.chest_angle_deg), "must be in (-180, 180)");
   if (!(s.arms.wrist_angle_deg > -180 && s.arms.wrist_angle_deg < 180))
     fail("arms.wrist_angle_deg", fmt(s.arms.wrist_angle_deg), "must be in (-180, 180)");
+}
+
+// The [control] and [contact] tables of the forward simulation.
+void validateForward(const Scenario& s) {
+  auto positive = [](const char* key, double v, const char* what) {
+    if (!(v > 0)) fail(key, fmt(v), std::string("must be > 0 (") + what + ")");
+  };
+  auto nonNegative = [](const char* key, double v, const char* what) {
+    if (!(v >= 0)) fail(key, fmt(v), std::string("must be >= 0 (") + what + ")");
+  };
+  nonNegative("control.kp", s.control.kp, "a position gain");
+  nonNegative("control.kd", s.control.kd, "a velocity gain");
+  positive("control.torque_limit", s.control.torque_limit, "a torque bound");
+  if (!(s.control.foot_cop_target > s.robot.heel && s.control.foot_cop_target < s.robot.toe))
+    fail("control.foot_cop_target", fmt(s.control.foot_cop_target), "must lie inside the foot, robot.heel < x < robot.toe");
+  positive("contact.stiffness", s.contact.stiffness, "a contact modulus");
+  nonNegative("contact.dissipation", s.contact.dissipation, "a Hunt-Crossley dissipation");
+  positive("contact.transition_velocity", s.contact.transition_velocity, "a velocity");
+  positive("contact.radius", s.contact.radius, "a sphere radius");
+  positive("contact.lock_stiffness", s.contact.lock_stiffness, "a joint-stop stiffness");
+  nonNegative("contact.lock_damping", s.contact.lock_damping, "a joint-stop damping");
+  if (!(s.contact.accuracy > 0 && s.contact.accuracy <= 0.1))
+    fail("contact.accuracy", fmt(s.contact.accuracy), "must be in (0, 0.1] (a relative integrator accuracy)");
 }
 
 }  // namespace
@@ -355,6 +390,7 @@ void validateScenario(const Scenario& s) {
          "must be in (0, 180): the box is lifted upwards (90..180 is towards the robot)");
 
   if (s.has_articulated) validateArticulated(s);
+  validateForward(s);
 
   // φ_A > 0: the whole-system CoM A must be ahead of B, otherwise there is nothing to lift.
   const double m_all = s.robot.mass + s.object.mass;

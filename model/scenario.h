@@ -70,6 +70,25 @@ struct Scenario {
   } arms;
   bool has_articulated = false;  ///< true when [legs], [torso] and [arms] are given
 
+  /// Forward dynamics (`simulate --forward`): the joint controller. Optional as a whole; every
+  /// default is *assumed* (the paper gives no controller).
+  struct Control {
+    double kp = 900;            ///< position gain ω_c² of the computed-torque law [1/s²] (ω_c = 30 rad/s)
+    double kd = 60;             ///< velocity gain 2 ζ ω_c [1/s] (ζ = 1, critically damped)
+    double torque_limit = 1000; ///< |τ| bound at every actuated joint [N m] (far above the lift's need)
+    double foot_cop_target = 0; ///< the foot's CoP the controller aims for before the impact [m] (B)
+  } control;
+  /// Forward dynamics: the floor contact and the arm lock. Optional as a whole; defaults *assumed*.
+  struct Contact {
+    double stiffness = 1e9;             ///< Hunt–Crossley plane-strain modulus of the contact spheres [Pa]
+    double dissipation = 1.0;           ///< Hunt–Crossley dissipation c [s/m]
+    double transition_velocity = 1e-3;  ///< Stribeck stick–slip transition velocity [m/s]
+    double radius = 0.005;              ///< radius of the contact spheres at heel, toe and box corners [m]
+    double lock_stiffness = 1e5;        ///< the compliant arm lock engaged at t_f/2 [N m/rad]
+    double lock_damping = 800;          ///< its damping [N m s/rad]
+    double accuracy = 1e-5;             ///< relative accuracy of the error-controlled integrator
+  } contact;
+
   /// Torso mass: what the limbs leave of m_rob.
   double torsoMass() const {
     return robot.mass - legs.foot_mass - legs.shank_mass - legs.thigh_mass - arms.upper_arm_mass -

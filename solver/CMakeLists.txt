@@ -21,3 +21,4 @@ target_link_options(dynlift_cvode PRIVATE -Wl,--exclude-libs,ALL -Wl,-Bsymbolic 
 add_library(dynlift_solver STATIC impact.cc plastic_impact.cc whole_motion.cc)
 target_include_directories(dynlift_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dynlift_solver PUBLIC dynlift_simbody_models dynlift_cvode Eigen3::Eigen)
+add_subdirectory(forward)

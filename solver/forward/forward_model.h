@@ -1,0 +1,171 @@
+#pragma once
+/// @file
+/// The lift in forward dynamics: the articulated robot of the paper's Fig. 3 standing on a free
+/// foot, holding a free box, both on a floor with unilateral frictional contacts.
+///
+/// Planar mapping (project-wide): Σ's x ↦ Simbody X, z ↦ Y, rotations about +Z; forces in N in
+/// Σ, x forward, z up; a contact's normal force \f$N \ge 0\f$ pushes the body up, its friction
+/// \f$F_t\f$ is the floor's force on the body along +x.
+///
+/// Tree: Ground → foot (Planar: \f$\theta_f, x_f, z_f\f$; frame origin at B on the sole) → shank
+/// (Pin J1 at the ankle) → thigh (Pin J2) → torso (Pin J3; J4 is rigid) → upper arm (Pin J5)
+/// → forearm with hand (Pin J6; J7 is rigid) → box (Pin at the grasp point, the box frame at
+/// its CoM C). The hand holds the box at C from the start; before the impact the box may turn
+/// in the hand (the plan keeps it level while the forearm turns), at the impact the grasp
+/// locks with J5 and J6 (paper §III-C: the stretched arm "does not yield").
+///
+/// Contacts at the heel \f$S_h\f$, the toe \f$S_t\f$ (μ_foot) and the box's two base corners
+/// (μ_obj):
+/// - *compliant*: Hunt–Crossley spheres of radius r on a half-space (Simbody's
+///   CompliantContactSubsystem), normal force
+///   \f$N = \tfrac43 E^* \sqrt{r}\,\delta^{3/2}(1 + \tfrac32 c\,\dot\delta)\f$ and a Stribeck
+///   friction with transition velocity \f$v_t\f$; the lock is a stiff damped joint stop
+///   \f$\tau = -k (q - q_{lock}) - c\,\dot q\f$ on J5, J6 and the grasp, engaged at t_f/2.
+/// - *rigid*: Simbody's PointPlaneContact (unilateral, Coulomb, restitution 0), advanced by
+///   SemiExplicitEulerTimeStepper with the PGS impulse solver; the lock is ConstantSpeed 0 on
+///   J5, J6 and the grasp, with the plastic impact of applyLockImpact().
+///
+/// The foot: mass legs.foot_mass, CoM at (0, ankle_height/2), inertia of a uniform block
+/// \f$m (L^2 + h^2)/12\f$ with L = toe − heel, h = ankle_height (*assumed*: the scenario gives
+/// none). The box: object.inertia, or when it is 0 (the paper's point mass, singular for a
+/// body that can turn) that of a uniform block \f$m (d_{obj}^2 + (2 z_c)^2)/12\f$ whose centre
+/// is the CoM (*assumed*), see forwardBoxInertia().
+
+#include <array>
+#include <functional>
+#include <memory>
+
+#include <Simbody.h>
+
+#include "model/articulated_kinematics.h"
+#include "model/scenario.h"
+
+namespace dynlift {
+
+enum class ContactModel { compliant, rigid };
+const char* toString(ContactModel model);
+
+/// What the model contains (the passive tests switch parts off).
+struct ForwardModelOptions {
+  ContactModel contact = ContactModel::compliant;
+  bool gravity = true;
+  bool contacts = true;
+};
+
+/// The box inertia the forward model uses about the CoM [kg m²].
+double forwardBoxInertia(const Scenario& s);
+
+/// The four contact points, in this order everywhere.
+enum ContactPoint { kHeel = 0, kToe = 1, kBoxNear = 2, kBoxFar = 3 };
+constexpr int kNumContacts = 4;
+/// The five actuated joints J1, J2, J3, J5, J6 and the grasp pin, in this order everywhere.
+constexpr int kNumActuated = 5;
+
+/// One contact's force on the body, in Σ.
+struct ContactForce2 {
+  double normal = 0;    ///< N ≥ 0, up [N]
+  double friction = 0;  ///< along +x [N]
+};
+
+class ForwardModel {
+ public:
+  /// @pre s.has_articulated.
+  ForwardModel(const Scenario& s, const ForwardModelOptions& options);
+  ForwardModel(const ForwardModel&) = delete;
+  ForwardModel& operator=(const ForwardModel&) = delete;
+  ~ForwardModel();
+
+  const SimTK::MultibodySystem& system() const { return system_; }
+  const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
+  const ForwardModelOptions& options() const { return options_; }
+
+  /// A state from J1, J2, J3, J5, J6 angles and rates: the foot flat at B and at rest, the box
+  /// level (its grasp pin turns against the forearm), realized through Stage::Velocity.
+  SimTK::State makeState(const std::array<double, kNumActuated>& q, const std::array<double, kNumActuated>& u) const;
+
+  /// Pin coordinates of J1, J2, J3, J5, J6 and the grasp (relative angles, counter-clockwise).
+  std::array<double, 6> getJointQ(const SimTK::State& s) const;
+  std::array<double, 6> getJointU(const SimTK::State& s) const;
+  /// The joint torques of the controller (held until set again). Invalidates Stage::Dynamics.
+  void setJointTorques(SimTK::State& s, const std::array<double, kNumActuated>& tau) const;
+  std::array<double, kNumActuated> getJointTorques(const SimTK::State& s) const;
+
+  /// A continuous joint controller, evaluated by every force evaluation of the integrator
+  /// (added to the held torques of setJointTorques()): τ(t, q, u) for J1, J2, J3, J5, J6.
+  using JointLaw = std::function<std::array<double, kNumActuated>(double, const std::array<double, kNumActuated>&,
+                                                                  const std::array<double, kNumActuated>&)>;
+  void setJointLaw(JointLaw law) const;
+
+  /// Engages the arm lock (J5, J6, grasp) at the present joint angles: the compliant joint stop,
+  /// or the rigid ConstantSpeed constraints (then call applyLockImpact()).
+  void engageLock(SimTK::State& s) const;
+  bool isLocked(const SimTK::State& s) const;
+
+  /// The rigid lock's plastic impact with the floor contacts included: the enabled constraints
+  /// are the three locks and, for every contact point within `contact_tol` of the floor, a
+  /// sticking contact (PointInPlane normal, NoSlip1D tangential). A contact whose normal
+  /// impulse would pull is dropped and the impulse solved again (largest pull first).
+  /// Each solve is Simbody's: solveForConstraintImpulses, multiplyByGTranspose, multiplyByMInv.
+  /// @param hold_foot keep the foot's contacts as bilateral (the comparison with a held foot).
+  struct LockImpact {
+    std::array<ContactForce2, kNumContacts> impulse;  ///< floor impulse on each body [N s]
+    std::array<bool, kNumContacts> active{};
+    bool friction_cone_holds = true;  ///< |λ_t| ≤ μ λ_n at every active contact
+    double kkt_max_difference = 0;    ///< against a dense KKT solve from calcM, calcG
+    SimTK::Vector u_pre, u_post;
+  };
+  LockImpact applyLockImpact(SimTK::State& s, bool hold_foot, double contact_tol) const;
+
+  /// Contact point heights above the floor (sphere bottoms for the compliant model) [m] and
+  /// their x [m].
+  std::array<double, kNumContacts> calcContactHeights(const SimTK::State& s) const;
+  std::array<double, kNumContacts> calcContactX(const SimTK::State& s) const;
+  /// Compliant contact forces at the present state. @pre compliant; realized through Dynamics.
+  std::array<ContactForce2, kNumContacts> getCompliantForces(const SimTK::State& s) const;
+  /// Floor forces inferred over one rigid step from u₀ to u₁ (duration h): the least-squares,
+  /// minimum-norm split of \f$M\dot u + c - f_{applied} = \sum_i J_i^T f_i + G_{lock}^T\lambda\f$
+  /// over the contacts within `contact_tol` (with a statically indeterminate loop, foot and
+  /// box both down, the split is the minimum-norm one).
+  std::array<ContactForce2, kNumContacts> calcRigidForces(const SimTK::State& s0,
+                                                          const SimTK::Vector& u1, double h,
+                                                          double contact_tol) const;
+
+  /// Foot pose (x, z, θ) and box pose (x, z, θ) in Σ.
+  std::array<double, 3> getFootPose(const SimTK::State& s) const;
+  std::array<double, 3> getBoxPose(const SimTK::State& s) const;
+  /// CoM of torso + arms + box [m].
+  Vec2 calcUpperBodyCoM(const SimTK::State& s) const;
+  Vec2 calcSystemCoM(const SimTK::State& s) const;
+  /// Linear momentum and angular momentum about the Ground origin B.
+  void calcMomentum(const SimTK::State& s, Vec2& p, double& L_B) const;
+  double calcEnergy(const SimTK::State& s) const;
+  double totalMass() const;
+
+  const SimTK::MobilizedBody& foot() const { return foot_; }
+  const SimTK::MobilizedBody& box() const { return box_; }
+
+ private:
+  class LockForce;
+  class LawForce;
+  Scenario s_;
+  ForwardModelOptions options_;
+  SimTK::MultibodySystem system_;
+  SimTK::SimbodyMatterSubsystem matter_;
+  SimTK::GeneralForceSubsystem forces_;
+  std::unique_ptr<SimTK::ContactTrackerSubsystem> tracker_;
+  std::unique_ptr<SimTK::CompliantContactSubsystem> compliant_;
+  SimTK::MobilizedBody::Planar foot_;
+  SimTK::MobilizedBody::Pin shank_, thigh_, torso_, upper_arm_, forearm_, box_;
+  SimTK::Force::DiscreteForces torques_;
+  LockForce* lock_force_ = nullptr;  // owned by the force subsystem
+  LawForce* law_force_ = nullptr;    // owned by the force subsystem
+  std::vector<SimTK::Constraint> locks_;            // rigid: ConstantSpeed on J5, J6, grasp
+  std::vector<SimTK::Constraint> impact_normal_, impact_tangent_;  // one per contact point
+  std::array<SimTK::Vec3, kNumContacts> station_;   // contact points (sphere centres) on their body
+  double radius_ = 0;                               // sphere radius (0 for rigid)
+  double box_inertia_ = 0;
+  const SimTK::MobilizedBody& contactBody(int i) const;
+  const SimTK::MobilizedBody& joint(int i) const;
+};
+
+}  // namespace dynlift

@@ -1,0 +1,238 @@
+#include "solver/forward/forward_simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+
+#include <Simbody.h>
+
+#include "solver/forward/stdout_silencer.h"
+#include "solver/forward/tracking_controller.h"
+#include "solver/whole_motion.h"
+
+namespace dynlift {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// A contact point this close to the floor takes part in the rigid impact and force recovery;
+// the stepper's own position projection keeps resting contacts within ~1e-9 m.
+constexpr double kContactTol = 1e-5;
+// Beyond this the robot has left the floor or fallen: the run stops (and is classified).
+constexpr double kRunaway = 0.3;
+// Before t = 0 the controller holds the initial pose while the contacts take up the load (the
+// state starts with the contacts touching, unloaded); the samples begin at t = 0.
+constexpr double kSettle = 0.2;
+
+std::string fmt(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", v);
+  return b;
+}
+
+std::array<double, kNumActuated> actuated(const std::array<double, 6>& x) { return {x[0], x[1], x[2], x[3], x[4]}; }
+
+double pressureCentre(const std::array<ContactForce2, kNumContacts>& f, const std::array<double, kNumContacts>& x, int n) {
+  double N = 0, M = 0;
+  for (int i = 0; i < n; ++i) N += f[i].normal, M += f[i].normal * x[i];
+  return N > 1e-9 ? M / N : kNaN;
+}
+
+}  // namespace
+
+std::vector<std::string> classifyForward(const ForwardResult& r) {
+  using T = OutcomeThresholds;
+  std::vector<std::string> out;
+  const bool fell_back = r.box_liftoff_time >= 0 && r.box_final_height < T::kLifted;
+  double theta_min = 0, theta_max = 0;
+  for (const ForwardSample& m : r.samples) theta_min = std::min(theta_min, m.foot[2]), theta_max = std::max(theta_max, m.foot[2]);
+  const bool fwd = theta_min < -T::kTumble, back = theta_max > T::kTumble;
+  if (r.box_final_height > T::kLifted && !fwd && !back && r.at_rest) out.push_back("lifted");
+  if (r.foot_lift_max > T::kHop) out.push_back("foot_hopped");
+  if (r.foot_slip_max > T::kSlip) out.push_back("foot_slipped");
+  if (fwd) out.push_back("tumbled_forward");
+  if (back) out.push_back("tumbled_backward");
+  if (r.box_slide_max > T::kBoxSlide) out.push_back("box_slid");
+  if (r.box_corner_lift_max > T::kBoxTip) out.push_back("box_tipped");
+  if (fell_back) out.push_back("fell_back");
+  if (r.max_tracking_error > T::kTracking) out.push_back("tracking_failed");
+  return out;
+}
+
+ForwardResult simulateForward(const Scenario& s_in, DesignMode mode, const ForwardOptions& o) {
+  if (!s_in.has_articulated)
+    throw InputError("simulate: the scenario has no articulated robot: add the [legs], [torso] and [arms] sections (see data/hrp2_box.toml)");
+  if (!(o.dt > 0 && o.dt <= 0.01)) throw InputError("--dt = " + fmt(o.dt) + ": must be in (0, 0.01] s for the forward simulation");
+  // The forward box turns in the hand before the impact: it needs an inertia (forward_model.h).
+  Scenario s = s_in;
+  s.object.inertia = forwardBoxInertia(s_in);
+  const WholeMotion w = simulateWholeMotion(s, mode, o.dt);
+  const JointPlan plan(w, w.design.C.x(), s.control.foot_cop_target);
+  const TrackingController ctl(s, plan);
+  const ForwardModel model(s, {o.contact, true, true});
+  const SimTK::MultibodySystem& sys = model.system();
+
+  ForwardResult r;
+  r.contact = o.contact;
+  r.mode = mode;
+  r.dt = o.dt;
+  r.box_inertia = s.object.inertia;
+  r.t_impact = plan.impactTime();
+  r.plan_final_angle = w.final_angle;
+  r.plan_foot_impulse_x = w.impact.foot_impulse.x();
+  r.plan_foot_impulse_z = w.impact.foot_impulse.y();
+  r.plan_outcome = toString(w.outcome);
+
+  const JointReference r0 = plan.at(0);
+  SimTK::State init = model.makeState(r0.q, r0.qd);
+  init.updTime() = -kSettle;
+  std::vector<double> ticks;
+  const double t_end = plan.endTime() + o.hold;
+  const long k0 = -static_cast<long>(std::llround(kSettle / o.dt));
+  for (long k = k0 + 1; k * o.dt <= t_end + 1e-12; ++k) {
+    const double t = k * o.dt;
+    if (ticks.empty() ? r.t_impact < t : (ticks.back() < r.t_impact && r.t_impact < t)) ticks.push_back(r.t_impact);
+    ticks.push_back(t);
+  }
+
+  const bool rigid = o.contact == ContactModel::rigid;
+  std::unique_ptr<SimTK::RungeKuttaMersonIntegrator> integ;
+  std::unique_ptr<SimTK::SemiExplicitEulerTimeStepper> stepper;
+  // The rigid stepper prints ~300 DBG lines per step on stdout (Simbody built without NDEBUG).
+  std::unique_ptr<StdoutSilencer> quiet;
+  if (rigid) {
+    quiet = std::make_unique<StdoutSilencer>();
+    stepper = std::make_unique<SimTK::SemiExplicitEulerTimeStepper>(sys);
+    stepper->setImpulseSolverType(SimTK::SemiExplicitEulerTimeStepper::PGS);
+    stepper->setRestitutionModel(SimTK::SemiExplicitEulerTimeStepper::NoRestitution);
+    stepper->initialize(init);
+  } else {
+    integ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(sys);
+    integ->setAccuracy(s.contact.accuracy);
+    integ->setAllowInterpolation(false);
+    integ->initialize(init);
+  }
+  if (o.controller)
+    model.setJointLaw([&ctl](double time, const std::array<double, kNumActuated>& q, const std::array<double, kNumActuated>& u) {
+      return ctl.calcTorques(time, q, u);
+    });
+  auto current = [&]() -> SimTK::State& { return rigid ? stepper->updState() : integ->updAdvancedState(); };
+
+  auto record = [&](const SimTK::State& st, const char* phase, const std::array<ContactForce2, kNumContacts>& f) {
+    sys.realize(st, SimTK::Stage::Velocity);
+    ForwardSample m;
+    m.t = st.getTime();
+    m.phase = phase;
+    m.q = model.getJointQ(st);
+    m.u = model.getJointU(st);
+    m.tau = o.controller ? ctl.calcTorques(m.t, actuated(m.q), actuated(m.u)) : std::array<double, kNumActuated>{};
+    m.foot = model.getFootPose(st);
+    m.box = model.getBoxPose(st);
+    m.contact = f;
+    m.height = model.calcContactHeights(st);
+    const auto x = model.calcContactX(st);
+    m.zmp_x = pressureCentre(f, x, kNumContacts);
+    m.foot_zmp_x = pressureCentre(f, x, 2);
+    const JointReference ref = plan.at(m.t);
+    m.tracking_error = 0;
+    for (int i = 0; i < kNumActuated; ++i) m.tracking_error = std::max(m.tracking_error, std::abs(ref.q[i] - m.q[i]));
+    m.energy = model.calcEnergy(st);
+    r.samples.push_back(m);
+  };
+  auto compliantForces = [&](const SimTK::State& st) {
+    sys.realize(st, SimTK::Stage::Dynamics);
+    return model.getCompliantForces(st);
+  };
+
+  bool locked = false;
+  double t = -kSettle;
+  for (const double tn : ticks) {
+    SimTK::State& st = current();
+    if (!locked && t >= r.t_impact) {
+      model.engageLock(st);
+      if (rigid) {
+        const ForwardModel::LockImpact imp = model.applyLockImpact(st, false, kContactTol);
+        r.impact_impulse = imp.impulse;
+        r.impact_friction_cone_holds = imp.friction_cone_holds;
+        r.impact_kkt_difference = imp.kkt_max_difference;
+      }
+      locked = true;
+    }
+    // The controller is continuous (model.setJointLaw): a held torque on the floating foot's
+    // rocking mode, whose inertia is tiny against the fixed-base model's, is unstable.
+    std::array<ContactForce2, kNumContacts> f{};
+    if (rigid) {
+      const SimTK::State s0 = st;
+      for (int j = 1; j <= o.rigid_substeps; ++j) stepper->stepTo(t + (tn - t) * j / o.rigid_substeps);
+      r.steps += o.rigid_substeps;
+      f = model.calcRigidForces(s0, stepper->getState().getU(), tn - t, kContactTol);
+    } else {
+      integ->reinitialize(SimTK::Stage::Instance, false);
+      // After a reinitialize the first call only reports the start of a continuous interval.
+      while (integ->getAdvancedTime() < tn) {
+        if (integ->stepTo(tn) == SimTK::Integrator::EndOfSimulation)
+          throw std::runtime_error("forward simulation: the integrator stopped at t = " + fmt(integ->getAdvancedTime()) + " s");
+      }
+      f = compliantForces(integ->getState());
+    }
+    t = tn;
+    if (t < -1e-12) continue;
+    record(current(), locked ? "after_impact" : "preliminary", f);
+    const ForwardSample& m = r.samples.back();
+    if (!std::isfinite(m.foot[1]) || std::abs(m.foot[1]) > kRunaway || std::abs(m.foot[0]) > kRunaway) break;
+  }
+  if (!rigid) r.steps = integ->getNumStepsTaken();
+  quiet.reset();
+  r.t_end = t;
+  r.step = rigid ? o.dt / o.rigid_substeps : (r.steps > 0 ? t / r.steps : 0);
+
+  // --- Measures --------------------------------------------------------------------------------
+  const ForwardSample& first = r.samples.front();
+  r.energy_start = first.energy;
+  r.energy_end = r.samples.back().energy;
+  r.zmp_min = r.foot_zmp_min = std::numeric_limits<double>::infinity();
+  r.zmp_max = r.foot_zmp_max = -std::numeric_limits<double>::infinity();
+  for (const ForwardSample& m : r.samples) {
+    r.heel_lift_max = std::max(r.heel_lift_max, m.height[kHeel]);
+    r.toe_lift_max = std::max(r.toe_lift_max, m.height[kToe]);
+    r.foot_slip_max = std::max(r.foot_slip_max, std::abs(m.foot[0] - first.foot[0]));
+    r.foot_rotation_max = std::max(r.foot_rotation_max, std::abs(m.foot[2]));
+    if (m.t < r.t_impact) {
+      r.box_slide_max = std::max(r.box_slide_max, std::abs(m.box[0] - first.box[0]));
+      r.box_corner_lift_max = std::max({r.box_corner_lift_max, m.height[kBoxNear], m.height[kBoxFar]});
+    }
+    if (r.box_liftoff_time < 0 && std::min(m.height[kBoxNear], m.height[kBoxFar]) > OutcomeThresholds::kLifted / 10)
+      r.box_liftoff_time = m.t;
+    r.max_tracking_error = std::max(r.max_tracking_error, m.tracking_error);
+    for (double x : m.tau) r.max_torque = std::max(r.max_torque, std::abs(x));
+    if (std::isfinite(m.zmp_x)) r.zmp_min = std::min(r.zmp_min, m.zmp_x), r.zmp_max = std::max(r.zmp_max, m.zmp_x);
+    if (std::isfinite(m.foot_zmp_x))
+      r.foot_zmp_min = std::min(r.foot_zmp_min, m.foot_zmp_x), r.foot_zmp_max = std::max(r.foot_zmp_max, m.foot_zmp_x);
+  }
+  r.foot_lift_max = std::max(r.heel_lift_max, r.toe_lift_max);
+  const SimTK::State& last = current();
+  sys.realize(last, SimTK::Stage::Velocity);
+  const ForwardSample& end = r.samples.back();
+  r.box_final_height = std::min(end.height[kBoxNear], end.height[kBoxFar]);
+  const Vec2 A = model.calcUpperBodyCoM(last);
+  r.final_angle = std::atan2(A.x() - end.foot[0], A.y() - end.foot[1]);
+  double u_max = 0;
+  for (int i = 0; i < last.getNU(); ++i) u_max = std::max(u_max, std::abs(last.getU()[i]));
+  r.at_rest = u_max < OutcomeThresholds::kRestRate;
+  if (!rigid) {  // the compliant impact: the floor's impulse over the lock's first 50 ms
+    for (std::size_t i = 1; i < r.samples.size(); ++i) {
+      const ForwardSample& m = r.samples[i];
+      if (m.t <= r.t_impact || m.t > r.t_impact + 0.05) continue;
+      const double h = m.t - r.samples[i - 1].t;
+      for (int c = 0; c < kNumContacts; ++c) {
+        r.impact_impulse[c].normal += h * m.contact[c].normal;
+        r.impact_impulse[c].friction += h * m.contact[c].friction;
+      }
+    }
+  }
+  r.outcomes = classifyForward(r);
+  return r;
+}
+
+}  // namespace dynlift

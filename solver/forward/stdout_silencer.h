@@ -1,0 +1,22 @@
+#pragma once
+/// @file
+/// Debian builds Simbody without NDEBUG, so SemiExplicitEulerTimeStepper prints some 300
+/// `DBG:` lines per step to stdout from inside the library, where dynlift writes its JSON.
+/// While one of these lives, file descriptor 1 points at /dev/null; both C and C++ streams are
+/// flushed before the switch and before the restore. Not thread-safe: it silences the whole
+/// process's stdout (the forward simulation runs on one thread).
+
+namespace dynlift {
+
+class StdoutSilencer {
+ public:
+  StdoutSilencer();
+  ~StdoutSilencer();
+  StdoutSilencer(const StdoutSilencer&) = delete;
+  StdoutSilencer& operator=(const StdoutSilencer&) = delete;
+
+ private:
+  int saved_ = -1;
+};
+
+}  // namespace dynlift
