@@ -7,9 +7,10 @@ add_library(dynlift_verify STATIC
   figures.cc
   report.cc
   optimize.cc
+  forward_report.cc
   ${CMAKE_CURRENT_BINARY_DIR}/figure_scripts.cc)
 target_include_directories(dynlift_verify PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(dynlift_verify PUBLIC dynlift_model dynlift_solver nlohmann_json::nlohmann_json TBB::tbb ${NLOPT_LIBRARIES})
+target_link_libraries(dynlift_verify PUBLIC dynlift_model dynlift_solver dynlift_forward nlohmann_json::nlohmann_json TBB::tbb ${NLOPT_LIBRARIES})
 
 # The gnuplot scripts of `dynlift figures` (paper-figures/*.gp), compiled into the executable so
 # that a built dynlift draws its figures from any working directory, moved or installed; at run

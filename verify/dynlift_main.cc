@@ -20,6 +20,8 @@
 #include "verify/optimize.h"
 #include "verify/report.h"
 #include "verify/simulate_report.h"
+#include "verify/forward_report.h"
+#include "solver/forward/forward_simulation.h"
 #include "verify/sweep.h"
 #include "verify/verify_report.h"
 
@@ -84,6 +86,8 @@ struct SimulateOptions {
   std::string out_dir = "out/simulate";
   double dt = 1e-3;
   bool static_lift = false;
+  bool forward = false;
+  std::string contact = "compliant";
 };
 
 int runSimulate(const CommonOptions& o, const SimulateOptions& so) {
@@ -92,6 +96,20 @@ int runSimulate(const CommonOptions& o, const SimulateOptions& so) {
   if (!(so.dt > 0) || so.dt > 0.1)
     throw dynlift::InputError("--dt = " + std::to_string(so.dt) + ": must be in (0, 0.1] s");
   // Everything is computed before anything is written: a rejected input leaves no file.
+  if (so.forward) {
+    dynlift::ForwardOptions fo;
+    fo.contact = so.contact == "rigid" ? dynlift::ContactModel::rigid : dynlift::ContactModel::compliant;
+    fo.dt = so.dt;
+    const dynlift::ForwardResult r = dynlift::simulateForward(s, mode, fo);
+    const nlohmann::json summary = dynlift::summarize(r);
+    dynlift::writeFileAtomically(so.out_dir, "forward.csv", dynlift::formatForwardCsv(r));
+    dynlift::writeFileAtomically(so.out_dir, "forward_summary.json", summary.dump(2) + "\n");
+    if (o.json)
+      std::cout << summary.dump(2) << "\n";
+    else
+      std::cout << dynlift::formatForwardSummary(r) << "wrote " << so.out_dir << "/forward.csv, forward_summary.json\n";
+    return 0;
+  }
   if (so.static_lift) {
     const dynlift::StaticLift st = dynlift::simulateStaticLift(s, mode, so.dt);
     const nlohmann::json summary = dynlift::summarize(st, s);
@@ -258,6 +276,9 @@ int main(int argc, char** argv) {
   simulate->add_option("--out", sim.out_dir, "output folder (default out/simulate)");
   simulate->add_option("--dt", sim.dt, "sample spacing [s] (default 0.001)");
   simulate->add_flag("--static", sim.static_lift, "the static lift of Fig. 1(b) instead");
+  simulate->add_flag("--forward", sim.forward, "the lift in forward dynamics (free foot and box on the floor)");
+  simulate->add_option("--contact", sim.contact, "forward contact model: compliant (default) or rigid")
+      ->check(CLI::IsMember({"compliant", "rigid"}));
   CommonOptions figures_opts;
   OutputOptions figures_out{"out/figures"};
   CLI::App* figures = app.add_subcommand("figures", "every figure as SVG and PNG with its CSV, drawn by gnuplot");
