@@ -96,6 +96,10 @@ int runSimulate(const CommonOptions& o, const SimulateOptions& so) {
   if (!(so.dt > 0) || so.dt > 0.1)
     throw dynlift::InputError("--dt = " + std::to_string(so.dt) + ": must be in (0, 0.1] s");
   // Everything is computed before anything is written: a rejected input leaves no file.
+  // The rigid path (SemiExplicitEulerTimeStepper) loses the robot within a second: refuse it
+  // rather than print unvalidated physics.
+  if (so.forward && so.contact == "rigid")
+    throw dynlift::InputError("--contact rigid: rigid contact is not validated yet: use compliant");
   if (so.forward) {
     dynlift::ForwardOptions fo;
     fo.contact = so.contact == "rigid" ? dynlift::ContactModel::rigid : dynlift::ContactModel::compliant;

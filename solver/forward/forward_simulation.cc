@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <limits>
 #include <stdexcept>
 
@@ -44,11 +45,12 @@ double pressureCentre(const std::array<ContactForce2, kNumContacts>& f, const st
 std::vector<std::string> classifyForward(const ForwardResult& r) {
   using T = OutcomeThresholds;
   std::vector<std::string> out;
-  const bool fell_back = r.box_liftoff_time >= 0 && r.box_final_height < T::kLifted;
-  double theta_min = 0, theta_max = 0;
-  for (const ForwardSample& m : r.samples) theta_min = std::min(theta_min, m.foot[2]), theta_max = std::max(theta_max, m.foot[2]);
-  const bool fwd = theta_min < -T::kTumble, back = theta_max > T::kTumble;
-  if (r.box_final_height > T::kLifted && !fwd && !back && r.at_rest) out.push_back("lifted");
+  const bool fwd = r.foot_theta_min < -T::kTumble || r.system_com_x > r.toe;
+  const bool back = r.foot_theta_max > T::kTumble || r.system_com_x < r.heel;
+  const bool fell_back = r.upper_com_x > r.toe || r.upper_com_x < r.heel;
+  const bool risen = r.box_rise >= T::kLiftedFraction * r.plan_box_rise && r.box_final_height > T::kClear;
+  const bool upright = std::abs(r.final_angle - r.plan_final_angle) <= T::kUpright;
+  if (risen && r.at_rest && upright && !fwd && !back && !fell_back) out.push_back("lifted");
   if (r.foot_lift_max > T::kHop) out.push_back("foot_hopped");
   if (r.foot_slip_max > T::kSlip) out.push_back("foot_slipped");
   if (fwd) out.push_back("tumbled_forward");
@@ -83,12 +85,15 @@ ForwardResult simulateForward(const Scenario& s_in, DesignMode mode, const Forwa
   r.plan_foot_impulse_x = w.impact.foot_impulse.x();
   r.plan_foot_impulse_z = w.impact.foot_impulse.y();
   r.plan_outcome = toString(w.outcome);
+  r.plan_box_rise = w.samples.back().object.y() - w.samples.front().object.y();
+  r.heel = s.robot.heel;
+  r.toe = s.robot.toe;
 
   const JointReference r0 = plan.at(0);
   SimTK::State init = model.makeState(r0.q, r0.qd);
   init.updTime() = -kSettle;
   std::vector<double> ticks;
-  const double t_end = plan.endTime() + o.hold;
+  const double t_end = std::min(plan.endTime() + o.hold, o.t_stop);
   const long k0 = -static_cast<long>(std::llround(kSettle / o.dt));
   for (long k = k0 + 1; k * o.dt <= t_end + 1e-12; ++k) {
     const double t = k * o.dt;
@@ -97,7 +102,7 @@ ForwardResult simulateForward(const Scenario& s_in, DesignMode mode, const Forwa
   }
 
   const bool rigid = o.contact == ContactModel::rigid;
-  std::unique_ptr<SimTK::RungeKuttaMersonIntegrator> integ;
+  std::unique_ptr<SimTK::Integrator> integ;
   std::unique_ptr<SimTK::SemiExplicitEulerTimeStepper> stepper;
   // The rigid stepper prints ~300 DBG lines per step on stdout (Simbody built without NDEBUG).
   std::unique_ptr<StdoutSilencer> quiet;
@@ -108,7 +113,9 @@ ForwardResult simulateForward(const Scenario& s_in, DesignMode mode, const Forwa
     stepper->setRestitutionModel(SimTK::SemiExplicitEulerTimeStepper::NoRestitution);
     stepper->initialize(init);
   } else {
-    integ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(sys);
+    // Implicit BDF: the Stribeck friction's sticking slope μN/v_t and the stiff arm lock make
+    // the system stiff; an explicit method's stability, not its accuracy, would set the step.
+    integ = std::make_unique<SimTK::CPodesIntegrator>(sys, SimTK::CPodes::BDF);
     integ->setAccuracy(s.contact.accuracy);
     integ->setAllowInterpolation(false);
     integ->initialize(init);
@@ -151,6 +158,7 @@ ForwardResult simulateForward(const Scenario& s_in, DesignMode mode, const Forwa
     SimTK::State& st = current();
     if (!locked && t >= r.t_impact) {
       model.engageLock(st);
+      if (!rigid) integ->reinitialize(SimTK::Stage::Instance, false);
       if (rigid) {
         const ForwardModel::LockImpact imp = model.applyLockImpact(st, false, kContactTol);
         r.impact_impulse = imp.impulse;
@@ -168,7 +176,6 @@ ForwardResult simulateForward(const Scenario& s_in, DesignMode mode, const Forwa
       r.steps += o.rigid_substeps;
       f = model.calcRigidForces(s0, stepper->getState().getU(), tn - t, kContactTol);
     } else {
-      integ->reinitialize(SimTK::Stage::Instance, false);
       // After a reinitialize the first call only reports the start of a continuous interval.
       while (integ->getAdvancedTime() < tn) {
         if (integ->stepTo(tn) == SimTK::Integrator::EndOfSimulation)
@@ -202,7 +209,9 @@ ForwardResult simulateForward(const Scenario& s_in, DesignMode mode, const Forwa
       r.box_slide_max = std::max(r.box_slide_max, std::abs(m.box[0] - first.box[0]));
       r.box_corner_lift_max = std::max({r.box_corner_lift_max, m.height[kBoxNear], m.height[kBoxFar]});
     }
-    if (r.box_liftoff_time < 0 && std::min(m.height[kBoxNear], m.height[kBoxFar]) > OutcomeThresholds::kLifted / 10)
+    r.foot_theta_min = std::min(r.foot_theta_min, m.foot[2]);
+    r.foot_theta_max = std::max(r.foot_theta_max, m.foot[2]);
+    if (r.box_liftoff_time < 0 && std::min(m.height[kBoxNear], m.height[kBoxFar]) > OutcomeThresholds::kClear)
       r.box_liftoff_time = m.t;
     r.max_tracking_error = std::max(r.max_tracking_error, m.tracking_error);
     for (double x : m.tau) r.max_torque = std::max(r.max_torque, std::abs(x));
@@ -215,8 +224,12 @@ ForwardResult simulateForward(const Scenario& s_in, DesignMode mode, const Forwa
   sys.realize(last, SimTK::Stage::Velocity);
   const ForwardSample& end = r.samples.back();
   r.box_final_height = std::min(end.height[kBoxNear], end.height[kBoxFar]);
+  r.box_rise = end.box[1] - first.box[1];
   const Vec2 A = model.calcUpperBodyCoM(last);
   r.final_angle = std::atan2(A.x() - end.foot[0], A.y() - end.foot[1]);
+  // Ahead of the foot frame's origin along the floor (the foot turns little before it tumbles).
+  r.upper_com_x = A.x() - end.foot[0];
+  r.system_com_x = model.calcSystemCoM(last).x() - end.foot[0];
   double u_max = 0;
   for (int i = 0; i < last.getNU(); ++i) u_max = std::max(u_max, std::abs(last.getU()[i]));
   r.at_rest = u_max < OutcomeThresholds::kRestRate;

@@ -5,10 +5,13 @@
 /// the arm lock at t_f/2. Nothing is prescribed: the foot may lift, slide or turn, the box may
 /// slide, tip or fall. Measures and outcome classes in forward_result.h.
 ///
-/// Time: the controller runs at the period dt (zero-order hold, a digital controller) and a
-/// sample is taken at every tick; the impact time t_f/2 is a tick of its own.
-/// - compliant: Runge–Kutta–Merson with relative accuracy contact.accuracy, stopping at every
-///   tick (no interpolation);
+/// Time: the controller is continuous (its torque is evaluated at every force evaluation of the
+/// integrator: a zero-order hold on the light floating foot's rocking mode was unstable); a
+/// sample is taken every dt and the impact time t_f/2 is a tick of its own.
+/// - compliant: CPODES' implicit BDF (Simbody's CPodesIntegrator) with relative accuracy
+///   contact.accuracy, stopping at every tick (no interpolation). The system is stiff (the
+///   Stribeck friction's sticking slope μN/v_t, the arm lock): an explicit Runge–Kutta–Merson
+///   gives the same lift in about ten times the steps;
 /// - rigid: SemiExplicitEulerTimeStepper (PGS, restitution 0) at a fixed step dt/substeps.
 
 #include "model/closed_form.h"
@@ -19,10 +22,11 @@ namespace dynlift {
 
 struct ForwardOptions {
   ContactModel contact = ContactModel::compliant;
-  double dt = 1e-3;       ///< control period and sample spacing [s]
+  double dt = 1e-3;       ///< sample spacing [s]
   int rigid_substeps = 1; ///< stepper steps per control period (rigid)
   double hold = 1.0;      ///< hold after the plan ends [s]
   bool controller = true; ///< false: zero torques (passive tests)
+  double t_stop = 1e9;    ///< stop the run here if it comes before the end of the hold [s] (shortened runs)
 };
 
 /// @throws InputError as simulateWholeMotion, or for dt outside (0, 0.01] s.
