@@ -41,5 +41,5 @@ dynlift_test(figures_test dynlift_verify PNG::PNG EXPAT::EXPAT nlohmann_json::nl
 add_dependencies(figures_test dynlift)
 dynlift_test(report_test dynlift_verify PNG::PNG EXPAT::EXPAT nlohmann_json::nlohmann_json)
 add_dependencies(report_test dynlift)
-dynlift_test(forward_dynamics_test dynlift_forward)
+dynlift_test(forward_dynamics_test dynlift_verify dynlift_forward)
 add_dependencies(forward_dynamics_test dynlift)

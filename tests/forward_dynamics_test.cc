@@ -1,5 +1,8 @@
-// The forward lift: the rigid lock impact's identities, bad input on the command line, and the
-// stdout silencer. (The whole compliant lift takes about a minute of CPU: see the report.)
+// The forward lift: passive identities of the free model, the compliant contact against the
+// textbook block, the whole compliant lift with its falsifiers, the rigid lock impact's
+// identities, bad input on the command line, and the stdout silencer.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -9,6 +12,8 @@
 #include "model/scenario.h"
 #include "run_command.h"
 #include "solver/forward/forward_model.h"
+#include "solver/forward/forward_simulation.h"
+#include "verify/forward_report.h"
 #include "solver/forward/stdout_silencer.h"
 #include "solver/forward/tracking_controller.h"
 #include "solver/whole_motion.h"
@@ -55,6 +60,243 @@ TEST(ForwardImpact, FloorImpulseIsTheChangeOfMomentumAndMatchesDenseKkt) {
       EXPECT_NEAR(model.getFootPose(st)[0], 0, 1e-12);
     }
   }
+}
+
+// --- Passive identities ---------------------------------------------------------------------
+
+// RK-Merson at relative accuracy 1e-10 over 0.3 s of a 9-dof chain: its global error in a
+// conserved quantity, relative to the quantity's scale (measured: 2e-10 in p, 3e-12 in L_B,
+// 7e-12 in the energy).
+constexpr double kPassiveAccuracy = 1e-10;
+constexpr double kConservedTol = 1e-9;
+
+// The plan's initial pose with every joint, the foot and the box moving (arbitrary rates).
+SimTK::State passiveState(const ForwardModel& model, const Scenario& s) {
+  const WholeMotion w = simulateWholeMotion(s, DesignMode::paper, 1e-3);
+  const JointPlan plan(w, w.design.C.x(), 0.0);
+  SimTK::State st = model.makeState(plan.at(0).q, {0.7, -1.1, 0.9, -0.5, 1.3});
+  for (int i = 0; i < 3; ++i) model.foot().setOneU(st, SimTK::MobilizerUIndex(i), 0.4 - 0.1 * i);
+  model.system().realize(st, SimTK::Stage::Velocity);
+  return st;
+}
+
+SimTK::State integratePassive(const ForwardModel& model, const SimTK::State& s0, double duration) {
+  SimTK::RungeKuttaMersonIntegrator integ(model.system());
+  integ.setAccuracy(kPassiveAccuracy);
+  SimTK::TimeStepper ts(model.system(), integ);
+  ts.initialize(s0);
+  ts.stepTo(s0.getTime() + duration);
+  SimTK::State s1 = integ.getState();
+  model.system().realize(s1, SimTK::Stage::Velocity);
+  return s1;
+}
+
+TEST(ForwardPassive, WithoutGravityContactsAndControllerMomentumIsConserved) {
+  Scenario s = loadScenario("");
+  s.object.inertia = forwardBoxInertia(s);
+  const ForwardModel model(s, {ContactModel::compliant, false, false});
+  const SimTK::State s0 = passiveState(model, s);
+  const SimTK::State s1 = integratePassive(model, s0, 0.3);
+  Vec2 p0, p1;
+  double L0, L1;
+  model.calcMomentum(s0, p0, L0);
+  model.calcMomentum(s1, p1, L1);
+  // The chain moved: the test is not comparing a state with itself.
+  EXPECT_GT(std::abs(model.getJointQ(s1)[0] - model.getJointQ(s0)[0]), 0.05);
+  EXPECT_NEAR((p1 - p0).norm(), 0, kConservedTol * (1 + p0.norm()));
+  EXPECT_NEAR(L1, L0, kConservedTol * (1 + std::abs(L0)));
+}
+
+TEST(ForwardPassive, WithoutContactsAndControllerEnergyIsConserved) {
+  Scenario s = loadScenario("");
+  s.object.inertia = forwardBoxInertia(s);
+  const ForwardModel model(s, {ContactModel::compliant, true, false});
+  const SimTK::State s0 = passiveState(model, s);
+  const SimTK::State s1 = integratePassive(model, s0, 0.3);
+  const double e0 = model.calcEnergy(s0), e1 = model.calcEnergy(s1);
+  // It fell under gravity: kinetic and potential energy were exchanged.
+  EXPECT_LT(model.getFootPose(s1)[1], -0.1);
+  const double scale = model.totalMass() * s.world.gravity * 1.0;  // m g × 1 m
+  EXPECT_NEAR(e1, e0, kConservedTol * scale);
+}
+
+// --- The compliant contact against the textbook block --------------------------------------
+
+// A 2 kg block on two contact spheres of the scenario's [contact] material, μ = object.mu,
+// pushed along the floor: below μ m g it holds (Stribeck: it creeps below v_t), above it it
+// accelerates at (F − μ m g)/m.
+struct BlockRun {
+  double x, v;
+};
+BlockRun pushBlock(const Scenario& s, double F, double duration) {
+  SimTK::MultibodySystem sys;
+  SimTK::SimbodyMatterSubsystem matter(sys);
+  SimTK::GeneralForceSubsystem forces(sys);
+  SimTK::ContactTrackerSubsystem tracker(sys);
+  SimTK::CompliantContactSubsystem contact(sys, tracker);
+  contact.setTransitionVelocity(s.contact.transition_velocity);
+  SimTK::Force::UniformGravity(forces, matter, SimTK::Vec3(0, -s.world.gravity, 0));
+  const double m = 2.0, hx = 0.15, hy = 0.1, r = s.contact.radius, mu = s.object.mu;
+  const SimTK::ContactMaterial mat(s.contact.stiffness, s.contact.dissipation, mu, mu, 0.0);
+  matter.updGround().updBody().addContactSurface(SimTK::Transform(SimTK::Rotation(-SimTK::Pi / 2, SimTK::ZAxis), SimTK::Vec3(0)),
+                                                 SimTK::ContactSurface(SimTK::ContactGeometry::HalfSpace(), mat));
+  SimTK::Body::Rigid body(SimTK::MassProperties(m, SimTK::Vec3(0), SimTK::UnitInertia::brick(hx, hy, 0.05)));
+  for (double sx : {-hx, hx})
+    body.addContactSurface(SimTK::Vec3(sx, -hy + r, 0), SimTK::ContactSurface(SimTK::ContactGeometry::Sphere(r), mat));
+  SimTK::MobilizedBody::Planar block(matter.Ground(), SimTK::Transform(), body, SimTK::Transform());
+  SimTK::Force::ConstantForce(forces, block, SimTK::Vec3(0), SimTK::Vec3(F, 0, 0));
+  sys.realizeTopology();
+  SimTK::State st = sys.getDefaultState();
+  block.setQ(st, SimTK::Vec3(0, 0, hy));
+  SimTK::CPodesIntegrator integ(sys, SimTK::CPodes::BDF);  // as the forward lift
+  integ.setAccuracy(s.contact.accuracy);
+  SimTK::TimeStepper ts(sys, integ);
+  ts.initialize(st);
+  ts.stepTo(duration);
+  return {block.getQ(integ.getState())[1], block.getU(integ.getState())[1]};
+}
+
+TEST(ForwardContact, BlockHoldsBelowMuMgAndSlidesAtTheCoulombRateAbove) {
+  const Scenario s = loadScenario("");
+  const double m = 2.0, mu = s.object.mu, g = s.world.gravity, T = 1.0;
+  const BlockRun hold = pushBlock(s, 0.5 * mu * m * g, T);
+  // Regularized friction sticks by creeping below v_t: bounded by v_t over the whole push.
+  EXPECT_LT(std::abs(hold.v), s.contact.transition_velocity);
+  EXPECT_LT(std::abs(hold.x), s.contact.transition_velocity * T);
+  const double F = 1.5 * mu * m * g;
+  const BlockRun slide = pushBlock(s, F, T);
+  const double v_coulomb = (F - mu * m * g) / m * T;
+  // The Stribeck start-up (v < v_t) and the contact's settling cost a few v_t: 1 %.
+  EXPECT_NEAR(slide.v, v_coulomb, 0.01 * v_coulomb);
+}
+
+// --- The whole compliant lift -------------------------------------------------------------------
+
+const ForwardResult& paperLift() {
+  static const ForwardResult r = [] {
+    ForwardOptions o;
+    o.hold = 2.0;
+    return simulateForward(loadScenario(""), DesignMode::paper, o);
+  }();
+  return r;
+}
+
+bool has(const ForwardResult& r, const std::string& outcome) {
+  return std::find(r.outcomes.begin(), r.outcomes.end(), outcome) != r.outcomes.end();
+}
+
+std::string outcomesOf(const ForwardResult& r) {
+  std::string o;
+  for (const std::string& x : r.outcomes) o += x + " ";
+  return o;
+}
+
+// The paper's own default design in forward dynamics: the box is lifted and the robot ends
+// upright without hopping or tumbling, but the impact moves the free foot by about a
+// millimetre (the plan's foot impulse is not the floor's: the foot leaves the floor for a few
+// milliseconds after the lock engages).
+TEST(ForwardLift, PaperDesignLiftsTheBoxAndTheImpactNudgesTheFoot) {
+  const ForwardResult& r = paperLift();
+  EXPECT_TRUE(has(r, "lifted")) << outcomesOf(r);
+  EXPECT_FALSE(has(r, "foot_hopped") || has(r, "tumbled_forward") || has(r, "tumbled_backward") || has(r, "fell_back") ||
+               has(r, "tracking_failed"))
+      << outcomesOf(r);
+  EXPECT_LT(r.foot_lift_max, OutcomeThresholds::kHop);
+  EXPECT_GT(r.foot_slip_max, 0.5e-3);
+  EXPECT_LT(r.foot_slip_max, 2e-3);
+  EXPECT_GT(r.box_rise, OutcomeThresholds::kLiftedFraction * r.plan_box_rise);
+}
+
+// Standing still: over the 2 s hold in the final posture, box in hand, the foot stays put.
+TEST(ForwardLift, HoldingTheBoxTheFootStaysPutForTwoSeconds) {
+  const ForwardResult& r = paperLift();
+  const double t_hold = r.t_end - 2.0;
+  double x0 = NAN, drift = 0, lift = 0;
+  for (const ForwardSample& m : r.samples) {
+    if (m.t < t_hold - 1e-9) continue;
+    if (std::isnan(x0)) x0 = m.foot[0];
+    drift = std::max(drift, std::abs(m.foot[0] - x0));
+    lift = std::max({lift, m.height[kHeel], m.height[kToe]});
+  }
+  EXPECT_LE(drift, 0.1e-3);
+  EXPECT_LT(lift, OutcomeThresholds::kHop);
+  EXPECT_TRUE(r.at_rest);
+}
+
+ForwardResult shortLift(Scenario s, DesignMode mode, double after_impact) {
+  ForwardOptions o;
+  const WholeMotion w = simulateWholeMotion(s, mode, o.dt);
+  o.t_stop = w.design.finish_time / 2 + after_impact;
+  return simulateForward(s, mode, o);
+}
+
+TEST(ForwardLift, TheSameScenarioGivesTheSameCsvBitForBit) {
+  const Scenario s = loadScenario("");
+  const std::string a = formatForwardCsv(shortLift(s, DesignMode::paper, 0.05));
+  const std::string b = formatForwardCsv(shortLift(s, DesignMode::paper, 0.05));
+  EXPECT_GT(a.size(), 10000u);
+  EXPECT_TRUE(a == b);
+}
+
+// A tenfold tighter integrator accuracy changes no outcome and moves the foot's lift and slip by
+// less than a tenth of their thresholds.
+TEST(ForwardLift, TighterAccuracyChangesNoOutcome) {
+  Scenario s = loadScenario("");
+  const ForwardResult a = shortLift(s, DesignMode::paper, 0.2);
+  s.contact.accuracy /= 10;
+  const ForwardResult b = shortLift(s, DesignMode::paper, 0.2);
+  EXPECT_EQ(a.outcomes, b.outcomes);
+  EXPECT_NEAR(a.foot_lift_max, b.foot_lift_max, 0.1 * OutcomeThresholds::kHop);
+  EXPECT_NEAR(a.foot_slip_max, b.foot_slip_max, 0.1 * OutcomeThresholds::kSlip);
+}
+
+// The light-limbed robot in the exact design: lifted, the foot neither hops nor slips.
+TEST(ForwardLift, LightLimbsExactDesignIsLiftedWithoutSlipOrHop) {
+  const ForwardResult r = simulateForward(loadScenario(std::string(DYNLIFT_SOURCE_DIR) + "/data/hrp2_box_light_limbs.toml"),
+                                          DesignMode::exact, ForwardOptions{});
+  EXPECT_TRUE(has(r, "lifted")) << outcomesOf(r);
+  EXPECT_EQ(r.outcomes.size(), 1u) << outcomesOf(r);
+  EXPECT_LT(r.foot_lift_max, OutcomeThresholds::kHop);
+  EXPECT_LT(r.foot_slip_max, OutcomeThresholds::kSlip);
+}
+
+// control.foot_cop_target (a deviation from the plan's force split): without the hand's extra
+// push the plan's foot CoP sits on the toe before the impact and the free foot tips onto it.
+TEST(ForwardLift, WithoutTheCopPushThePlansFootTipsOntoTheToe) {
+  Scenario s = loadScenario("");
+  s.control.foot_cop_target = s.robot.toe - 1e-4;
+  const ForwardResult r = shortLift(s, DesignMode::paper, 0.2);
+  EXPECT_TRUE(has(r, "foot_hopped")) << outcomesOf(r);
+  EXPECT_GT(r.toe_lift_max + r.heel_lift_max, 5 * OutcomeThresholds::kHop);
+}
+
+// --- Falsifiers: designs that must fail, and do ------------------------------------------------
+
+TEST(ForwardFalsifier, SlipperyFloorSlips) {
+  Scenario s = loadScenario("");
+  s.robot.mu_foot = 0.05;
+  const ForwardResult r = shortLift(s, DesignMode::paper, 0.2);
+  EXPECT_TRUE(has(r, "foot_slipped")) << outcomesOf(r);
+}
+
+// A heavier box (15 kg for the design's 4.5 kg; the plan itself re-designs for it, and at 30 kg
+// its preliminary pose is out of the legs' reach): the robot cannot stay on its foot.
+TEST(ForwardFalsifier, AFarHeavierBoxEndsInAFailure) {
+  Scenario s = loadScenario("");
+  s.object.mass = 15;
+  ForwardOptions o;
+  o.hold = 0.3;
+  const ForwardResult r = simulateForward(s, DesignMode::paper, o);
+  EXPECT_FALSE(has(r, "lifted")) << outcomesOf(r);
+  EXPECT_TRUE(has(r, "tumbled_forward") || has(r, "fell_back") || has(r, "foot_hopped")) << outcomesOf(r);
+}
+
+// The printed design's impact needs the floor to pull the foot down (plan_foot_impulse_z < 0,
+// the floor's impulse on the robot): the free foot hops instead.
+TEST(ForwardFalsifier, AFootImpulseThatPullsDownHops) {
+  const ForwardResult r = shortLift(loadScenario(""), DesignMode::printed, 0.2);
+  EXPECT_LT(r.plan_foot_impulse_z, -1.0);
+  EXPECT_TRUE(has(r, "foot_hopped")) << outcomesOf(r);
 }
 
 TEST(StdoutSilencer, SwallowsLibraryPrintsAndRestores) {

@@ -58,6 +58,9 @@ nlohmann::json summarize(const ForwardResult& r) {
       {"box_corner_lift_max", r.box_corner_lift_max},
       {"box_liftoff_time", r.box_liftoff_time < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.box_liftoff_time)},
       {"box_final_height", r.box_final_height},
+      {"box_rise", r.box_rise},
+      {"upper_com_x", r.upper_com_x},
+      {"system_com_x", r.system_com_x},
       {"final_angle", r.final_angle},
       {"max_tracking_error", r.max_tracking_error},
       {"max_torque", r.max_torque},
@@ -74,7 +77,7 @@ nlohmann::json summarize(const ForwardResult& r) {
       {"box_inertia", r.box_inertia},
       {"impact", {{"floor_impulse", impulse}, {"friction_cone_holds", r.impact_friction_cone_holds},
                   {"kkt_max_difference", r.impact_kkt_difference}}},
-      {"prescribed", {{"outcome", r.plan_outcome}, {"final_angle", r.plan_final_angle},
+      {"prescribed", {{"outcome", r.plan_outcome}, {"final_angle", r.plan_final_angle}, {"box_rise", r.plan_box_rise},
                       {"foot_impulse", {r.plan_foot_impulse_x, r.plan_foot_impulse_z}},
                       {"final_angle_difference", r.final_angle - r.plan_final_angle}}},
   };
