@@ -15,6 +15,7 @@
 #include "model/closed_form.h"
 #include "model/scenario.h"
 #include "solver/impact.h"
+#include "solver/forward/forward_simulation.h"
 #include "solver/pendulum_cvode.h"
 #include "solver/whole_motion.h"
 #include "verify/report.h"
@@ -212,6 +213,22 @@ void BM_Sweep(benchmark::State& state) {
   state.SetLabel(n == 100 ? "target <= 10 s for 10^4 points" : "");
 }
 BENCHMARK(BM_Sweep)->Arg(10)->Arg(32)->Arg(100)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+// The whole forward lift on compliant contacts: 0.2 s of settling, the plan (t = 0 … end of
+// the pendulum) and 1 s of hold, sampled at 1 ms.
+void BM_ForwardLiftCompliant(benchmark::State& state, DesignMode mode) {
+  const Scenario& scenario = defaultScenario();
+  ForwardResult r;
+  for (auto _ : state) {
+    r = simulateForward(scenario, mode, ForwardOptions{});
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["steps"] = r.steps;
+  state.counters["simulated_s"] = r.t_end;
+  state.SetLabel("target <= 2 s");
+}
+BENCHMARK_CAPTURE(BM_ForwardLiftCompliant, paper, DesignMode::paper)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_ForwardLiftCompliant, exact, DesignMode::exact)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 }  // namespace dynlift

@@ -321,5 +321,17 @@ TEST(ForwardCli, BadControlGainIsRejectedNamingTheKey) {
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
+// The rigid path is not validated: it refuses with one line instead of printing its physics.
+TEST(ForwardCli, RigidContactIsRefusedUntilValidated) {
+  const std::filesystem::path out = std::filesystem::temp_directory_path() / "dynlift_forward_rigid";
+  std::filesystem::remove_all(out);
+  const testing::CommandResult r = testing::runDynlift("simulate --forward --contact rigid --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("rigid contact is not validated yet: use compliant"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
 }  // namespace
 }  // namespace dynlift
