@@ -76,11 +76,19 @@ struct Scenario {
     double kp = 900;            ///< position gain ω_c² of the computed-torque law [1/s²] (ω_c = 30 rad/s)
     double kd = 60;             ///< velocity gain 2 ζ ω_c [1/s] (ζ = 1, critically damped)
     double torque_limit = 1000; ///< |τ| bound at every actuated joint [N m] (far above the lift's need)
-    double foot_cop_target = 0; ///< the foot's CoP the controller aims for before the impact [m] (B)
+    /// The foot's CoP the controller aims for before the impact [m] (B). A *deviation* from the
+    /// plan's force split (model/support_sharing.h), whose smallest hand force puts the foot's
+    /// CoP exactly on the toe: a free foot tips there. The controller's hand pushes the box
+    /// down by what moves the CoP to this point (tracking_controller.h); the box's normal force
+    /// and friction capacity only grow. Set it just inside the toe to follow the plan's split.
+    double foot_cop_target = 0;
   } control;
   /// Forward dynamics: the floor contact and the arm lock. Optional as a whole; defaults *assumed*.
   struct Contact {
-    double stiffness = 1e9;             ///< Hunt–Crossley plane-strain modulus of the contact spheres [Pa]
+    /// Hunt–Crossley plane-strain modulus of the contact spheres [Pa]. With radius 5 mm and the
+    /// robot's ~300 N per contact the tangent stiffness 1.5 N/δ is ≈ 1e6 N/m per contact
+    /// (0.35 mm penetration): a rubber sole on a hard floor.
+    double stiffness = 1e9;
     double dissipation = 1.0;           ///< Hunt–Crossley dissipation c [s/m]
     double transition_velocity = 1e-3;  ///< Stribeck stick–slip transition velocity [m/s]
     double radius = 0.005;              ///< radius of the contact spheres at heel, toe and box corners [m]

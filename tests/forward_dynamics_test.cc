@@ -170,6 +170,50 @@ TEST(ForwardContact, BlockHoldsBelowMuMgAndSlidesAtTheCoulombRateAbove) {
   EXPECT_NEAR(slide.v, v_coulomb, 0.01 * v_coulomb);
 }
 
+// The rigid path's impulse solver (PGS, as forward_simulation.cc chooses) against the same
+// textbook block on two rigid corner contacts.
+BlockRun pushRigidBlock(const Scenario& s, double F, double duration) {
+  SimTK::MultibodySystem sys;
+  SimTK::SimbodyMatterSubsystem matter(sys);
+  SimTK::GeneralForceSubsystem forces(sys);
+  SimTK::Force::UniformGravity(forces, matter, SimTK::Vec3(0, -s.world.gravity, 0));
+  const double m = 2.0, hx = 0.15, hy = 0.1, mu = s.object.mu;
+  SimTK::Body::Rigid body(SimTK::MassProperties(m, SimTK::Vec3(0), SimTK::UnitInertia::brick(hx, hy, 0.05)));
+  SimTK::MobilizedBody::Planar block(matter.Ground(), SimTK::Transform(), body, SimTK::Transform());
+  for (double sx : {-hx, hx})
+    matter.adoptUnilateralContact(new SimTK::PointPlaneContact(matter.updGround(), SimTK::UnitVec3(SimTK::YAxis), 0.0, block,
+                                                               SimTK::Vec3(sx, -hy, 0), 0.0, mu, mu, 0.0));
+  SimTK::Force::ConstantForce(forces, block, SimTK::Vec3(0), SimTK::Vec3(F, 0, 0));
+  sys.realizeTopology();
+  SimTK::State st = sys.getDefaultState();
+  block.setQ(st, SimTK::Vec3(0, 0, hy));
+  StdoutSilencer quiet;  // the stepper's DBG lines
+  SimTK::SemiExplicitEulerTimeStepper ts(sys);
+  ts.setImpulseSolverType(SimTK::SemiExplicitEulerTimeStepper::PGS);
+  ts.setRestitutionModel(SimTK::SemiExplicitEulerTimeStepper::NoRestitution);
+  ts.initialize(st);
+  const int n = 1000;
+  for (int i = 1; i <= n; ++i) ts.stepTo(duration * i / n);
+  const SimTK::State& e = ts.getState();
+  sys.realize(e, SimTK::Stage::Velocity);
+  return {block.getQ(e)[1], block.getU(e)[1]};
+}
+
+TEST(ForwardContact, RigidPgsBlockHoldsBelowMuMgAndSlidesAtTheCoulombRateAbove) {
+  const Scenario s = loadScenario("");
+  const double m = 2.0, mu = s.object.mu, g = s.world.gravity, T = 1.0;
+  const BlockRun hold = pushRigidBlock(s, 0.5 * mu * m * g, T);
+  // PGS is iterative: it stops at its own convergence tolerance (measured: 1.9e-7 m/s of creep
+  // from the first step on), seven orders below the sliding case's speed.
+  constexpr double kPgsCreep = 1e-6;  // [m/s]
+  EXPECT_NEAR(hold.v, 0, kPgsCreep);
+  EXPECT_NEAR(hold.x, 0, kPgsCreep * T);
+  const double F = 1.5 * mu * m * g;
+  const BlockRun slide = pushRigidBlock(s, F, T);
+  const double v_coulomb = (F - mu * m * g) / m * T;
+  EXPECT_NEAR(slide.v, v_coulomb, 1e-6 * v_coulomb);
+}
+
 // --- The whole compliant lift -------------------------------------------------------------------
 
 const ForwardResult& paperLift() {

@@ -23,7 +23,9 @@
 ///   \f$\tau = -k (q - q_{lock}) - c\,\dot q\f$ on J5, J6 and the grasp, engaged at t_f/2.
 /// - *rigid*: Simbody's PointPlaneContact (unilateral, Coulomb, restitution 0), advanced by
 ///   SemiExplicitEulerTimeStepper with the PGS impulse solver; the lock is ConstantSpeed 0 on
-///   J5, J6 and the grasp, with the plastic impact of applyLockImpact().
+///   J5, J6 and the grasp, with the plastic impact of applyLockImpact(). Not validated for the
+///   lift (the controlled robot falls within a second on this stepper): `simulate --forward`
+///   refuses it; the lock impact's identities are tested.
 ///
 /// The foot: mass legs.foot_mass, CoM at (0, ankle_height/2), inertia of a uniform block
 /// \f$m (L^2 + h^2)/12\f$ with L = toe − heel, h = ankle_height (*assumed*: the scenario gives
