@@ -246,6 +246,9 @@ TEST(ForwardLift, PaperDesignLiftsTheBoxAndTheImpactNudgesTheFoot) {
                has(r, "tracking_failed"))
       << outcomesOf(r);
   EXPECT_LT(r.foot_lift_max, OutcomeThresholds::kHop);
+  // The plan asks the floor to pull the foot down at the impact; the free foot flies instead.
+  EXPECT_LT(r.plan_foot_impulse_z, 0);
+  EXPECT_GT(r.foot_airborne_time, 5e-3);
   EXPECT_GT(r.foot_slip_max, 0.5e-3);
   EXPECT_LT(r.foot_slip_max, 2e-3);
   EXPECT_GT(r.box_rise, OutcomeThresholds::kLiftedFraction * r.plan_box_rise);

@@ -54,6 +54,7 @@ nlohmann::json summarize(const ForwardResult& r) {
       {"toe_lift_max", r.toe_lift_max},
       {"foot_slip_max", r.foot_slip_max},
       {"foot_rotation_max", r.foot_rotation_max},
+      {"foot_airborne_time", r.foot_airborne_time},
       {"box_slide_max", r.box_slide_max},
       {"box_corner_lift_max", r.box_corner_lift_max},
       {"box_liftoff_time", r.box_liftoff_time < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.box_liftoff_time)},

@@ -68,6 +68,7 @@ struct ForwardResult {
   // Measures.
   double foot_lift_max = 0, heel_lift_max = 0, toe_lift_max = 0;
   double foot_slip_max = 0, foot_rotation_max = 0;  ///< |θ_f| max [rad]
+  double foot_airborne_time = 0;  ///< time with no normal force on heel and toe (a flight under kHop still counts) [s]
   double box_slide_max = 0;       ///< before the impact
   double box_corner_lift_max = 0; ///< before the impact
   double box_liftoff_time = -1;   ///< both corners above kClear; −1: never

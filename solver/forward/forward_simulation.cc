@@ -200,6 +200,9 @@ ForwardResult simulateForward(const Scenario& s_in, DesignMode mode, const Forwa
   r.energy_end = r.samples.back().energy;
   r.zmp_min = r.foot_zmp_min = std::numeric_limits<double>::infinity();
   r.zmp_max = r.foot_zmp_max = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 1; i < r.samples.size(); ++i)
+    if (r.samples[i].contact[kHeel].normal <= 0 && r.samples[i].contact[kToe].normal <= 0)
+      r.foot_airborne_time += r.samples[i].t - r.samples[i - 1].t;
   for (const ForwardSample& m : r.samples) {
     r.heel_lift_max = std::max(r.heel_lift_max, m.height[kHeel]);
     r.toe_lift_max = std::max(r.toe_lift_max, m.height[kToe]);
