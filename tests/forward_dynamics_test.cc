@@ -120,6 +120,39 @@ TEST(ForwardPassive, WithoutContactsAndControllerEnergyIsConserved) {
   EXPECT_NEAR(e1, e0, kConservedTol * scale);
 }
 
+// --- The outcome rules on hand-made results ---------------------------------------------------
+
+TEST(ForwardOutcomes, EachRuleFiresOnItsOwnThreshold) {
+  using T = OutcomeThresholds;
+  ForwardResult ok{};
+  ok.heel = -0.1, ok.toe = 0.1;
+  ok.plan_box_rise = 0.014, ok.box_rise = 0.013, ok.box_final_height = 0.01;
+  ok.at_rest = true, ok.final_angle = ok.plan_final_angle = 0.15;
+  ok.upper_com_x = 0.05, ok.system_com_x = 0.09;
+  ok.foot_lift_max = 0.9 * T::kHop, ok.foot_slip_max = 0.9 * T::kSlip;
+  EXPECT_EQ(classifyForward(ok), std::vector<std::string>{"lifted"});
+  auto only = [&](auto change) {
+    ForwardResult r = ok;
+    change(r);
+    return classifyForward(r);
+  };
+  using V = std::vector<std::string>;
+  EXPECT_EQ(only([](ForwardResult& r) { r.box_rise = 0.79 * r.plan_box_rise; }), V{});
+  EXPECT_EQ(only([](ForwardResult& r) { r.box_final_height = 0.9 * T::kClear; }), V{});
+  EXPECT_EQ(only([](ForwardResult& r) { r.at_rest = false; }), V{});
+  EXPECT_EQ(only([](ForwardResult& r) { r.final_angle += 1.01 * T::kUpright; }), V{});
+  EXPECT_EQ(only([](ForwardResult& r) { r.heel_lift_max = r.foot_lift_max = 1.01 * T::kHop; }), (V{"lifted", "foot_hopped"}));
+  EXPECT_EQ(only([](ForwardResult& r) { r.foot_slip_max = 1.01 * T::kSlip; }), (V{"lifted", "foot_slipped"}));
+  EXPECT_EQ(only([](ForwardResult& r) { r.foot_theta_min = -1.01 * T::kTumble; }), V{"tumbled_forward"});
+  EXPECT_EQ(only([](ForwardResult& r) { r.foot_theta_max = 1.01 * T::kTumble; }), V{"tumbled_backward"});
+  EXPECT_EQ(only([](ForwardResult& r) { r.system_com_x = r.toe + 1e-3; r.upper_com_x = r.toe + 2e-3; }),
+            (V{"tumbled_forward", "fell_back"}));
+  EXPECT_EQ(only([](ForwardResult& r) { r.upper_com_x = r.heel - 1e-3; }), V{"fell_back"});
+  EXPECT_EQ(only([](ForwardResult& r) { r.box_slide_max = 1.01 * T::kBoxSlide; }), (V{"lifted", "box_slid"}));
+  EXPECT_EQ(only([](ForwardResult& r) { r.box_corner_lift_max = 1.01 * T::kBoxTip; }), (V{"lifted", "box_tipped"}));
+  EXPECT_EQ(only([](ForwardResult& r) { r.max_tracking_error = 1.01 * T::kTracking; }), (V{"lifted", "tracking_failed"}));
+}
+
 // --- The compliant contact against the textbook block --------------------------------------
 
 // A 2 kg block on two contact spheres of the scenario's [contact] material, μ = object.mu,

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <string>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include <Simbody.h>
 
@@ -65,7 +65,7 @@ std::vector<std::string> classifyForward(const ForwardResult& r) {
 ForwardResult simulateForward(const Scenario& s_in, DesignMode mode, const ForwardOptions& o) {
   if (!s_in.has_articulated)
     throw InputError("simulate: the scenario has no articulated robot: add the [legs], [torso] and [arms] sections (see data/hrp2_box.toml)");
-  if (!(o.dt > 0 && o.dt <= 0.01)) throw InputError("--dt = " + fmt(o.dt) + ": must be in (0, 0.01] s for the forward simulation");
+  if (!(o.dt > 0 && o.dt <= 0.01)) throw InputError("sample spacing dt = " + fmt(o.dt) + " s: must be in (0, 0.01] s for the forward simulation");
   // The forward box turns in the hand before the impact: it needs an inertia (forward_model.h).
   Scenario s = s_in;
   s.object.inertia = forwardBoxInertia(s_in);
