@@ -369,6 +369,8 @@ TEST(ForwardFalsifier, AFarHeavierBoxEndsInAFailure) {
   const ForwardResult r = simulateForward(s, DesignMode::paper, o);
   EXPECT_FALSE(has(r, "lifted")) << outcomesOf(r);
   EXPECT_TRUE(has(r, "tumbled_forward") || has(r, "fell_back") || has(r, "foot_hopped")) << outcomesOf(r);
+  s.object.mass = 30;  // no plan to follow: the lift is refused before any simulation
+  EXPECT_THROW(simulateForward(s, DesignMode::paper, o), InputError);
 }
 
 // The printed design's impact needs the floor to pull the foot down (plan_foot_impulse_z < 0,
