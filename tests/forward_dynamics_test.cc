@@ -350,6 +350,17 @@ TEST(ForwardLift, WithoutTheCopPushThePlansFootTipsOntoTheToe) {
   EXPECT_GT(r.toe_lift_max + r.heel_lift_max, 5 * OutcomeThresholds::kHop);
 }
 
+// A tenfold stiffer sole (E = 1e10 Pa, ≈ 4e6 N/m per contact) keeps the exact design's class:
+// the outcome is the design's, not the contact model's.
+TEST(ForwardLift, TenfoldStifferSoleKeepsTheExactDesignsOutcome) {
+  Scenario s = loadScenario("");
+  const ForwardResult a = simulateForward(s, DesignMode::exact, ForwardOptions{});
+  s.contact.stiffness *= 10;
+  const ForwardResult b = simulateForward(s, DesignMode::exact, ForwardOptions{});
+  EXPECT_EQ(a.outcomes, std::vector<std::string>{"lifted"}) << outcomesOf(a);
+  EXPECT_EQ(b.outcomes, a.outcomes) << outcomesOf(b);
+}
+
 // --- Falsifiers: designs that must fail, and do ------------------------------------------------
 
 TEST(ForwardFalsifier, SlipperyFloorSlips) {
