@@ -303,8 +303,9 @@ TEST(ForwardLift, HoldingTheBoxTheFootStaysPutForTwoSeconds) {
   EXPECT_TRUE(r.at_rest);
 }
 
-ForwardResult shortLift(Scenario s, DesignMode mode, double after_impact) {
+ForwardResult shortLift(Scenario s, DesignMode mode, double after_impact, double dt = 1e-3) {
   ForwardOptions o;
+  o.dt = dt;
   const WholeMotion w = simulateWholeMotion(s, mode, o.dt);
   o.t_stop = w.design.finish_time / 2 + after_impact;
   return simulateForward(s, mode, o);
@@ -359,6 +360,17 @@ TEST(ForwardLift, TenfoldStifferSoleKeepsTheExactDesignsOutcome) {
   const ForwardResult b = simulateForward(s, DesignMode::exact, ForwardOptions{});
   EXPECT_EQ(a.outcomes, std::vector<std::string>{"lifted"}) << outcomesOf(a);
   EXPECT_EQ(b.outcomes, a.outcomes) << outcomesOf(b);
+}
+
+// Halving the sample spacing (the integrator's stops and the plan's samples) changes no outcome;
+// the sampled maxima move by the motion between samples only.
+TEST(ForwardLift, HalvedSampleSpacingChangesNoOutcome) {
+  const Scenario s = loadScenario("");
+  const ForwardResult a = shortLift(s, DesignMode::paper, 0.2);
+  const ForwardResult b = shortLift(s, DesignMode::paper, 0.2, 0.5e-3);
+  EXPECT_EQ(a.outcomes, b.outcomes);
+  EXPECT_NEAR(a.foot_lift_max, b.foot_lift_max, 0.1 * OutcomeThresholds::kHop);
+  EXPECT_NEAR(a.foot_slip_max, b.foot_slip_max, 0.1 * OutcomeThresholds::kSlip);
 }
 
 // --- Falsifiers: designs that must fail, and do ------------------------------------------------
