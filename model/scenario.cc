@@ -112,6 +112,24 @@ std::vector<Field> bindFields(Scenario& s) {
       {"arms.forearm_mass", &s.arms.forearm_mass, 1, req, art, "kg", kLinkMass, "a mass"},
       {"arms.forearm_inertia", &s.arms.forearm_inertia, 1, req, art, "kg m^2", kInertia, "an inertia about the CoM"},
       {"arms.forearm_com", &s.arms.forearm_com, 1, req, art, "", kFraction, "a fraction of the link from its proximal joint"},
+      // Forward dynamics (`simulate --forward`): optional, defaults in scenario.h, all assumed.
+      {"control.kp", &s.control.kp, 1, opt, red, "1/s^2", closed(0, 1e6),
+       "omega_c^2 of the computed-torque law; 1e6 is a 1 kHz joint bandwidth"},
+      {"control.kd", &s.control.kd, 1, opt, red, "1/s", closed(0, 1e4), "2 zeta omega_c, a velocity gain"},
+      {"control.torque_limit", &s.control.torque_limit, 1, opt, red, "N m", positiveUpTo(1e5), "a joint torque bound"},
+      {"control.foot_cop_target", &s.control.foot_cop_target, 1, opt, red, "m", closed(-1, 1),
+       "the foot CoP the hand force aims for before the impact, inside the foot (heel < x < toe)"},
+      {"contact.stiffness", &s.contact.stiffness, 1, opt, red, "Pa", positiveUpTo(1e12),
+       "Hunt-Crossley plane-strain modulus; 1e12 is stiffer than steel"},
+      {"contact.dissipation", &s.contact.dissipation, 1, opt, red, "s/m", closed(0, 100), "Hunt-Crossley dissipation"},
+      {"contact.transition_velocity", &s.contact.transition_velocity, 1, opt, red, "m/s", positiveUpTo(1),
+       "Stribeck stick-slip transition velocity"},
+      {"contact.radius", &s.contact.radius, 1, opt, red, "m", positiveUpTo(0.1), "radius of the contact spheres"},
+      {"contact.lock_stiffness", &s.contact.lock_stiffness, 1, opt, red, "N m/rad", positiveUpTo(1e9),
+       "the compliant arm lock at t_f/2"},
+      {"contact.lock_damping", &s.contact.lock_damping, 1, opt, red, "N m s/rad", closed(0, 1e7), "its damping"},
+      {"contact.accuracy", &s.contact.accuracy, 1, opt, red, "", positiveUpTo(0.1),
+       "relative accuracy of the error-controlled integrator"},
   };
 }
 
@@ -237,6 +255,13 @@ void validateArticulated(const Scenario& s) {
   checkLinkInertia("arms.forearm_inertia", s.arms.forearm_inertia, s.arms.forearm_mass,
                    s.arms.forearm_length + s.arms.hand_length,
                    "arms.forearm_mass, arms.forearm_length + arms.hand_length");
+}
+
+// The [control] and [contact] tables of the forward simulation.
+// The ranges of the forward-dynamics keys are in the schema table; this is the rule between keys.
+void validateForward(const Scenario& s) {
+  if (!(s.control.foot_cop_target > s.robot.heel && s.control.foot_cop_target < s.robot.toe))
+    fail("control.foot_cop_target", fmt(s.control.foot_cop_target), "must lie inside the foot, robot.heel < x < robot.toe");
 }
 
 }  // namespace
@@ -400,6 +425,7 @@ void validateScenario(const Scenario& s) {
     fail("impact.torso_com", fmt(s.impact.torso_com), "the torso CoM must be above the floor (z > 0)");
 
   if (s.has_articulated) validateArticulated(s);
+  validateForward(s);
 
   // φ_A > 0: the whole-system CoM A must be ahead of B, otherwise there is nothing to lift.
   const double m_all = s.robot.mass + s.object.mass;

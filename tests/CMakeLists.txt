@@ -55,3 +55,6 @@ add_dependencies(hostile_input_test dynlift)
 # README's own command lines.
 dynlift_test(output_safety_test dynlift_report dynlift_io)
 add_dependencies(output_safety_test dynlift)
+# The lift in forward dynamics: contact, control, outcome classes, falsifiers.
+dynlift_test(forward_dynamics_test dynlift_forward dynlift_output)
+add_dependencies(forward_dynamics_test dynlift)

@@ -21,7 +21,9 @@
 
 #include "model/closed_form.h"
 #include "model/scenario.h"
+#include "solver/forward/forward_simulation.h"
 #include "verify/output/design_report.h"
+#include "verify/output/forward_report.h"
 #include "verify/cli/exit_code.h"
 #include "verify/report/figures.h"
 #include "verify/io/staging_folder.h"
@@ -120,6 +122,8 @@ struct SimulateOptions {
   std::string out_dir = "out/simulate";
   double dt = 1e-3;
   bool static_lift = false;
+  bool forward = false;
+  std::string contact = "compliant";
 };
 
 int runSimulate(const CommonOptions& o, const SimulateOptions& so) {
@@ -128,6 +132,23 @@ int runSimulate(const CommonOptions& o, const SimulateOptions& so) {
   return withFlags({{"sample spacing dt", "--dt"}}, [&] {
     dynlift::StagingFolder::checkTarget(so.out_dir, dynlift::StagingFolder::Commit::merge);
     // Everything is computed and checked before anything is written: a rejected input leaves no file.
+    if (so.forward) {
+      // The rigid path (SemiExplicitEulerTimeStepper) loses the robot within a second: refuse it
+      // rather than print unvalidated physics.
+      if (so.contact == "rigid")
+        throw dynlift::InputError("--contact rigid: rigid contact is not validated yet: use compliant");
+      dynlift::ForwardOptions fo;
+      fo.contact = dynlift::ContactModel::compliant;
+      fo.dt = so.dt;
+      const dynlift::ForwardResult r = dynlift::simulateForward(s, mode, fo);
+      const std::string summary = dynlift::checkedJson(dynlift::summarize(r), "forward_summary.json");
+      dynlift::writeResultFiles(so.out_dir, {{"forward.csv", dynlift::formatForwardCsv(r)}, {"forward_summary.json", summary}});
+      if (o.json)
+        std::cout << summary;
+      else
+        std::cout << dynlift::formatForwardSummary(r) << "wrote " << so.out_dir << "/forward.csv, forward_summary.json\n";
+      return 0;
+    }
     if (so.static_lift) {
       const dynlift::StaticLift st = dynlift::simulateStaticLift(s, mode, so.dt);
       const std::string summary = dynlift::checkedJson(dynlift::summarize(st, s), "static_summary.json");
@@ -325,6 +346,9 @@ int main(int argc, char** argv) {
   simulate->add_option("--out", sim.out_dir, "output folder (default out/simulate)");
   simulate->add_option("--dt", sim.dt, "sample spacing [s] (default 0.001)");
   simulate->add_flag("--static", sim.static_lift, "the static lift of Fig. 1(b) instead");
+  simulate->add_flag("--forward", sim.forward, "the lift in forward dynamics (free foot and box on the floor)");
+  simulate->add_option("--contact", sim.contact, "forward contact model: compliant (default) or rigid")
+      ->check(CLI::IsMember({"compliant", "rigid"}));
   CommonOptions figures_opts;
   OutputOptions figures_out{"out/figures"};
   CLI::App* figures = app.add_subcommand("figures", "every figure as SVG and PNG with its CSV, drawn by gnuplot");

@@ -2,8 +2,9 @@
 # and tables, each JSON document checked for non-finite numbers.
 add_library(dynlift_output STATIC
   design_report.cc
+  forward_report.cc
   json_output.cc
   simulate_report.cc
   verify_report.cc)
 target_include_directories(dynlift_output PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(dynlift_output PUBLIC dynlift_verify dynlift_motion nlohmann_json::nlohmann_json)
+target_link_libraries(dynlift_output PUBLIC dynlift_verify dynlift_motion dynlift_forward nlohmann_json::nlohmann_json)

@@ -1,0 +1,442 @@
+// The forward lift: passive identities of the free model, the compliant contact against the
+// textbook block, the whole compliant lift with its falsifiers, the rigid lock impact's
+// identities, bad input on the command line, and the stdout silencer.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include <gtest/gtest.h>
+
+#include "model/scenario.h"
+#include "run_command.h"
+#include "solver/forward/forward_model.h"
+#include "solver/forward/forward_simulation.h"
+#include "verify/output/forward_report.h"
+#include "solver/forward/stdout_silencer.h"
+#include "solver/forward/tracking_controller.h"
+#include "solver/motion/whole_motion.h"
+
+namespace dynlift {
+namespace {
+
+// Rigid-body identities of one solve: rounding of a 9-dof system's momenta.
+constexpr double kIdentityTol = 1e-9;
+
+struct ImpactCase {
+  Scenario s;
+  SimTK::State state;
+};
+
+// The lock impact at t_f/2 from the plan's pre-impact pose and rates.
+TEST(ForwardImpact, FloorImpulseIsTheChangeOfMomentumAndMatchesDenseKkt) {
+  Scenario s = loadScenario("");
+  s.object.inertia = forwardBoxInertia(s);
+  const WholeMotion w = simulateWholeMotion(s, DesignMode::paper, 1e-3);
+  const JointPlan plan(w, w.design.C.x(), 0.0);
+  const JointReference r = plan.at(plan.impactTime() - 1e-9);
+  for (const bool hold_foot : {true, false}) {
+    const ForwardModel model(s, {ContactModel::rigid, true, true});
+    SimTK::State st = model.makeState(r.q, r.qd);
+    Vec2 p0, p1;
+    double L0, L1;
+    model.calcMomentum(st, p0, L0);
+    model.engageLock(st);
+    const ForwardModel::LockImpact imp = model.applyLockImpact(st, hold_foot, 1e-5);
+    model.calcMomentum(st, p1, L1);
+    Vec2 J(0, 0);
+    for (const ContactForce2& f : imp.impulse) J += Vec2(f.friction, f.normal);
+    EXPECT_NEAR((p1 - p0 - J).norm(), 0, kIdentityTol * (1 + p0.norm())) << "hold_foot " << hold_foot;
+    EXPECT_LT(imp.kkt_max_difference, kIdentityTol);
+    // The locked arm and grasp move no more.
+    const auto u = model.getJointU(st);
+    EXPECT_NEAR(u[3], 0, kIdentityTol);
+    EXPECT_NEAR(u[4], 0, kIdentityTol);
+    EXPECT_NEAR(u[5], 0, kIdentityTol);
+    // The box leaves the floor: its corners take no (pulling) impulse.
+    EXPECT_FALSE(imp.active[kBoxNear] || imp.active[kBoxFar]);
+    if (hold_foot) {
+      EXPECT_NEAR(model.getFootPose(st)[0], 0, 1e-12);
+    }
+  }
+}
+
+// --- Passive identities ---------------------------------------------------------------------
+
+// RK-Merson at relative accuracy 1e-10 over 0.3 s of a 9-dof chain: its global error in a
+// conserved quantity, relative to the quantity's scale (measured: 2e-10 in p, 3e-12 in L_B,
+// 7e-12 in the energy).
+constexpr double kPassiveAccuracy = 1e-10;
+constexpr double kConservedTol = 1e-9;
+
+// The plan's initial pose with every joint, the foot and the box moving (arbitrary rates).
+SimTK::State passiveState(const ForwardModel& model, const Scenario& s) {
+  const WholeMotion w = simulateWholeMotion(s, DesignMode::paper, 1e-3);
+  const JointPlan plan(w, w.design.C.x(), 0.0);
+  SimTK::State st = model.makeState(plan.at(0).q, {0.7, -1.1, 0.9, -0.5, 1.3});
+  for (int i = 0; i < 3; ++i) model.foot().setOneU(st, SimTK::MobilizerUIndex(i), 0.4 - 0.1 * i);
+  model.system().realize(st, SimTK::Stage::Velocity);
+  return st;
+}
+
+SimTK::State integratePassive(const ForwardModel& model, const SimTK::State& s0, double duration) {
+  SimTK::RungeKuttaMersonIntegrator integ(model.system());
+  integ.setAccuracy(kPassiveAccuracy);
+  SimTK::TimeStepper ts(model.system(), integ);
+  ts.initialize(s0);
+  ts.stepTo(s0.getTime() + duration);
+  SimTK::State s1 = integ.getState();
+  model.system().realize(s1, SimTK::Stage::Velocity);
+  return s1;
+}
+
+TEST(ForwardPassive, WithoutGravityContactsAndControllerMomentumIsConserved) {
+  Scenario s = loadScenario("");
+  s.object.inertia = forwardBoxInertia(s);
+  const ForwardModel model(s, {ContactModel::compliant, false, false});
+  const SimTK::State s0 = passiveState(model, s);
+  const SimTK::State s1 = integratePassive(model, s0, 0.3);
+  Vec2 p0, p1;
+  double L0, L1;
+  model.calcMomentum(s0, p0, L0);
+  model.calcMomentum(s1, p1, L1);
+  // The chain moved: the test is not comparing a state with itself.
+  EXPECT_GT(std::abs(model.getJointQ(s1)[0] - model.getJointQ(s0)[0]), 0.05);
+  EXPECT_NEAR((p1 - p0).norm(), 0, kConservedTol * (1 + p0.norm()));
+  EXPECT_NEAR(L1, L0, kConservedTol * (1 + std::abs(L0)));
+}
+
+TEST(ForwardPassive, WithoutContactsAndControllerEnergyIsConserved) {
+  Scenario s = loadScenario("");
+  s.object.inertia = forwardBoxInertia(s);
+  const ForwardModel model(s, {ContactModel::compliant, true, false});
+  const SimTK::State s0 = passiveState(model, s);
+  const SimTK::State s1 = integratePassive(model, s0, 0.3);
+  const double e0 = model.calcEnergy(s0), e1 = model.calcEnergy(s1);
+  // It fell under gravity: kinetic and potential energy were exchanged.
+  EXPECT_LT(model.getFootPose(s1)[1], -0.1);
+  const double scale = model.totalMass() * s.world.gravity * 1.0;  // m g × 1 m
+  EXPECT_NEAR(e1, e0, kConservedTol * scale);
+}
+
+// --- The outcome rules on hand-made results ---------------------------------------------------
+
+TEST(ForwardOutcomes, EachRuleFiresOnItsOwnThreshold) {
+  using T = OutcomeThresholds;
+  ForwardResult ok{};
+  ok.heel = -0.1, ok.toe = 0.1;
+  ok.plan_box_rise = 0.014, ok.box_rise = 0.013, ok.box_final_height = 0.01;
+  ok.at_rest = true, ok.final_angle = ok.plan_final_angle = 0.15;
+  ok.upper_com_x = 0.05, ok.system_com_x = 0.09;
+  ok.foot_lift_max = 0.9 * T::kHop, ok.foot_slip_max = 0.9 * T::kSlip;
+  EXPECT_EQ(classifyForward(ok), std::vector<std::string>{"lifted"});
+  auto only = [&](auto change) {
+    ForwardResult r = ok;
+    change(r);
+    return classifyForward(r);
+  };
+  using V = std::vector<std::string>;
+  EXPECT_EQ(only([](ForwardResult& r) { r.box_rise = 0.79 * r.plan_box_rise; }), V{});
+  EXPECT_EQ(only([](ForwardResult& r) { r.box_final_height = 0.9 * T::kClear; }), V{});
+  EXPECT_EQ(only([](ForwardResult& r) { r.at_rest = false; }), V{});
+  EXPECT_EQ(only([](ForwardResult& r) { r.final_angle += 1.01 * T::kUpright; }), V{});
+  EXPECT_EQ(only([](ForwardResult& r) { r.heel_lift_max = r.foot_lift_max = 1.01 * T::kHop; }), (V{"lifted", "foot_hopped"}));
+  EXPECT_EQ(only([](ForwardResult& r) { r.foot_slip_max = 1.01 * T::kSlip; }), (V{"lifted", "foot_slipped"}));
+  EXPECT_EQ(only([](ForwardResult& r) { r.foot_theta_min = -1.01 * T::kTumble; }), V{"tumbled_forward"});
+  EXPECT_EQ(only([](ForwardResult& r) { r.foot_theta_max = 1.01 * T::kTumble; }), V{"tumbled_backward"});
+  EXPECT_EQ(only([](ForwardResult& r) { r.system_com_x = r.toe + 1e-3; r.upper_com_x = r.toe + 2e-3; }),
+            (V{"tumbled_forward", "fell_back"}));
+  EXPECT_EQ(only([](ForwardResult& r) { r.upper_com_x = r.heel - 1e-3; }), V{"fell_back"});
+  EXPECT_EQ(only([](ForwardResult& r) { r.box_slide_max = 1.01 * T::kBoxSlide; }), (V{"lifted", "box_slid"}));
+  EXPECT_EQ(only([](ForwardResult& r) { r.box_corner_lift_max = 1.01 * T::kBoxTip; }), (V{"lifted", "box_tipped"}));
+  EXPECT_EQ(only([](ForwardResult& r) { r.max_tracking_error = 1.01 * T::kTracking; }), (V{"lifted", "tracking_failed"}));
+}
+
+// --- The compliant contact against the textbook block --------------------------------------
+
+// A 2 kg block on two contact spheres of the scenario's [contact] material, μ = object.mu,
+// pushed along the floor: below μ m g it holds (Stribeck: it creeps below v_t), above it it
+// accelerates at (F − μ m g)/m.
+struct BlockRun {
+  double x, v;
+};
+BlockRun pushBlock(const Scenario& s, double F, double duration) {
+  SimTK::MultibodySystem sys;
+  SimTK::SimbodyMatterSubsystem matter(sys);
+  SimTK::GeneralForceSubsystem forces(sys);
+  SimTK::ContactTrackerSubsystem tracker(sys);
+  SimTK::CompliantContactSubsystem contact(sys, tracker);
+  contact.setTransitionVelocity(s.contact.transition_velocity);
+  SimTK::Force::UniformGravity(forces, matter, SimTK::Vec3(0, -s.world.gravity, 0));
+  const double m = 2.0, hx = 0.15, hy = 0.1, r = s.contact.radius, mu = s.object.mu;
+  const SimTK::ContactMaterial mat(s.contact.stiffness, s.contact.dissipation, mu, mu, 0.0);
+  matter.updGround().updBody().addContactSurface(SimTK::Transform(SimTK::Rotation(-SimTK::Pi / 2, SimTK::ZAxis), SimTK::Vec3(0)),
+                                                 SimTK::ContactSurface(SimTK::ContactGeometry::HalfSpace(), mat));
+  SimTK::Body::Rigid body(SimTK::MassProperties(m, SimTK::Vec3(0), SimTK::UnitInertia::brick(hx, hy, 0.05)));
+  for (double sx : {-hx, hx})
+    body.addContactSurface(SimTK::Vec3(sx, -hy + r, 0), SimTK::ContactSurface(SimTK::ContactGeometry::Sphere(r), mat));
+  SimTK::MobilizedBody::Planar block(matter.Ground(), SimTK::Transform(), body, SimTK::Transform());
+  SimTK::Force::ConstantForce(forces, block, SimTK::Vec3(0), SimTK::Vec3(F, 0, 0));
+  sys.realizeTopology();
+  SimTK::State st = sys.getDefaultState();
+  block.setQ(st, SimTK::Vec3(0, 0, hy));
+  SimTK::CPodesIntegrator integ(sys, SimTK::CPodes::BDF);  // as the forward lift
+  integ.setAccuracy(s.contact.accuracy);
+  SimTK::TimeStepper ts(sys, integ);
+  ts.initialize(st);
+  ts.stepTo(duration);
+  return {block.getQ(integ.getState())[1], block.getU(integ.getState())[1]};
+}
+
+TEST(ForwardContact, BlockHoldsBelowMuMgAndSlidesAtTheCoulombRateAbove) {
+  const Scenario s = loadScenario("");
+  const double m = 2.0, mu = s.object.mu, g = s.world.gravity, T = 1.0;
+  const BlockRun hold = pushBlock(s, 0.5 * mu * m * g, T);
+  // Regularized friction sticks by creeping below v_t: bounded by v_t over the whole push.
+  EXPECT_LT(std::abs(hold.v), s.contact.transition_velocity);
+  EXPECT_LT(std::abs(hold.x), s.contact.transition_velocity * T);
+  const double F = 1.5 * mu * m * g;
+  const BlockRun slide = pushBlock(s, F, T);
+  const double v_coulomb = (F - mu * m * g) / m * T;
+  // The Stribeck start-up (v < v_t) and the contact's settling cost a few v_t: 1 %.
+  EXPECT_NEAR(slide.v, v_coulomb, 0.01 * v_coulomb);
+}
+
+// The rigid path's impulse solver (PGS, as forward_simulation.cc chooses) against the same
+// textbook block on two rigid corner contacts.
+BlockRun pushRigidBlock(const Scenario& s, double F, double duration) {
+  SimTK::MultibodySystem sys;
+  SimTK::SimbodyMatterSubsystem matter(sys);
+  SimTK::GeneralForceSubsystem forces(sys);
+  SimTK::Force::UniformGravity(forces, matter, SimTK::Vec3(0, -s.world.gravity, 0));
+  const double m = 2.0, hx = 0.15, hy = 0.1, mu = s.object.mu;
+  SimTK::Body::Rigid body(SimTK::MassProperties(m, SimTK::Vec3(0), SimTK::UnitInertia::brick(hx, hy, 0.05)));
+  SimTK::MobilizedBody::Planar block(matter.Ground(), SimTK::Transform(), body, SimTK::Transform());
+  for (double sx : {-hx, hx})
+    matter.adoptUnilateralContact(new SimTK::PointPlaneContact(matter.updGround(), SimTK::UnitVec3(SimTK::YAxis), 0.0, block,
+                                                               SimTK::Vec3(sx, -hy, 0), 0.0, mu, mu, 0.0));
+  SimTK::Force::ConstantForce(forces, block, SimTK::Vec3(0), SimTK::Vec3(F, 0, 0));
+  sys.realizeTopology();
+  SimTK::State st = sys.getDefaultState();
+  block.setQ(st, SimTK::Vec3(0, 0, hy));
+  StdoutSilencer quiet;  // the stepper's DBG lines
+  SimTK::SemiExplicitEulerTimeStepper ts(sys);
+  ts.setImpulseSolverType(SimTK::SemiExplicitEulerTimeStepper::PGS);
+  ts.setRestitutionModel(SimTK::SemiExplicitEulerTimeStepper::NoRestitution);
+  ts.initialize(st);
+  const int n = 1000;
+  for (int i = 1; i <= n; ++i) ts.stepTo(duration * i / n);
+  const SimTK::State& e = ts.getState();
+  sys.realize(e, SimTK::Stage::Velocity);
+  return {block.getQ(e)[1], block.getU(e)[1]};
+}
+
+TEST(ForwardContact, RigidPgsBlockHoldsBelowMuMgAndSlidesAtTheCoulombRateAbove) {
+  const Scenario s = loadScenario("");
+  const double m = 2.0, mu = s.object.mu, g = s.world.gravity, T = 1.0;
+  const BlockRun hold = pushRigidBlock(s, 0.5 * mu * m * g, T);
+  // PGS is iterative: it stops at its own convergence tolerance (measured: 1.9e-7 m/s of creep
+  // from the first step on), seven orders below the sliding case's speed.
+  constexpr double kPgsCreep = 1e-6;  // [m/s]
+  EXPECT_NEAR(hold.v, 0, kPgsCreep);
+  EXPECT_NEAR(hold.x, 0, kPgsCreep * T);
+  const double F = 1.5 * mu * m * g;
+  const BlockRun slide = pushRigidBlock(s, F, T);
+  const double v_coulomb = (F - mu * m * g) / m * T;
+  EXPECT_NEAR(slide.v, v_coulomb, 1e-6 * v_coulomb);
+}
+
+// --- The whole compliant lift -------------------------------------------------------------------
+
+const ForwardResult& paperLift() {
+  static const ForwardResult r = [] {
+    ForwardOptions o;
+    o.hold = 2.0;
+    return simulateForward(loadScenario(""), DesignMode::paper, o);
+  }();
+  return r;
+}
+
+bool has(const ForwardResult& r, const std::string& outcome) {
+  return std::find(r.outcomes.begin(), r.outcomes.end(), outcome) != r.outcomes.end();
+}
+
+std::string outcomesOf(const ForwardResult& r) {
+  std::string o;
+  for (const std::string& x : r.outcomes) o += x + " ";
+  return o;
+}
+
+// The paper's own default design in forward dynamics: the box is lifted and the robot ends
+// upright without hopping or tumbling, but the impact moves the free foot by about a
+// millimetre (the plan's foot impulse is not the floor's: the foot leaves the floor for a few
+// milliseconds after the lock engages).
+TEST(ForwardLift, PaperDesignLiftsTheBoxAndTheImpactNudgesTheFoot) {
+  const ForwardResult& r = paperLift();
+  EXPECT_TRUE(has(r, "lifted")) << outcomesOf(r);
+  EXPECT_FALSE(has(r, "foot_hopped") || has(r, "tumbled_forward") || has(r, "tumbled_backward") || has(r, "fell_back") ||
+               has(r, "tracking_failed"))
+      << outcomesOf(r);
+  EXPECT_LT(r.foot_lift_max, OutcomeThresholds::kHop);
+  // The plan asks the floor to pull the foot down at the impact; the free foot flies instead.
+  EXPECT_LT(r.plan_foot_impulse_z, 0);
+  EXPECT_GT(r.foot_airborne_time, 5e-3);
+  EXPECT_GT(r.foot_slip_max, 0.5e-3);
+  EXPECT_LT(r.foot_slip_max, 2e-3);
+  EXPECT_GT(r.box_rise, OutcomeThresholds::kLiftedFraction * r.plan_box_rise);
+}
+
+// Standing still: over the 2 s hold in the final posture, box in hand, the foot stays put.
+TEST(ForwardLift, HoldingTheBoxTheFootStaysPutForTwoSeconds) {
+  const ForwardResult& r = paperLift();
+  const double t_hold = r.t_end - 2.0;
+  double x0 = NAN, drift = 0, lift = 0;
+  for (const ForwardSample& m : r.samples) {
+    if (m.t < t_hold - 1e-9) continue;
+    if (std::isnan(x0)) x0 = m.foot[0];
+    drift = std::max(drift, std::abs(m.foot[0] - x0));
+    lift = std::max({lift, m.height[kHeel], m.height[kToe]});
+  }
+  EXPECT_LE(drift, 0.1e-3);
+  EXPECT_LT(lift, OutcomeThresholds::kHop);
+  EXPECT_TRUE(r.at_rest);
+}
+
+ForwardResult shortLift(Scenario s, DesignMode mode, double after_impact, double dt = 1e-3) {
+  ForwardOptions o;
+  o.dt = dt;
+  const WholeMotion w = simulateWholeMotion(s, mode, o.dt);
+  o.t_stop = w.design.finish_time / 2 + after_impact;
+  return simulateForward(s, mode, o);
+}
+
+TEST(ForwardLift, TheSameScenarioGivesTheSameCsvBitForBit) {
+  const Scenario s = loadScenario("");
+  const std::string a = formatForwardCsv(shortLift(s, DesignMode::paper, 0.05));
+  const std::string b = formatForwardCsv(shortLift(s, DesignMode::paper, 0.05));
+  EXPECT_GT(a.size(), 10000u);
+  EXPECT_TRUE(a == b);
+}
+
+// A tenfold tighter integrator accuracy changes no outcome and moves the foot's lift and slip by
+// less than a tenth of their thresholds.
+TEST(ForwardLift, TighterAccuracyChangesNoOutcome) {
+  Scenario s = loadScenario("");
+  const ForwardResult a = shortLift(s, DesignMode::paper, 0.2);
+  s.contact.accuracy /= 10;
+  const ForwardResult b = shortLift(s, DesignMode::paper, 0.2);
+  EXPECT_EQ(a.outcomes, b.outcomes);
+  EXPECT_NEAR(a.foot_lift_max, b.foot_lift_max, 0.1 * OutcomeThresholds::kHop);
+  EXPECT_NEAR(a.foot_slip_max, b.foot_slip_max, 0.1 * OutcomeThresholds::kSlip);
+}
+
+// The light-limbed robot in the exact design: lifted, the foot neither hops nor slips.
+TEST(ForwardLift, LightLimbsExactDesignIsLiftedWithoutSlipOrHop) {
+  const ForwardResult r = simulateForward(loadScenario(std::string(DYNLIFT_SOURCE_DIR) + "/data/hrp2_box_light_limbs.toml"),
+                                          DesignMode::exact, ForwardOptions{});
+  EXPECT_TRUE(has(r, "lifted")) << outcomesOf(r);
+  EXPECT_EQ(r.outcomes.size(), 1u) << outcomesOf(r);
+  EXPECT_LT(r.foot_lift_max, OutcomeThresholds::kHop);
+  EXPECT_LT(r.foot_slip_max, OutcomeThresholds::kSlip);
+}
+
+// control.foot_cop_target (a deviation from the plan's force split): without the hand's extra
+// push the plan's foot CoP sits on the toe before the impact and the free foot tips onto it.
+TEST(ForwardLift, WithoutTheCopPushThePlansFootTipsOntoTheToe) {
+  Scenario s = loadScenario("");
+  s.control.foot_cop_target = s.robot.toe - 1e-4;
+  const ForwardResult r = shortLift(s, DesignMode::paper, 0.2);
+  EXPECT_TRUE(has(r, "foot_hopped")) << outcomesOf(r);
+  EXPECT_GT(r.toe_lift_max + r.heel_lift_max, 5 * OutcomeThresholds::kHop);
+}
+
+// A tenfold stiffer sole (E = 1e10 Pa, ≈ 4e6 N/m per contact) keeps the exact design's class:
+// the outcome is the design's, not the contact model's.
+TEST(ForwardLift, TenfoldStifferSoleKeepsTheExactDesignsOutcome) {
+  Scenario s = loadScenario("");
+  const ForwardResult a = simulateForward(s, DesignMode::exact, ForwardOptions{});
+  s.contact.stiffness *= 10;
+  const ForwardResult b = simulateForward(s, DesignMode::exact, ForwardOptions{});
+  EXPECT_EQ(a.outcomes, std::vector<std::string>{"lifted"}) << outcomesOf(a);
+  EXPECT_EQ(b.outcomes, a.outcomes) << outcomesOf(b);
+}
+
+// Halving the sample spacing (the integrator's stops and the plan's samples) changes no outcome;
+// the sampled maxima move by the motion between samples only.
+TEST(ForwardLift, HalvedSampleSpacingChangesNoOutcome) {
+  const Scenario s = loadScenario("");
+  const ForwardResult a = shortLift(s, DesignMode::paper, 0.2);
+  const ForwardResult b = shortLift(s, DesignMode::paper, 0.2, 0.5e-3);
+  EXPECT_EQ(a.outcomes, b.outcomes);
+  EXPECT_NEAR(a.foot_lift_max, b.foot_lift_max, 0.1 * OutcomeThresholds::kHop);
+  EXPECT_NEAR(a.foot_slip_max, b.foot_slip_max, 0.1 * OutcomeThresholds::kSlip);
+}
+
+// --- Falsifiers: designs that must fail, and do ------------------------------------------------
+
+TEST(ForwardFalsifier, SlipperyFloorSlips) {
+  Scenario s = loadScenario("");
+  s.robot.mu_foot = 0.05;
+  const ForwardResult r = shortLift(s, DesignMode::paper, 0.2);
+  EXPECT_TRUE(has(r, "foot_slipped")) << outcomesOf(r);
+}
+
+// A heavier box (15 kg for the design's 4.5 kg; the plan itself re-designs for it, and at 30 kg
+// its preliminary pose is out of the legs' reach): the robot cannot stay on its foot.
+TEST(ForwardFalsifier, AFarHeavierBoxEndsInAFailure) {
+  Scenario s = loadScenario("");
+  s.object.mass = 15;
+  ForwardOptions o;
+  o.hold = 0.3;
+  const ForwardResult r = simulateForward(s, DesignMode::paper, o);
+  EXPECT_FALSE(has(r, "lifted")) << outcomesOf(r);
+  EXPECT_TRUE(has(r, "tumbled_forward") || has(r, "fell_back") || has(r, "foot_hopped")) << outcomesOf(r);
+  s.object.mass = 30;  // no plan to follow: the lift is refused before any simulation
+  EXPECT_THROW(simulateForward(s, DesignMode::paper, o), InputError);
+}
+
+// The printed design's impact needs the floor to pull the foot down (plan_foot_impulse_z < 0,
+// the floor's impulse on the robot): the free foot hops instead.
+TEST(ForwardFalsifier, AFootImpulseThatPullsDownHops) {
+  const ForwardResult r = shortLift(loadScenario(""), DesignMode::printed, 0.2);
+  EXPECT_LT(r.plan_foot_impulse_z, -1.0);
+  EXPECT_TRUE(has(r, "foot_hopped")) << outcomesOf(r);
+}
+
+TEST(StdoutSilencer, SwallowsLibraryPrintsAndRestores) {
+  ::testing::internal::CaptureStdout();
+  {
+    StdoutSilencer quiet;
+    std::printf("DBG: hidden\n");
+    std::cout << "DBG: hidden too\n";
+  }
+  std::printf("shown\n");
+  std::fflush(stdout);
+  EXPECT_EQ(::testing::internal::GetCapturedStdout(), "shown\n");
+}
+
+TEST(ForwardCli, BadControlGainIsRejectedNamingTheKey) {
+  const std::filesystem::path out = std::filesystem::temp_directory_path() / "dynlift_forward_bad";
+  std::filesystem::remove_all(out);
+  const testing::CommandResult r = testing::runDynlift("simulate --forward --set control.kp=-1 --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("control.kp"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+// The rigid path is not validated: it refuses with one line instead of printing its physics.
+TEST(ForwardCli, RigidContactIsRefusedUntilValidated) {
+  const std::filesystem::path out = std::filesystem::temp_directory_path() / "dynlift_forward_rigid";
+  std::filesystem::remove_all(out);
+  const testing::CommandResult r = testing::runDynlift("simulate --forward --contact rigid --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("rigid contact is not validated yet: use compliant"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+}  // namespace
+}  // namespace dynlift
