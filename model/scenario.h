@@ -98,7 +98,7 @@ struct Scenario {
     /// down by what moves the CoP to this point (tracking_controller.h); the box's normal force
     /// and friction capacity only grow. Set it just inside the toe to follow the plan's split.
     double foot_cop_target = 0;
-  } control;
+  } control;  ///< [control]
   /// Forward dynamics: the floor contact and the arm lock. Optional as a whole; defaults *assumed*.
   struct Contact {
     /// Hunt–Crossley plane-strain modulus of the contact spheres [Pa]. With radius 5 mm and the
@@ -111,7 +111,7 @@ struct Scenario {
     double lock_stiffness = 1e5;        ///< the compliant arm lock engaged at t_f/2 [N m/rad]
     double lock_damping = 800;          ///< its damping [N m s/rad]
     double accuracy = 1e-5;             ///< relative accuracy of the error-controlled integrator
-  } contact;
+  } contact;  ///< [contact]
 
   /// @return the torso mass: what the limbs leave of m_rob [kg].
   double torsoMass() const {

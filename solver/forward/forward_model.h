@@ -44,21 +44,35 @@
 
 namespace dynlift {
 
-enum class ContactModel { compliant, rigid };
+/// How the floor contacts and the arm lock are modelled (see the file comment).
+enum class ContactModel {
+  compliant,  ///< Hunt–Crossley spheres and a stiff damped joint stop: the validated lift model
+  rigid       ///< PointPlaneContact and ConstantSpeed locks with a plastic impact: not validated for the lift
+};
+/// @param model the contact model.
+/// @return its name as the summary writes it: "compliant" or "rigid".
 const char* toString(ContactModel model);
 
 /// What the model contains (the passive tests switch parts off).
 struct ForwardModelOptions {
-  ContactModel contact = ContactModel::compliant;
-  bool gravity = true;
-  bool contacts = true;
+  ContactModel contact = ContactModel::compliant;  ///< floor contact and arm lock model
+  bool gravity = true;   ///< false: no gravity (passive tests)
+  bool contacts = true;  ///< false: no floor contacts (passive tests); the lock is then the joint stop
 };
 
-/// The box inertia the forward model uses about the CoM [kg m²].
+/// The box inertia the forward model uses about the CoM.
+/// @param s the scenario (object.inertia, object.mass, object.base_length, object.grasp).
+/// @return object.inertia, or when it is 0 that of a uniform block about its centre [kg m²].
 double forwardBoxInertia(const Scenario& s);
 
 /// The four contact points, in this order everywhere.
-enum ContactPoint { kHeel = 0, kToe = 1, kBoxNear = 2, kBoxFar = 3 };
+enum ContactPoint {
+  kHeel = 0,     ///< the foot's heel S_h
+  kToe = 1,      ///< the foot's toe S_t
+  kBoxNear = 2,  ///< the box's base corner nearer the robot (edge 1)
+  kBoxFar = 3    ///< the box's base corner farther from the robot (edge 2, S_b)
+};
+/// Number of contact points (the size of every per-contact array).
 constexpr int kNumContacts = 4;
 /// The five actuated joints J1, J2, J3, J5, J6 and the grasp pin, in this order everywhere.
 constexpr int kNumActuated = 5;
@@ -69,38 +83,63 @@ struct ContactForce2 {
   double friction = 0;  ///< along +x [N]
 };
 
+/// The Simbody system of the forward lift: robot, foot and box on the floor (see the file comment).
 class ForwardModel {
  public:
+  /// Builds the system and realizes its topology.
+  /// @param s the scenario: robot, links, object and the [contact] parameters.
+  /// @param options which contact model, and whether gravity and contacts are present.
   /// @pre s.has_articulated.
   ForwardModel(const Scenario& s, const ForwardModelOptions& options);
   ForwardModel(const ForwardModel&) = delete;
   ForwardModel& operator=(const ForwardModel&) = delete;
   ~ForwardModel();
 
+  /// @return the multibody system, for integrators and steppers.
   const SimTK::MultibodySystem& system() const { return system_; }
+  /// @return the matter subsystem, for mass, momentum and constraint queries.
   const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
+  /// @return the options the model was built with.
   const ForwardModelOptions& options() const { return options_; }
 
   /// A state from J1, J2, J3, J5, J6 angles and rates: the foot flat at B and at rest, the box
   /// level (its grasp pin turns against the forearm), realized through Stage::Velocity.
+  /// @param q J1, J2, J3, J5, J6 Pin angles [rad].
+  /// @param u their rates [rad/s].
+  /// @return the new state.
   SimTK::State makeState(const std::array<double, kNumActuated>& q, const std::array<double, kNumActuated>& u) const;
 
   /// Pin coordinates of J1, J2, J3, J5, J6 and the grasp (relative angles, counter-clockwise).
+  /// @param s a state realized through Stage::Position or later.
+  /// @return the six angles [rad].
   std::array<double, 6> getJointQ(const SimTK::State& s) const;
+  /// Rates of the Pin coordinates of getJointQ().
+  /// @param s a state realized through Stage::Velocity or later.
+  /// @return the six rates [rad/s].
   std::array<double, 6> getJointU(const SimTK::State& s) const;
   /// The joint torques of the controller (held until set again). Invalidates Stage::Dynamics.
+  /// @param s the state to change.
+  /// @param tau torques at J1, J2, J3, J5, J6 [N m].
   void setJointTorques(SimTK::State& s, const std::array<double, kNumActuated>& tau) const;
+  /// The held torques of setJointTorques() (not those of the joint law).
+  /// @param s the state.
+  /// @return torques at J1, J2, J3, J5, J6 [N m].
   std::array<double, kNumActuated> getJointTorques(const SimTK::State& s) const;
 
   /// A continuous joint controller, evaluated by every force evaluation of the integrator
   /// (added to the held torques of setJointTorques()): τ(t, q, u) for J1, J2, J3, J5, J6.
   using JointLaw = std::function<std::array<double, kNumActuated>(double, const std::array<double, kNumActuated>&,
                                                                   const std::array<double, kNumActuated>&)>;
+  /// Installs the joint law for all later force evaluations (an empty law applies none).
+  /// @param law τ(t [s], q [rad], u [rad/s]) [N m] at J1, J2, J3, J5, J6.
   void setJointLaw(JointLaw law) const;
 
   /// Engages the arm lock (J5, J6, grasp) at the present joint angles: the compliant joint stop,
   /// or the rigid ConstantSpeed constraints (then call applyLockImpact()).
+  /// @param s the state to lock; its Stage::Model is invalidated for the rigid model.
   void engageLock(SimTK::State& s) const;
+  /// @param s the state.
+  /// @return whether engageLock() has engaged the arm lock in `s`.
   bool isLocked(const SimTK::State& s) const;
 
   /// The rigid lock's plastic impact with the floor contacts included: the enabled constraints
@@ -108,42 +147,79 @@ class ForwardModel {
   /// sticking contact (PointInPlane normal, NoSlip1D tangential). A contact whose normal
   /// impulse would pull is dropped and the impulse solved again (largest pull first).
   /// Each solve is Simbody's: solveForConstraintImpulses, multiplyByGTranspose, multiplyByMInv.
-  /// @param hold_foot keep the foot's contacts as bilateral (the comparison with a held foot).
   struct LockImpact {
     std::array<ContactForce2, kNumContacts> impulse;  ///< floor impulse on each body [N s]
-    std::array<bool, kNumContacts> active{};
+    std::array<bool, kNumContacts> active{};  ///< the contact took part in the final solve
     bool friction_cone_holds = true;  ///< |λ_t| ≤ μ λ_n at every active contact
     double kkt_max_difference = 0;    ///< against a dense KKT solve from calcM, calcG
-    SimTK::Vector u_pre, u_post;
+    SimTK::Vector u_pre;   ///< generalized speeds before the impact
+    SimTK::Vector u_post;  ///< generalized speeds after the impact
   };
+  /// Applies the rigid lock's plastic impact (see LockImpact) to the state's speeds.
+  /// @param s the state, after engageLock() on the rigid model; left with the post-impact
+  ///        speeds, realized through Stage::Velocity.
+  /// @param hold_foot keep the foot's contacts as bilateral (the comparison with a held foot).
+  /// @param contact_tol a contact point at most this high above the floor takes part [m].
+  /// @return the impulses, the active set and the checks.
   LockImpact applyLockImpact(SimTK::State& s, bool hold_foot, double contact_tol) const;
 
   /// Contact point heights above the floor (sphere bottoms for the compliant model) [m] and
   /// their x [m].
+  /// @param s a state realized through Stage::Position or later.
+  /// @return heights in ContactPoint order [m]; negative: a compliant sphere's penetration.
   std::array<double, kNumContacts> calcContactHeights(const SimTK::State& s) const;
+  /// @param s a state realized through Stage::Position or later.
+  /// @return x of the contact points (sphere centres) in ContactPoint order [m].
   std::array<double, kNumContacts> calcContactX(const SimTK::State& s) const;
-  /// Compliant contact forces at the present state. @pre compliant; realized through Dynamics.
+  /// Compliant contact forces at the present state.
+  /// @pre compliant; realized through Dynamics.
+  /// @param s the state.
+  /// @return the floor's force on each body in ContactPoint order [N]; zeros without compliant contacts.
   std::array<ContactForce2, kNumContacts> getCompliantForces(const SimTK::State& s) const;
   /// Floor forces inferred over one rigid step from u₀ to u₁ (duration h): the least-squares,
   /// minimum-norm split of \f$M\dot u + c - f_{applied} = \sum_i J_i^T f_i + G_{lock}^T\lambda\f$
   /// over the contacts within `contact_tol` (with a statically indeterminate loop, foot and
   /// box both down, the split is the minimum-norm one).
+  /// @param s0 the state at the start of the step; realized through Stage::Dynamics here.
+  /// @param u1 the generalized speeds at the end of the step.
+  /// @param h the step's duration [s].
+  /// @param contact_tol a contact point at most this high above the floor may carry force [m].
+  /// @return the floor's force on each body in ContactPoint order [N].
   std::array<ContactForce2, kNumContacts> calcRigidForces(const SimTK::State& s0,
                                                           const SimTK::Vector& u1, double h,
                                                           double contact_tol) const;
 
-  /// Foot pose (x, z, θ) and box pose (x, z, θ) in Σ.
+  /// Foot pose in Σ: its frame origin B on the sole and its pitch.
+  /// @param s a state realized through Stage::Position or later.
+  /// @return (x [m], z [m], θ [rad]).
   std::array<double, 3> getFootPose(const SimTK::State& s) const;
+  /// Box pose in Σ: its CoM C and its pitch.
+  /// @param s a state realized through Stage::Position or later.
+  /// @return (x [m], z [m], θ [rad]).
   std::array<double, 3> getBoxPose(const SimTK::State& s) const;
-  /// CoM of torso + arms + box [m].
+  /// CoM of torso + arms + box.
+  /// @param s a state realized through Stage::Position or later.
+  /// @return (x, z) in Σ [m].
   Vec2 calcUpperBodyCoM(const SimTK::State& s) const;
+  /// CoM of the whole system (robot and box).
+  /// @param s a state realized through Stage::Position or later.
+  /// @return (x, z) in Σ [m].
   Vec2 calcSystemCoM(const SimTK::State& s) const;
   /// Linear momentum and angular momentum about the Ground origin B.
+  /// @param s a state realized through Stage::Velocity or later.
+  /// @param p receives the linear momentum (x, z) [kg m/s].
+  /// @param L_B receives the angular momentum about B, counter-clockwise [kg m²/s].
   void calcMomentum(const SimTK::State& s, Vec2& p, double& L_B) const;
+  /// Total energy: kinetic, gravity, and the compliant contacts' and lock's potential.
+  /// @param s the state; realized through Stage::Dynamics here.
+  /// @return the energy [J].
   double calcEnergy(const SimTK::State& s) const;
+  /// @return robot mass plus box mass [kg].
   double totalMass() const;
 
+  /// @return the foot's mobilized body (Planar on Ground).
   const SimTK::MobilizedBody& foot() const { return foot_; }
+  /// @return the box's mobilized body (Pin at the grasp point).
   const SimTK::MobilizedBody& box() const { return box_; }
 
  private:

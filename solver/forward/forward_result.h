@@ -13,15 +13,19 @@
 
 namespace dynlift {
 
+/// One sample of the forward run, taken every dt from t = 0 and at the impact time.
 struct ForwardSample {
-  double t;
+  double t;           ///< time, 0 at the start of the plan [s]
   const char* phase;  ///< "preliminary" | "after_impact"
-  std::array<double, 6> q, u;             ///< J1, J2, J3, J5, J6, grasp (Pin coordinates)
+  std::array<double, 6> q;                ///< J1, J2, J3, J5, J6, grasp (Pin coordinates) [rad]
+  std::array<double, 6> u;                ///< their rates [rad/s]
   std::array<double, kNumActuated> tau;   ///< J1, J2, J3, J5, J6 [N m]
-  std::array<double, 3> foot, box;        ///< (x, z, θ)
+  std::array<double, 3> foot;             ///< foot pose (x, z, θ) of ForwardModel::getFootPose() [m, m, rad]
+  std::array<double, 3> box;              ///< box pose (x, z, θ) of ForwardModel::getBoxPose() [m, m, rad]
   std::array<ContactForce2, kNumContacts> contact;  ///< heel, toe, box near, box far
-  std::array<double, kNumContacts> height;
-  double zmp_x, foot_zmp_x;  ///< NaN when no normal force
+  std::array<double, kNumContacts> height;  ///< heel, toe, box near, box far above the floor [m]
+  double zmp_x;       ///< x of the centre of pressure of all four contacts [m]; NaN when no normal force
+  double foot_zmp_x;  ///< x of the centre of pressure of heel and toe [m]; NaN when no normal force
   double tracking_error;     ///< max |q_d − q| over the actuated joints [rad]
   double energy;             ///< kinetic + gravity (+ contact and lock potential) [J]
 };
@@ -55,42 +59,56 @@ struct OutcomeThresholds {
   static constexpr double kRestRate = 0.05;      ///< every generalized rate below this at the end: at rest [rad/s, m/s]
 };
 
+/// What simulateForward() measured: the run's settings, its samples and the measures over t ≥ 0.
 struct ForwardResult {
-  ContactModel contact;
-  DesignMode mode;
+  ContactModel contact;  ///< the contact model of the run
+  DesignMode mode;       ///< the design mode of the plan
   double dt;           ///< sample spacing [s]
   double step;         ///< rigid: the stepper's step; compliant: the integrator's accuracy-controlled steps' mean [s]
   int steps = 0;       ///< integrator or stepper steps
-  double t_impact, t_end;
+  double t_impact;     ///< the arm lock's time t_f/2 [s]
+  double t_end;        ///< where the run stopped: the end of the hold, t_stop or a runaway [s]
   double box_inertia;  ///< what the model used [kg m²]
-  std::vector<ForwardSample> samples;
-  std::vector<std::string> outcomes;
+  std::vector<ForwardSample> samples;  ///< in time order, from t = 0
+  std::vector<std::string> outcomes;   ///< the classes of classifyForward()
   // Measures.
-  double foot_lift_max = 0, heel_lift_max = 0, toe_lift_max = 0;
-  double foot_slip_max = 0, foot_rotation_max = 0;  ///< |θ_f| max [rad]
+  double foot_lift_max = 0;  ///< the larger of heel_lift_max and toe_lift_max [m]
+  double heel_lift_max = 0;  ///< the heel's greatest height above the floor [m]
+  double toe_lift_max = 0;   ///< the toe's greatest height above the floor [m]
+  double foot_slip_max = 0;  ///< the foot's greatest horizontal drift from t = 0 [m]
+  double foot_rotation_max = 0;  ///< |θ_f| max [rad]
   double foot_airborne_time = 0;  ///< time with no normal force on heel and toe (a flight under kHop still counts) [s]
-  double box_slide_max = 0;       ///< before the impact
-  double box_corner_lift_max = 0; ///< before the impact
-  double box_liftoff_time = -1;   ///< both corners above kClear; −1: never
-  double box_final_height = 0;    ///< lower corner above the floor at the end
+  double box_slide_max = 0;       ///< the box's greatest horizontal drift from t = 0, before the impact [m]
+  double box_corner_lift_max = 0; ///< a base corner's greatest height above the floor, before the impact [m]
+  double box_liftoff_time = -1;   ///< first time both corners are above kClear; −1: never [s]
+  double box_final_height = 0;    ///< lower corner above the floor at the end [m]
   double box_rise = 0;            ///< box CoM height at the end minus at t = 0 [m]
   double upper_com_x = 0;         ///< upper-body CoM at the end, ahead of the foot frame's origin [m]
   double system_com_x = 0;        ///< whole-system CoM at the end, ahead of the foot frame's origin [m]
-  double foot_theta_min = 0, foot_theta_max = 0;  ///< the foot's pitch range (negative: toe down) [rad]
+  double foot_theta_min = 0;  ///< the foot's lowest pitch (negative: toe down) [rad]
+  double foot_theta_max = 0;  ///< the foot's highest pitch (positive: heel down) [rad]
   double final_angle = 0;         ///< θ_A of the upper-body CoM about the foot centre, from vertical, positive ahead [rad]
-  double max_tracking_error = 0, max_torque = 0;
-  double energy_start = 0, energy_end = 0;
-  double zmp_min = 0, zmp_max = 0, foot_zmp_min = 0, foot_zmp_max = 0;
-  bool at_rest = false;
+  double max_tracking_error = 0;  ///< the largest ForwardSample::tracking_error [rad]
+  double max_torque = 0;          ///< the largest |τ| over the samples and joints [N m]
+  double energy_start = 0;        ///< ForwardSample::energy of the first sample [J]
+  double energy_end = 0;          ///< ForwardSample::energy of the last sample [J]
+  double zmp_min = 0;       ///< lowest finite ForwardSample::zmp_x; +∞ when none [m]
+  double zmp_max = 0;       ///< highest finite ForwardSample::zmp_x; −∞ when none [m]
+  double foot_zmp_min = 0;  ///< lowest finite ForwardSample::foot_zmp_x; +∞ when none [m]
+  double foot_zmp_max = 0;  ///< highest finite ForwardSample::foot_zmp_x; −∞ when none [m]
+  bool at_rest = false;     ///< every generalized rate below kRestRate at the end
   // The impact (rigid: the explicit plastic impulse; compliant: over the lock's first 50 ms).
-  std::array<ContactForce2, kNumContacts> impact_impulse{};
-  bool impact_friction_cone_holds = true;
-  double impact_kkt_difference = 0;
+  std::array<ContactForce2, kNumContacts> impact_impulse{};  ///< the floor's impulse on each body [N s]
+  bool impact_friction_cone_holds = true;  ///< rigid: LockImpact::friction_cone_holds; compliant: not checked, true
+  double impact_kkt_difference = 0;        ///< rigid: LockImpact::kkt_max_difference; compliant: 0
   // The prescribed plan (simulateWholeMotion) for comparison.
-  double plan_final_angle = 0, plan_foot_impulse_x = 0, plan_foot_impulse_z = 0;
+  double plan_final_angle = 0;     ///< the plan's final θ_A [rad]
+  double plan_foot_impulse_x = 0;  ///< the plan's floor impulse on the robot at the impact, x [N s]
+  double plan_foot_impulse_z = 0;  ///< the plan's floor impulse on the robot at the impact, z [N s]
   double plan_box_rise = 0;  ///< the plan's box CoM rise at its end [m]
-  double heel = 0, toe = 0;  ///< S_h, S_t in the foot frame [m]
-  std::string plan_outcome;
+  double heel = 0;  ///< S_h in the foot frame [m]
+  double toe = 0;   ///< S_t in the foot frame [m]
+  std::string plan_outcome;  ///< the plan's outcome class (simulateWholeMotion)
 };
 
 }  // namespace dynlift

@@ -20,8 +20,9 @@
 
 namespace dynlift {
 
+/// How simulateForward() runs the lift.
 struct ForwardOptions {
-  ContactModel contact = ContactModel::compliant;
+  ContactModel contact = ContactModel::compliant;  ///< floor contact and arm lock model
   double dt = 1e-3;       ///< sample spacing [s]
   int rigid_substeps = 1; ///< stepper steps per control period (rigid)
   double hold = 1.0;      ///< hold after the plan ends [s]
@@ -29,10 +30,19 @@ struct ForwardOptions {
   double t_stop = 1e9;    ///< stop the run here if it comes before the end of the hold [s] (shortened runs)
 };
 
-/// @throws InputError as simulateWholeMotion, or for dt outside (0, 0.01] s.
+/// Runs the lift forward from t = 0 (after a settling of the contacts) to the end of the hold.
+/// @param s the scenario; it must have the articulated robot.
+/// @param mode the design mode of the plan (simulateWholeMotion).
+/// @param options contact model, sample spacing, hold and stop time.
+/// @return the samples, the measures and the outcome classes.
+/// @throws InputError as simulateWholeMotion, when the scenario has no [legs], [torso] and
+///         [arms], or for dt outside (0, 0.01] s.
+/// @throws std::runtime_error when the compliant integrator stops before the end.
 ForwardResult simulateForward(const Scenario& s, DesignMode mode, const ForwardOptions& options);
 
 /// The outcome classes of a finished run (documented thresholds in OutcomeThresholds).
+/// @param r the run's measures (samples are not read).
+/// @return the class names, in OutcomeThresholds' order; empty when none applies.
 std::vector<std::string> classifyForward(const ForwardResult& r);
 
 }  // namespace dynlift

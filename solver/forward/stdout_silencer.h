@@ -8,9 +8,13 @@
 
 namespace dynlift {
 
+/// Points file descriptor 1 at /dev/null for its lifetime (RAII; see the file comment).
 class StdoutSilencer {
  public:
+  /// Flushes both streams, saves descriptor 1 and redirects it to /dev/null (left as is when
+  /// either fails).
   StdoutSilencer();
+  /// Flushes both streams and restores the saved descriptor 1.
   ~StdoutSilencer();
   StdoutSilencer(const StdoutSilencer&) = delete;
   StdoutSilencer& operator=(const StdoutSilencer&) = delete;
