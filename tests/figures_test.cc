@@ -212,7 +212,7 @@ TEST(FigureData, MatchesTheProgramsNumbers) {
   }
   EXPECT_GE(vertices, 4);
   int pre = 0;
-  for (const MotionSample& m : st.motion().samples) pre += std::string(m.phase) == "preliminary";
+  for (const MotionSample& m : st.motion().samples) pre += m.phase == MotionPhase::preliminary;
   EXPECT_EQ(curve, pre);
 
   // Fig. 15 is the motion's ZMP, sample by sample.

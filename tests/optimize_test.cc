@@ -129,7 +129,7 @@ TEST(Optimize, BestSplitIsTheOptimumOfItsLinearProgramme) {
   std::normal_distribution<double> n(0.0, 1.0);
   int checked = 0;
   for (const MotionSample& m : w.samples) {
-    if (std::string(m.phase) != "preliminary") continue;
+    if (m.phase != MotionPhase::preliminary) continue;
     const SupportHalfPlanes H = calcSupportHalfPlanes(s, calcRobotLoad(m, w.design.C), w.design.C);
     const MaxMarginSupport sp = calcMaxMarginSupport(H);
     EXPECT_NEAR(calcMinSupportMargin(H, sp.f_hand), sp.t, 1e-12);

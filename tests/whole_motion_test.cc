@@ -43,7 +43,7 @@ TEST_P(LightLimbs, PreliminaryZmpIsTheReducedModels) {
   const WholeMotion w = simulateWholeMotion(lightLimbs(), GetParam());
   int n = 0;
   for (const MotionSample& m : w.samples)
-    if (std::string(m.phase) == "preliminary") {
+    if (m.phase == MotionPhase::preliminary) {
       EXPECT_NEAR(m.zmp_x, reducedZmp(w.design, m.t), 1e-4) << "t = " << m.t;
       ++n;
     }
@@ -53,7 +53,7 @@ TEST_P(LightLimbs, PreliminaryZmpIsTheReducedModels) {
 TEST_P(LightLimbs, ZmpStaysAtBAfterTheImpact) {
   const WholeMotion w = simulateWholeMotion(lightLimbs(), GetParam());
   for (const MotionSample& m : w.samples)
-    if (std::string(m.phase) == "pendulum" && !(w.braking.braked && m.t > w.braking.start_time)) {
+    if (m.phase == MotionPhase::pendulum && !(w.braking.braked && m.t > w.braking.start_time)) {
       EXPECT_NEAR(m.zmp_x, 0.0, 1e-4) << "t = " << m.t;
     }
 }
@@ -98,7 +98,7 @@ TEST(RealisticLimbs, DifferFromTheReducedModelAsTheyMust) {
   EXPECT_GT(std::abs(w.impact.L_B_post - p.L_B_post), 1e-3 * p.L_B_post);
   double max_dev = 0;
   for (const MotionSample& m : w.samples)
-    if (std::string(m.phase) == "preliminary") max_dev = std::max(max_dev, std::abs(m.zmp_x - reducedZmp(w.design, m.t)));
+    if (m.phase == MotionPhase::preliminary) max_dev = std::max(max_dev, std::abs(m.zmp_x - reducedZmp(w.design, m.t)));
   EXPECT_GT(max_dev, 1e-2);
   // Still reported, every sample finite.
   for (const MotionSample& m : w.samples) {

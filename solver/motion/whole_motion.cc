@@ -133,6 +133,35 @@ TorsoMotion preliminaryTorso(const Design& d, double t) {
 
 }  // namespace
 
+const char* toString(MotionPhase phase) {
+  switch (phase) {
+    case MotionPhase::preliminary: return "preliminary";
+    case MotionPhase::pendulum: return "pendulum";
+    case MotionPhase::hold: return "hold";
+    case MotionPhase::static_lift: return "static";
+  }
+  return "?";
+}
+
+LiftVerdict calcLiftVerdict(const WholeMotion& w) {
+  LiftVerdict v{true, true, true, {}};
+  for (const MotionSample& m : w.samples) {
+    const bool on_floor = m.phase == MotionPhase::preliminary;
+    v.zmp_inside_support = v.zmp_inside_support && m.zmp_x >= w.heel && m.zmp_x <= (on_floor ? w.support_front : w.toe);
+    v.constraints_hold = v.constraints_hold && m.support_feasible;
+  }
+  if (w.outcome == LiftOutcome::fell_back) v.reasons.push_back("the pendulum falls back");
+  if (w.outcome == LiftOutcome::left_floor) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "infeasible: the robot leaves the floor at t = %.4g s", w.left_floor_time);
+    v.reasons.push_back(buf);
+  }
+  if (!v.zmp_inside_support) v.reasons.push_back("the ZMP leaves the support");
+  if (!v.constraints_hold) v.reasons.push_back("no hand force meets (15)-(20) at some samples");
+  v.success = v.reasons.empty();
+  return v;
+}
+
 RobotLoad calcRobotLoad(const MotionSample& m, const Vec2& C) {
   const double R_z = -m.f_foot.y();
   return {-m.f_foot - m.f_hand, m.foot_cop_x * R_z - cross(C, m.f_hand)};
@@ -214,7 +243,7 @@ void simulateInto(WholeMotion& w, const Scenario& s, DesignMode mode, double dt)
     const Loads L = calcLoads(s, model, free_state, k, C_rest, 0, 0, 0);
     MotionSample m = sampleOnFloor(s, L, d.C, t);
     m.t = t;
-    m.phase = "preliminary";
+    m.phase = MotionPhase::preliminary;
     fillPose(m, k, C_rest);
     w.samples.push_back(m);
   }
@@ -258,13 +287,13 @@ void simulateInto(WholeMotion& w, const Scenario& s, DesignMode mode, double dt)
 
   // Everything the upper body carries, at the impact: torso CoM, lean, the grasp point.
   const double lean_imp = -k_imp.torso.angle;
-  auto upperBodyPose = [&](double theta, double thetadot, double thetaddot, double t, const char* phase) {
+  auto upperBodyPose = [&](double theta, double thetadot, double thetaddot, double t, MotionPhase phase) {
     const double delta = theta0 - theta, omega = -thetadot, alpha = -thetaddot;
     TorsoMotion tm{rigidAboutB(k_imp.torso.com.p, delta, omega, alpha), lean_imp - delta, -omega, -alpha};
     const PointMotion hand = rigidAboutB(d.C, delta, omega, alpha);
-    const ArticulatedState k = solveOrThrow(s, tm, hand, phase, t);
+    const ArticulatedState k = solveOrThrow(s, tm, hand, toString(phase), t);
     const Loads L = calcLoads(s, model, free_state, k, hand, delta, omega, alpha);
-    MotionSample m = sampleLifted(s, L, t, phase);
+    MotionSample m = sampleLifted(s, L, t, toString(phase));
     m.t = t;
     m.phase = phase;
     fillPose(m, k, hand);
@@ -276,7 +305,7 @@ void simulateInto(WholeMotion& w, const Scenario& s, DesignMode mode, double dt)
   bool stopped_upright = false;
   for (std::size_t i = 0; i < taus.size(); ++i) {
     const double th = traj[i][0], thd = traj[i][1];
-    w.samples.push_back(upperBodyPose(th, thd, k_grav * std::sin(th), t_imp + taus[i], "pendulum"));
+    w.samples.push_back(upperBodyPose(th, thd, k_grav * std::sin(th), t_imp + taus[i], MotionPhase::pendulum));
     if (i == 0) w.zmp_after_impact = w.samples.back().zmp_x;
     theta_end = th;
     t_end = t_imp + taus[i];
@@ -305,7 +334,7 @@ void simulateInto(WholeMotion& w, const Scenario& s, DesignMode mode, double dt)
       if (tau > b.duration) break;
       const double th = b.rate_at_upright * tau + 0.5 * b.deceleration * tau * tau;
       const double thd = b.rate_at_upright + b.deceleration * tau;
-      w.samples.push_back(upperBodyPose(th, thd, b.deceleration, j * dt, "pendulum"));
+      w.samples.push_back(upperBodyPose(th, thd, b.deceleration, j * dt, MotionPhase::pendulum));
     }
     theta_end = -b.angle_past_upright;
     t_end = b.start_time + b.duration;
@@ -327,7 +356,7 @@ void simulateInto(WholeMotion& w, const Scenario& s, DesignMode mode, double dt)
       const double t = j * dt;
       if (t < t_end) continue;
       if (t > t_end + kHoldDuration) break;
-      w.samples.push_back(upperBodyPose(theta_end, 0, 0, t, "hold"));
+      w.samples.push_back(upperBodyPose(theta_end, 0, 0, t, MotionPhase::hold));
     }
   }
 }
@@ -372,7 +401,7 @@ StaticLift simulateStaticLift(const Scenario& s, DesignMode mode, double dt, dou
     }
     MotionSample m{};
     m.t = t;
-    m.phase = "static";
+    m.phase = MotionPhase::static_lift;
     fillPose(m, k, C_rest);
     m.f_hand = Vec2(0, f_z);
     m.f_foot = -(L.robot.F_rob + m.f_hand);

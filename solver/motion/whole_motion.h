@@ -33,10 +33,21 @@
 
 namespace dynlift {
 
+/// The phase a sample belongs to.
+enum class MotionPhase {
+  preliminary,  ///< the torso builds momentum, the box on the floor (0 ≤ t < t_f/2)
+  pendulum,     ///< after the impact: the upper body turns about B (braking included)
+  hold,         ///< static at the end
+  static_lift   ///< the quasi-static attempt of Fig. 1(b) (StaticLift)
+};
+/// @param phase a phase.
+/// @return its name in motion.csv: "preliminary", "pendulum", "hold" or "static".
+const char* toString(MotionPhase phase);
+
 /// One sample of the motion: one row of motion.csv.
 struct MotionSample {
   double t;           ///< time since the start of the preliminary motion [s]
-  const char* phase;  ///< "preliminary" | "pendulum" | "hold" ("static" in a StaticLift)
+  MotionPhase phase;  ///< the phase
   Vec2 torso;         ///< torso CoM D(t) [m]
   double torso_pitch;  ///< forward lean [rad]
   double q[7];        ///< joint angles J1…J7 [rad]
@@ -151,13 +162,26 @@ struct WholeMotion {
 ///         (LiftOutcome::left_floor), not an error.
 WholeMotion simulateWholeMotion(const Scenario& s, DesignMode mode, double dt = 1e-3);
 
+/// Whether the articulated lift succeeds, decided from the motion alone: it neither falls back
+/// nor leaves the floor, its ZMP stays inside the support ([S_h, S_b] with the box on the floor,
+/// [S_h, S_t] after) and the support policy meets (15)–(20) at every sample.
+struct LiftVerdict {
+  bool zmp_inside_support;           ///< the ZMP never leaves the support
+  bool constraints_hold;             ///< no sample where the policy misses (15)–(20)
+  bool success;                      ///< all of the above, and neither fell_back nor left_floor
+  std::vector<std::string> reasons;  ///< why it fails, in words, in a fixed order (empty on success)
+};
+/// @param w a whole motion.
+/// @return its verdict.
+LiftVerdict calcLiftVerdict(const WholeMotion& w);
+
 /// The paper's Fig. 1(b) case, quasi-statically: in the initial posture (t = 0 of the
 /// preliminary motion) the robot leans on the box; it starts from the vertical hand force that
 /// puts its foot's CoP on B, then the hand force grows linearly to the box's weight m_obj g
 /// over `duration` (lifting it), and holds. The foot's CoP leaves the foot when it passes the
 /// toe; the whole-system ZMP (the common CoM, nothing moves) stays ahead of the toe.
 struct StaticLift {
-  std::vector<MotionSample> samples;  ///< phase "static"
+  std::vector<MotionSample> samples;  ///< phase static_lift
   bool zmp_left_foot;       ///< the foot's CoP passed the toe: a static lift is impossible
   double start_hand_force;  ///< vertical hand force at t = 0 [N] (negative: pushing down)
   double leave_time;        ///< when the foot's CoP passes the toe [s] (NaN if never)

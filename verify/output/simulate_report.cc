@@ -62,7 +62,7 @@ std::string formatMotionCsv(const std::vector<MotionSample>& samples) {
   for (const MotionSample& s : samples) {
     appendNumber(out, s.t);
     out += ',';
-    out += s.phase;
+    out += toString(s.phase);
     const double v[] = {s.torso.x(), s.torso.y(), s.torso_pitch, s.q[0], s.q[1], s.q[2], s.q[3], s.q[4], s.q[5],
                         s.q[6], s.object.x(), s.object.y(), s.zmp_x, s.foot_cop_x, s.f_foot.x(), s.f_foot.y(),
                         s.f_hand.x(), s.f_hand.y(), s.margins.m15, s.margins.m16, s.margins.m17, s.margins.m18,
@@ -80,7 +80,7 @@ nlohmann::json summarize(const WholeMotion& w) {
   Range pre, after;
   int infeasible = 0;
   for (const MotionSample& s : w.samples) {
-    (std::string(s.phase) == "preliminary" ? pre : after).add(s.zmp_x);
+    (s.phase == MotionPhase::preliminary ? pre : after).add(s.zmp_x);
     infeasible += !s.support_feasible;
   }
   const ArticulatedImpact& i = w.impact;
@@ -92,15 +92,10 @@ nlohmann::json summarize(const WholeMotion& w) {
     j["left_floor_phase"] = w.left_floor_phase;
     j["left_floor_reaction_z"] = w.left_floor_reaction_z;
   }
-  bool zmp_inside = true;
-  for (const MotionSample& m : w.samples) {
-    const bool on_floor = std::string(m.phase) == "preliminary";
-    zmp_inside = zmp_inside && m.zmp_x >= w.heel && m.zmp_x <= (on_floor ? w.support_front : w.toe);
-  }
-  j["zmp_inside_support"] = zmp_inside;
-  j["constraints_hold"] = infeasible == 0;
-  j["success"] = w.outcome != LiftOutcome::fell_back && w.outcome != LiftOutcome::left_floor && zmp_inside &&
-                 infeasible == 0;
+  const LiftVerdict verdict = calcLiftVerdict(w);
+  j["zmp_inside_support"] = verdict.zmp_inside_support;
+  j["constraints_hold"] = verdict.constraints_hold;
+  j["success"] = verdict.success;
   j["rigid_during_impact"] =
       "arms (J5, J6; J4 and J7 are always fixed), the grasp, and the torso's point at B; the leg joints follow";
   // A range no sample fell in (a motion that left the floor before that phase) is left out.
@@ -164,7 +159,7 @@ std::string formatSimulateSummary(const WholeMotion& w, const Scenario& s) {
   const nlohmann::json j = summarize(w);
   char buf[1024];
   std::string out = std::string("dynlift simulate (mode ") + toString(w.design.mode) + "): " + toString(w.outcome) +
-                    (j["success"].get<bool>() ? "  -- the lift succeeds\n" : "  -- THE LIFT FAILS\n");
+                    (calcLiftVerdict(w).success ? "  -- the lift succeeds\n" : "  -- THE LIFT FAILS\n");
   if (w.outcome == LiftOutcome::left_floor) {
     std::snprintf(buf, sizeof buf,
                   "  infeasible: the robot leaves the floor at t = %.4g s (%s phase): the motion asks for a vertical "

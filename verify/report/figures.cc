@@ -427,7 +427,7 @@ FigureData fig14(const Study& st) {
   const double W = s.object.mass * s.world.gravity;
   double fx_lo = -0.5 * W, fx_hi = 0.5 * W, fz_lo = -1.5 * W;
   for (const MotionSample& m : w.samples) {
-    if (std::string(m.phase) != "preliminary") continue;
+    if (m.phase != MotionPhase::preliminary) continue;
     fx_lo = std::min(fx_lo, m.f_hand.x());
     fx_hi = std::max(fx_hi, m.f_hand.x());
     fz_lo = std::min(fz_lo, m.f_hand.y());
@@ -441,7 +441,7 @@ FigureData fig14(const Study& st) {
   const MotionSample* last = nullptr;
   int infeasible = 0;
   for (const MotionSample& m : w.samples) {
-    if (std::string(m.phase) != "preliminary") continue;
+    if (m.phase != MotionPhase::preliminary) continue;
     csv.row({"curve", m.t, m.f_hand.x(), m.f_hand.y()});
     if (!first) first = &m;
     last = &m;
@@ -471,7 +471,7 @@ FigureData fig15(const Study& st) {
   Csv csv(figureColumns("fig15_zmp"));
   const double t_imp = w.design.finish_time / 2;
   for (const MotionSample& m : w.samples)
-    csv.row({m.t, m.phase, m.zmp_x, m.foot_cop_x, w.heel, w.toe, w.support_front, t_imp});
+    csv.row({m.t, toString(m.phase), m.zmp_x, m.foot_cop_x, w.heel, w.toe, w.support_front, t_imp});
   FigureData f{"fig15_zmp", "Fig. 15: the whole-system ZMP through the lift", "", csv.text(), true};
   f.caption =
       "x of the whole-system ZMP (centre of pressure of foot and box together) over time, " +
@@ -501,9 +501,9 @@ FigureData fig16(const Study& st) {
     ArticulatedState k;
     if (!solvePose(s, best->torso, best->torso_pitch, best->object, k))
       throw InputError("figures: the posture at t = " + num(best->t) + " s is out of reach");
-    const bool lifted = std::string(best->phase) != "preliminary";
+    const bool lifted = best->phase != MotionPhase::preliminary;
     auto add = [&](const Segment& g) {
-      csv.row({frame, best->t, best->phase, g.part, g.a.x(), g.a.y(), g.b.x(), g.b.y()});
+      csv.row({frame, best->t, toString(best->phase), g.part, g.a.x(), g.a.y(), g.b.x(), g.b.y()});
     };
     for (const Segment& g : stickFigure(s, k)) add(g);
     for (const Segment& g : boxOutline(s, best->object, lifted ? lean_imp - best->torso_pitch : 0)) add(g);

@@ -610,14 +610,10 @@ void writeExactSection(Doc& doc, const Study& st) {
         "the last millimetres. Values here rest on the same assumed D, I_{rob} and |r_{D0D}| as everywhere.");
 }
 
-// Why an articulated lift counts as failed (simulate_report's summary).
-std::string failureReason(const nlohmann::json& j) {
+// Why an articulated lift counts as failed, in the library's words (calcLiftVerdict()).
+std::string failureReason(const WholeMotion& w) {
   std::string why;
-  if (j["outcome"].get<std::string>() == "fell_back") why += ", the pendulum falls back";
-  if (j.contains("left_floor_time"))
-    why += ", infeasible: the robot leaves the floor at t = " + num(j["left_floor_time"].get<double>(), "%.4g") + " s";
-  if (!j["zmp_inside_support"].get<bool>()) why += ", the ZMP leaves the support";
-  if (!j["constraints_hold"].get<bool>()) why += ", no hand force meets (15)-(20) at some samples";
+  for (const std::string& r : calcLiftVerdict(w).reasons) why += ", " + r;
   return ": the lift fails" + (why.empty() ? std::string() : " (" + why.substr(2) + ")");
 }
 
@@ -653,7 +649,7 @@ void writeSimulateSection(Doc& doc, const Study& st) {
       margins += "(" + k + ") " + (j["min_margins"].contains(k) ? num(j["min_margins"][k].get<double>(), "%.3g") : std::string("n/a")) + " ";
     }
     rows.push_back({toString(m),
-                    std::string(toString(w.outcome)) + (j["success"].get<bool>() ? ": the lift succeeds" : failureReason(j)),
+                    std::string(toString(w.outcome)) + (calcLiftVerdict(w).success ? ": the lift succeeds" : failureReason(w)),
                     "[" + num(j["zmp_range_preliminary"][0].get<double>(), "%.3f") + ", " +
                         num(j["zmp_range_preliminary"][1].get<double>(), "%.3f") + "]",
                     "[" + num(j["zmp_range_after"][0].get<double>(), "%.3f") + ", " +

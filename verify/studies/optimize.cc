@@ -399,7 +399,7 @@ PostureMargins evaluatePosture(const Scenario& s, double dt, WholeMotion* w_out)
     for (int i = 0; i < 6; ++i)
       if (!std::isnan(pm[i])) policy[i] = std::min(policy[i], pm[i] / policy_norm[i]);
     out.policy_infeasible_samples += !m.support_feasible;
-    if (std::string(m.phase) == "preliminary") {
+    if (m.phase == MotionPhase::preliminary) {
       const MaxMarginSupport sp =
           calcMaxMarginSupport(calcSupportHalfPlanes(s, calcRobotLoad(m, w.design.C), w.design.C));
       out.split_infeasible_samples += sp.t < 0;
