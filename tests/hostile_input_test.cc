@@ -111,7 +111,7 @@ INSTANTIATE_TEST_SUITE_P(
         Hostile{"optimize_max_evals", "optimize --max-evals 1000000000 --out {D}", 2, "--max-evals"},
         Hostile{"optimize_starts", "optimize --starts 17 --out {D}", 2, "--starts"},
         Hostile{"optimize_algorithm", "optimize --algorithm simplex --out {D}", 2, "--algorithm"},
-        Hostile{"verify_perturb_nan", "verify --test-perturb copn.foot_impulse=nan", 2, "--test-perturb"}),
+        Hostile{"verify_unknown_flag", "verify --test-perturb copn.foot_impulse=nan", 2, "--test-perturb"}),
     [](const auto& info) { return info.param.name; });
 
 // A motion that asks the floor to pull is a result: exit 0, the outcome and its time in

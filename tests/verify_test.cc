@@ -128,17 +128,26 @@ TEST(VerifyCli, JsonHasTheSpecKeysAndExitsZero) {
       EXPECT_TRUE(c.contains(k)) << k;
 }
 
-TEST(VerifyCli, AFailedIdentityExitsOne) {
-  const testing::CommandResult r = runDynlift("verify --test-perturb pinned.L_B=1e-6");
-  EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_NE(r.out.find("FAIL"), std::string::npos);
-  // Perturbing an approximation changes its size but never fails.
-  EXPECT_EQ(runDynlift("verify --json --test-perturb copn.foot_impulse=0.5").exit_code, 0);
+// A measurement moved by 1e-6 of itself breaks its identity (tolerance 1e-12), and the table
+// says FAIL; moving an approximation changes its size but never fails it.
+TEST(VerifyChecks, AMovedMeasurementFailsItsIdentity) {
+  Verification v = measureVerification(loadScenario(""), DesignMode::paper);
+  ASSERT_TRUE(tallyIdentities(calcChecks(v)).failed.empty());
+  Verification broken = v;
+  broken.pinned_impact.L_B_post *= 1 + 1e-6;
+  broken.checks = calcChecks(broken);
+  EXPECT_EQ(tallyIdentities(broken.checks).failed, std::vector<std::string>{"pinned.L_B"});
+  EXPECT_FALSE(broken.allIdentitiesHold());
+  EXPECT_NE(formatVerifyTable(broken).find("FAIL"), std::string::npos);
+  Verification approx = v;
+  approx.pinned_impact.foot_impulse *= 1.5;
+  approx.checks = calcChecks(approx);
+  EXPECT_TRUE(approx.allIdentitiesHold());
 }
 
 TEST(VerifyCli, BadInputExitsTwo) {
   for (const char* args : {"verify --set object.mass=0", "verify --mode nope",
-                           "verify --scenario /no/such/file.toml", "verify --test-perturb x"}) {
+                           "verify --scenario /no/such/file.toml", "verify --no-such-flag x"}) {
     const testing::CommandResult r = runDynlift(args);
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
     EXPECT_EQ(r.out, "") << args;

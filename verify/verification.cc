@@ -24,13 +24,10 @@ constexpr double kTolCritical = 1e-8;
 constexpr double kTolCrossCheck = 1e-8;
 
 struct CheckBuilder {
-  const CheckPerturbations& perturb;
   std::vector<Check>& out;
 
   void add(const std::string& id, const std::string& eq, const std::string& what, double cf,
            double sim, double scale, double tol, CheckKind kind) {
-    auto it = perturb.find(id);
-    if (it != perturb.end()) sim += it->second * std::max(std::abs(sim), scale);
     const double s = std::max(scale, 1e-300);
     const double residual = std::abs(sim - cf) / s;
     const bool pass = kind == CheckKind::approximation || residual <= tol;
@@ -82,12 +79,10 @@ ImpactInput makeImpactInput(const Design& d) {
   return in;
 }
 
-Verification calcVerification(const Scenario& scenario, DesignMode mode,
-                              const CheckPerturbations& perturb) {
+Verification measureVerification(const Scenario& scenario, DesignMode mode) {
   Verification v{};
   v.design = calcDesign(scenario, mode);
   const Design& d = v.design;
-  const bool exact = mode == DesignMode::exact;
 
   // --- Measurements ---------------------------------------------------------------------
   v.impact_input = makeImpactInput(d);
@@ -120,11 +115,19 @@ Verification calcVerification(const Scenario& scenario, DesignMode mode,
   const double tc = d.finish_time / 2, h = d.finish_time / 16;
   const TorsoState s0 = calcTorsoState(d, 0), sc = calcTorsoState(d, tc);
   const TorsoState sm = calcTorsoState(d, tc - h), sp = calcTorsoState(d, tc + h);
-  const Vec2 v_sampled = (sp.position - sm.position) / (2 * h);
-  const double omega_sampled = (sp.q - sm.q) / (2 * h);
+  v.torso_path_sampled = (sc.position - s0.position).norm();
+  v.v_robz_sampled = ((sp.position - sm.position) / (2 * h)).dot(d.e_l);
+  v.omega_rob_sampled = (sp.q - sm.q) / (2 * h);
+  return v;
+}
 
-  // --- Checks ---------------------------------------------------------------------------
-  CheckBuilder c{perturb, v.checks};
+std::vector<Check> calcChecks(const Verification& v) {
+  const Design& d = v.design;
+  const MassProperties& mp = v.mass;
+  const bool exact = d.mode == DesignMode::exact;
+  const DesignMode mode = d.mode;
+  std::vector<Check> checks;
+  CheckBuilder c{checks};
   const FreeImpact& f = v.free_impact;
   const PinnedImpact& p = v.pinned_impact;
   const double p_pre = f.linear_momentum_pre.norm();
@@ -179,11 +182,11 @@ Verification calcVerification(const Scenario& scenario, DesignMode mode,
            d.r_BF_exact, d.r_BF, kTolMechanics);
 
   c.identity("eq12.path_length", "(12)", "|r_D0D| vs sampled displacement D(t_f/2) - D(0) [m]",
-             d.path_length, (sc.position - s0.position).norm(), kTolMechanics);
+             d.path_length, v.torso_path_sampled, kTolMechanics);
   c.identity("eq13.v_robz", "(13)", "*v_robz(pre) vs sampled torso speed at t_f/2 [m/s]",
-             d.v_robz_pre, v_sampled.dot(d.e_l), kTolMechanics);
+             d.v_robz_pre, v.v_robz_sampled, kTolMechanics);
   c.identity("eq14.omega_rob", "(14)", "*omega_rob(pre) vs sampled dq/dt at t_f/2 [rad/s]",
-             d.omega_rob_pre, omega_sampled, kTolMechanics,
+             d.omega_rob_pre, v.omega_rob_sampled, kTolMechanics,
              std::max(std::abs(d.omega_rob_pre), 1e-300));
 
   // The CoPn at B: the foot velocity (free impact) and foot impulse (pinned impact) vanish.
@@ -195,6 +198,12 @@ Verification calcVerification(const Scenario& scenario, DesignMode mode,
   // eq. (4)'s v_allz is t_f (v_A . *z) / v_allz.
   c.either(exact, "finish_time", "(13)", "t_f chosen vs t_f* from the free impact [s]",
            d.finish_time, d.finish_time * f.v_A.dot(d.e_l) / d.v_allz_post, kTolMechanics);
+  return checks;
+}
+
+Verification calcVerification(const Scenario& scenario, DesignMode mode) {
+  Verification v = measureVerification(scenario, mode);
+  v.checks = calcChecks(v);
   return v;
 }
 

@@ -13,7 +13,6 @@
 /// tolerance (a failure makes `verify` exit 1), or an *approximation*, one of the paper's
 /// simplifications (conventions §5), reported with its size and never failing.
 
-#include <map>
 #include <string>
 #include <vector>
 
@@ -62,6 +61,9 @@ struct Verification {
   double cross_check_time;         ///< common time of the CVODE/Simbody comparison [s]
   double cross_check_theta_cvode;    ///< θ_A then, by CVODE [rad]
   double cross_check_theta_simbody;  ///< θ_A then, by Simbody's CPodes on a pin model [rad]
+  double torso_path_sampled;       ///< |D(t_f/2) − D(0)| of the sampled torso trajectory [m]
+  double v_robz_sampled;           ///< the sampled torso speed along l1 at t_f/2 [m/s]
+  double omega_rob_sampled;        ///< the sampled torso rate at t_f/2 [rad/s]
   std::vector<Check> checks;       ///< every check, in report order
   /// @return true when every identity passes.
   bool allIdentitiesHold() const;
@@ -76,18 +78,27 @@ struct IdentityTally {
 /// @return the tally.
 IdentityTally tallyIdentities(const std::vector<Check>& checks);
 
-/// Test-only: relative perturbations of simulated values by check id, to prove that a failed
-/// identity is caught (exit status 1).
-using CheckPerturbations = std::map<std::string, double>;
-
-/// Runs the design, both impacts, the pendulum and every check.
+/// Runs the design, both impacts, the pendulum and the sampled torso trajectory: every
+/// measurement, no checks yet.
 /// @param scenario a validated scenario.
 /// @param mode the design mode.
-/// @param perturb test-only hook; leave empty.
-/// @return every measurement and check.
+/// @return the measurements (`checks` empty).
 /// @throws InputError when the design is infeasible (as calcDesign()).
-Verification calcVerification(const Scenario& scenario, DesignMode mode,
-                              const CheckPerturbations& perturb = {});
+Verification measureVerification(const Scenario& scenario, DesignMode mode);
+
+/// Sets every measurement against the closed form: identities with their tolerances, the
+/// paper's approximations with their sizes.
+/// @param measured measureVerification()'s result (or one with a measurement changed, to
+///        see a check fail).
+/// @return the checks, in report order.
+std::vector<Check> calcChecks(const Verification& measured);
+
+/// measureVerification(), then calcChecks().
+/// @param scenario a validated scenario.
+/// @param mode the design mode.
+/// @return the measurements and their checks.
+/// @throws InputError when the design is infeasible (as calcDesign()).
+Verification calcVerification(const Scenario& scenario, DesignMode mode);
 
 /// @param design a closed-form design.
 /// @return the input of the Simbody impact: torso at D with V_rob_pre, object at rest at C.

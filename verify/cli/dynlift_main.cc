@@ -90,29 +90,10 @@ int runDesign(const CommonOptions& o) {
   return 0;
 }
 
-// `--test-perturb ID=REL` (hidden, for tests): shifts one simulated value so that the exit-1
-// path of a failing identity can be exercised.
-dynlift::CheckPerturbations parsePerturbations(const std::vector<std::string>& specs) {
-  dynlift::CheckPerturbations out;
-  for (const std::string& spec : specs) {
-    const std::size_t eq = spec.find('=');
-    try {
-      if (eq == std::string::npos) throw std::invalid_argument("no =");
-      const double rel = std::stod(spec.substr(eq + 1));
-      if (!std::isfinite(rel)) throw std::invalid_argument("not finite");
-      out[spec.substr(0, eq)] = rel;
-    } catch (const std::exception&) {
-      throw dynlift::InputError("--test-perturb '" + spec + "': malformed, expected ID=REL");
-    }
-  }
-  return out;
-}
-
-int runVerify(const CommonOptions& o, const std::vector<std::string>& perturb) {
+int runVerify(const CommonOptions& o) {
   const dynlift::DesignMode mode = designMode(o);
-  const dynlift::CheckPerturbations perturbations = parsePerturbations(perturb);
   const dynlift::Scenario s = dynlift::loadScenario(o.scenario_path, o.overrides);
-  const dynlift::Verification v = dynlift::calcVerification(s, mode, perturbations);
+  const dynlift::Verification v = dynlift::calcVerification(s, mode);
   const std::string json = dynlift::checkedJson(dynlift::toJson(v), "verify");
   std::cout << (o.json ? json : dynlift::formatVerifyTable(v));
   return v.allIdentitiesHold() ? 0 : 1;
@@ -327,10 +308,8 @@ int main(int argc, char** argv) {
   CLI::App* design = app.add_subcommand("design", "the closed-form design, eqs. (1)-(14)");
   addCommonOptions(design, design_opts);
   CommonOptions verify_opts;
-  std::vector<std::string> perturb;
   CLI::App* verify = app.add_subcommand("verify", "the design measured: Simbody impact, CVODE pendulum");
   addCommonOptions(verify, verify_opts);
-  verify->add_option("--test-perturb", perturb)->group("");  // hidden: tests only
   CommonOptions sweep_opts;
   SweepOptions sw;
   CLI::App* sweep = app.add_subcommand("sweep", "design + verification over a grid, classified");
@@ -393,7 +372,7 @@ int main(int argc, char** argv) {
     if (min_box_height_flag->count() > 0) opt.search.min_box_height = min_box_height;
 
     if (design->parsed()) return runDesign(design_opts);
-    if (verify->parsed()) return runVerify(verify_opts, perturb);
+    if (verify->parsed()) return runVerify(verify_opts);
     if (simulate->parsed()) return runSimulate(simulate_opts, sim);
     if (sweep->parsed()) return runSweepCommand(sweep_opts, sw);
     if (figures->parsed()) return runFigures(figures_opts, figures_out);
