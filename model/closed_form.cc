@@ -127,7 +127,7 @@ Design calcDesign(const Scenario& sc, DesignMode mode) {
     throw InputError("invalid scenario: impact.lift_angle_deg = " + fmt(d.lift_angle_deg) +
                      ": eq. (6) gives |r_BF| = " + fmt(d.r_BF) + " m <= 0 in mode " +
                      toString(mode) +
-                     " (A is not on the +*x side of B, no CoPn design exists); try --mode exact");
+                     " (A is not on the +*x side of B, no CoPn design exists); the exact design has one");
 
   // Eqs. (8), (4).
   d.omega_all_post = calcOmegaAllPost(d.L_B, d.r_BF, d.m_all, d.I_all);

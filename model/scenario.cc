@@ -342,30 +342,36 @@ Scenario parseScenario(const std::string& toml_text, const std::string& origin,
     }
   }
 
+  // Overrides come from a front end's flag: the errors name the quantity, the front end the flag.
   for (const std::string& o : overrides) {
-    const std::size_t eq = o.find('=');
-    const std::string key = eq == std::string::npos ? "" : o.substr(0, eq);
-    if (eq == std::string::npos || key.empty() || eq + 1 == o.size())
-      throw InputError("--set '" + o + "': malformed, expected KEY=VALUE (e.g. object.mass=6)");
-    // One line, one value: a newline would let the value smuggle in TOML of its own.
-    if (std::any_of(o.begin(), o.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; }))
-      throw InputError("--set '" +
-                       o.substr(0, std::find_if(o.begin(), o.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; }) - o.begin()) +
-                       "...': KEY=VALUE must be one line (no newline, tab or other control character)");
-    auto it = by_key.find(key);
-    if (it == by_key.end()) throw InputError(unknownKeyMessage("--set: ", key, fields));
-    toml::table v;
     try {
-      v = toml::parse(std::string_view("v = " + o.substr(eq + 1)), std::string_view("--set"));
-    } catch (const toml::parse_error& e) {
-      throw InputError("--set '" + o + "': malformed value, expected a TOML number or [x, z] (" +
-                       std::string(e.description()) + ")");
+      const std::size_t eq = o.find('=');
+      const std::string key = eq == std::string::npos ? "" : o.substr(0, eq);
+      if (eq == std::string::npos || key.empty() || eq + 1 == o.size())
+        throw InputError("override '" + o + "': malformed, expected KEY=VALUE (e.g. object.mass=6)");
+      // One line, one value: a newline would let the value smuggle in TOML of its own.
+      if (std::any_of(o.begin(), o.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; }))
+        throw InputError("override '" +
+                         o.substr(0, std::find_if(o.begin(), o.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; }) - o.begin()) +
+                         "...': KEY=VALUE must be one line (no newline, tab or other control character)");
+      auto it = by_key.find(key);
+      if (it == by_key.end()) throw InputError(unknownKeyMessage("override: ", key, fields));
+      toml::table v;
+      try {
+        v = toml::parse(std::string_view("v = " + o.substr(eq + 1)), std::string_view("override"));
+      } catch (const toml::parse_error& e) {
+        throw InputError("override '" + o + "': malformed value, expected a TOML number or [x, z] (" +
+                         std::string(e.description()) + ")");
+      }
+      if (v.size() != 1 || !v.contains("v"))
+        throw InputError("override '" + o + "': malformed value, expected a TOML number or [x, z]");
+      assign(*it->second, *v.get("v"), "override: ");
+      assigned.insert(key);
+    } catch (const InputError& e) {
+      throw InputError(e.what(), kOverrideQuantity);
     }
-    if (v.size() != 1 || !v.contains("v"))
-      throw InputError("--set '" + o + "': malformed value, expected a TOML number or [x, z]");
-    assign(*it->second, *v.get("v"), "--set: ");
-    assigned.insert(key);
   }
+
 
   // The articulated sections come as a whole: any of their keys asks for all of them.
   for (const Field& f : fields)

@@ -138,6 +138,10 @@ const std::string& defaultScenarioToml();
 Scenario parseScenario(const std::string& toml_text, const std::string& origin,
                        const std::vector<std::string>& overrides = {});
 
+/// The quantity (InputError::quantity()) of every error about an override: a front end names
+/// its own flag for it (the command line's `--set`).
+inline constexpr const char* kOverrideQuantity = "scenario override";
+
 /// Reads a scenario file, or the built-in default when `path` is empty.
 /// @param path a TOML file, or "" for the built-in default.
 /// @param overrides "KEY=VALUE" strings, as for parseScenario().

@@ -224,7 +224,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"negative_mass", "--set robot.mass=-1", "robot.mass = -1"},
         BadInput{"lift_angle", "--set impact.lift_angle_deg=180", "impact.lift_angle_deg = 180"},
         BadInput{"phi_A", "--set 'impact.torso_com=[-0.2, 0.7]'", "impact.torso_com"},
-        BadInput{"r_BF", "--mode printed --set impact.lift_angle_deg=85", "--mode exact"},
+        BadInput{"r_BF", "--mode printed --set impact.lift_angle_deg=85", "the exact design has one"},
         BadInput{"unknown_option", "--frobnicate", "frobnicate"}),
     [](const auto& info) { return info.param.name; });
 

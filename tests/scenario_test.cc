@@ -190,7 +190,7 @@ TEST(ScenarioRejects, NonPositiveR_BFInTheChosenMode) {
     ADD_FAILURE();
   } catch (const InputError& e) {
     const std::string msg = e.what();
-    for (const char* f : {"impact.lift_angle_deg = 85", "eq. (6)", "<= 0", "printed", "--mode exact"})
+    for (const char* f : {"impact.lift_angle_deg = 85", "eq. (6)", "<= 0", "printed", "the exact design has one"})
       EXPECT_NE(msg.find(f), std::string::npos) << f << " not in " << msg;
   }
   // φ = 30°: even the paper reading puts F beyond B; the exact design is still fine.
@@ -199,11 +199,20 @@ TEST(ScenarioRejects, NonPositiveR_BFInTheChosenMode) {
   EXPECT_GT(calcDesign(s30, DesignMode::exact).r_BF, 0);
 }
 
+// The library names the override, not the flag it came from; its quantity lets a front end
+// name the flag (the command line's --set, tests/hostile_input_test.cc).
 TEST(ScenarioRejects, MalformedSet) {
   for (const char* bad : {"object.mass", "=5", "object.mass=", "object.mass=[1,", "object.mass=abc"})
-    expectRejected(defaultScenarioToml(), {"--set", "malformed"}, {bad});
-  expectRejected(defaultScenarioToml(), {"--set", "unknown key 'object.colour'"}, {"object.colour=1"});
-  expectRejected(defaultScenarioToml(), {"--set", "object.mass", "must be a number"}, {"object.mass=\"x\""});
+    expectRejected(defaultScenarioToml(), {"override", "malformed"}, {bad});
+  expectRejected(defaultScenarioToml(), {"override", "unknown key 'object.colour'"}, {"object.colour=1"});
+  expectRejected(defaultScenarioToml(), {"override", "object.mass", "must be a number"}, {"object.mass=\"x\""});
+  try {
+    parseScenario(defaultScenarioToml(), "t", {"object.mass=abc"});
+    ADD_FAILURE() << "accepted a malformed override";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.quantity(), kOverrideQuantity);
+    EXPECT_EQ(std::string(e.what()).find("--"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Scenario, ArticulatedSectionsAreOptionalAsAWhole) {

@@ -46,7 +46,7 @@ std::ostream& progressStream() {
 
 // Runs `body`; an InputError about a quantity that came from a flag is re-raised naming the flag.
 template <typename Body>
-int withFlags(const std::map<std::string, std::string>& flag_of, Body body) {
+auto withFlags(const std::map<std::string, std::string>& flag_of, Body body) -> decltype(body()) {
   try {
     return body();
   } catch (const dynlift::InputError& e) {
@@ -62,6 +62,12 @@ struct CommonOptions {
   std::string mode = "paper";
   bool json = false;
 };
+
+// The scenario of a command: the library names an override's quantity, this names its flag.
+dynlift::Scenario loadScenarioFor(const CommonOptions& o) {
+  return withFlags({{dynlift::kOverrideQuantity, "--set"}},
+                   [&] { return dynlift::loadScenario(o.scenario_path, o.overrides); });
+}
 
 void addCommonOptions(CLI::App* cmd, CommonOptions& o) {
   cmd->add_option("--scenario", o.scenario_path, "scenario TOML file (default: built-in HRP-2 box)");
@@ -82,7 +88,7 @@ dynlift::DesignMode designMode(const CommonOptions& o) {
 
 int runDesign(const CommonOptions& o) {
   const dynlift::DesignMode mode = designMode(o);
-  const dynlift::Scenario s = dynlift::loadScenario(o.scenario_path, o.overrides);
+  const dynlift::Scenario s = loadScenarioFor(o);
   const dynlift::Design d = dynlift::calcDesign(s, mode);
   // The JSON is checked in both forms: a number the table would print is a number of the JSON.
   const std::string json = dynlift::checkedJson(dynlift::toJson(d), "design");
@@ -92,7 +98,7 @@ int runDesign(const CommonOptions& o) {
 
 int runVerify(const CommonOptions& o) {
   const dynlift::DesignMode mode = designMode(o);
-  const dynlift::Scenario s = dynlift::loadScenario(o.scenario_path, o.overrides);
+  const dynlift::Scenario s = loadScenarioFor(o);
   const dynlift::Verification v = dynlift::calcVerification(s, mode);
   const std::string json = dynlift::checkedJson(dynlift::toJson(v), "verify");
   std::cout << (o.json ? json : dynlift::formatVerifyTable(v));
@@ -109,7 +115,7 @@ struct SimulateOptions {
 
 int runSimulate(const CommonOptions& o, const SimulateOptions& so) {
   const dynlift::DesignMode mode = designMode(o);
-  const dynlift::Scenario s = dynlift::loadScenario(o.scenario_path, o.overrides);
+  const dynlift::Scenario s = loadScenarioFor(o);
   return withFlags({{"sample spacing dt", "--dt"}}, [&] {
     dynlift::StagingFolder::checkTarget(so.out_dir, dynlift::StagingFolder::Commit::merge);
     // Everything is computed and checked before anything is written: a rejected input leaves no file.
@@ -179,7 +185,7 @@ int checkedJobs(const OutputOptions& oo) {
 
 int runFigures(const CommonOptions& o, const OutputOptions& oo) {
   const dynlift::DesignMode mode = designMode(o);
-  const dynlift::Scenario s = dynlift::loadScenario(o.scenario_path, o.overrides);
+  const dynlift::Scenario s = loadScenarioFor(o);
   const int jobs = checkedJobs(oo);
   const std::vector<std::string> names = dynlift::writeFigures(s, mode, oo.out_dir, jobs, progressStream());
   if (o.json)
@@ -191,7 +197,7 @@ int runFigures(const CommonOptions& o, const OutputOptions& oo) {
 
 int runReport(const CommonOptions& o, const OutputOptions& oo) {
   const dynlift::DesignMode mode = designMode(o);
-  const dynlift::Scenario s = dynlift::loadScenario(o.scenario_path, o.overrides);
+  const dynlift::Scenario s = loadScenarioFor(o);
   const int jobs = checkedJobs(oo);
   dynlift::RunDescription run;
   if (!o.scenario_path.empty()) run.scenario_origin = o.scenario_path;
@@ -212,7 +218,7 @@ struct SweepOptions {
 
 int runSweepCommand(const CommonOptions& o, const SweepOptions& so) {
   const dynlift::DesignMode mode = designMode(o);
-  const dynlift::Scenario s = dynlift::loadScenario(o.scenario_path, o.overrides);
+  const dynlift::Scenario s = loadScenarioFor(o);
   const unsigned cores = std::thread::hardware_concurrency();
   const int max_threads = cores > 0 ? static_cast<int>(cores) : 1;
   if (so.threads < 0 || so.threads > max_threads)
@@ -274,7 +280,7 @@ struct OptimizeCliOptions {
 int runOptimize(const CommonOptions& o, const OptimizeCliOptions& oo) {
   if (designMode(o) != dynlift::DesignMode::exact)
     throw dynlift::InputError("--mode " + o.mode + ": optimize searches the exact design only (phi and t_f follow from the posture)");
-  const dynlift::Scenario s = dynlift::loadScenario(o.scenario_path, o.overrides);
+  const dynlift::Scenario s = loadScenarioFor(o);
   return withFlags({{"evaluation budget", "--max-evals"},
                     {"sample spacing dt", "--dt"},
                     {"search sample spacing dt", "--search-dt"},
