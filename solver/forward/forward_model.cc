@@ -7,19 +7,10 @@
 #include <Eigen/Dense>
 
 #include "solver/impact/plastic_impact.h"
+#include "solver/models/planar_body.h"
 
 namespace dynlift {
 namespace {
-
-SimTK::Vec3 v3(const Vec2& v) { return SimTK::Vec3(v.x(), v.y(), 0); }
-Vec2 v2(const SimTK::Vec3& v) { return Vec2(v[0], v[1]); }
-
-// A planar body's mass properties: I about the CoM around Z (the X, Y moments keep the 3-D
-// inertia physical; they never enter a planar motion).
-SimTK::Body::Rigid planarBody(double m, const Vec2& com, double I) {
-  const SimTK::Vec3 c = v3(com);
-  return SimTK::Body::Rigid(SimTK::MassProperties(m, c, SimTK::Inertia(I / 2, I / 2, I).shiftFromMassCenter(-c, m)));
-}
 
 // Simbody combines two materials' friction as 2 μ1 μ2 / (μ1 + μ2): the sphere's μ that gives
 // the pair μ against a floor of μ_floor (μ_floor ≥ μ/2).
