@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -47,11 +48,12 @@ std::vector<std::string> splitCsv(const std::string& line) {
   return out;
 }
 
+// A header may be a gnuplot comment ("# a,b,c"), where the data holds several blocks.
 Table readCsv(const std::string& path) {
   Table t;
   std::ifstream in(path);
   std::string line;
-  if (std::getline(in, line)) t.columns = splitCsv(line);
+  if (std::getline(in, line)) t.columns = splitCsv(line.rfind("# ", 0) == 0 ? line.substr(2) : line);
   while (std::getline(in, line)) t.rows.push_back(splitCsv(line));
   return t;
 }
@@ -64,7 +66,15 @@ const std::map<std::string, std::pair<int, int>> kRows = {
     {"fig14_hand_force", {400, 2000}},     {"fig15_zmp", {1000, 5000}},
     {"fig16_snapshots", {100, 200}},       {"copn_vs_lift_angle", {80, 100}},
     {"pendulum_phase", {600, 3000}},       {"finish_time", {300, 320}},
-    {"static_vs_dynamic_zmp", {2000, 6000}}};
+    {"static_vs_dynamic_zmp", {2000, 6000}}, {"feasibility_map", {1000, 2000}}};
+
+// The figures of `dynlift figures` and `dynlift report`, in registry order.
+std::vector<std::string> studyFigureNames() {
+  std::vector<std::string> names;
+  for (const FigureEntry& e : figureRegistry())
+    if (e.source == FigureSource::study) names.push_back(e.name);
+  return names;
+}
 
 class FiguresCommand : public ::testing::Test {
  protected:
@@ -96,8 +106,8 @@ void FiguresCommand::WritesEveryFileValid() {
   // Progress (on the terminal's stderr) ends with "done:"; stdout carries the result only.
   EXPECT_NE(result_->err.find("done:"), std::string::npos) << result_->err;
   EXPECT_EQ(result_->out.rfind("dynlift figures: wrote ", 0), 0u) << result_->out;
-  ASSERT_EQ(figureNames().size(), kRows.size());
-  for (const std::string& name : figureNames()) {
+  ASSERT_EQ(studyFigureNames().size(), kRows.size());
+  for (const std::string& name : studyFigureNames()) {
     SCOPED_TRACE(name);
     const std::string base = *dir_ + "/" + name;
     for (const char* ext : {".csv", ".gp", ".svg", ".png"})
@@ -119,11 +129,14 @@ void FiguresCommand::WritesEveryFileValid() {
     EXPECT_GT(png.colouredFraction(), 0.0003) << "nothing coloured is drawn";
 
     const Table t = readCsv(base + ".csv");
-    EXPECT_EQ(t.columns, figureColumns(name));
+    EXPECT_EQ(t.columns, figureEntry(name).columns);
     const auto [lo, hi] = kRows.at(name);
     EXPECT_GE(static_cast<int>(t.rows.size()), lo);
     EXPECT_LE(static_cast<int>(t.rows.size()), hi);
-    for (const auto& r : t.rows) ASSERT_EQ(r.size(), t.columns.size());
+    for (const auto& r : t.rows) {  // the feasibility map's blocks are two blank lines apart
+      if (name == "feasibility_map" && r.empty()) continue;
+      ASSERT_EQ(r.size(), t.columns.size());
+    }
   }
 }
 
@@ -180,8 +193,9 @@ void FiguresCommand::CopnCrossesZeroAtTheExactDesignsAngle() {
 TEST(FigureData, MatchesTheProgramsNumbers) {
   const Scenario s = loadScenario("");
   const Study st = runStudy(s, DesignMode::paper);
-  const std::vector<FigureData> figs = calcFigureData(st);
-  ASSERT_EQ(figs.size(), figureNames().size());
+  const SweepResult map = runFeasibilityMap(s, 3, 3, 1);
+  const std::vector<FigureData> figs = calcFigures(FigureSource::study, {&st, &map});
+  ASSERT_EQ(figs.size(), studyFigureNames().size());
   std::map<std::string, const FigureData*> by;
   for (const FigureData& f : figs) {
     by[f.name] = &f;
@@ -245,12 +259,49 @@ TEST(FigureData, MatchesTheProgramsNumbers) {
 // The compiled-in scripts are the source tree's (CMake regenerates them when one changes), and
 // DYNLIFT_FIGURES_DIR replaces them.
 TEST(FigureData, ScriptsAreTheSourceTrees) {
-  for (const std::string& name : figureNames()) {
+  for (const FigureEntry& e : figureRegistry()) {
+    const std::string& name = e.name;
     const std::string src = readFile(std::string(DYNLIFT_SOURCE_DIR) + "/paper-figures/" + name + ".gp");
     ASSERT_FALSE(src.empty()) << name;
     EXPECT_EQ(figureScript(name), src) << name << ": rebuild (cmake) to pick up the edited script";
     EXPECT_NE(src.find("# canvas: "), std::string::npos) << name;
   }
+}
+
+// A figure is one registry entry and one script: the two lists are the same, name for name.
+TEST(FigureRegistry, EveryEntryHasItsScriptAndEveryScriptItsEntry) {
+  std::set<std::string> entries, scripts;
+  for (const FigureEntry& e : figureRegistry()) {
+    EXPECT_TRUE(entries.insert(e.name).second) << "two entries named " << e.name;
+    EXPECT_FALSE(e.title.empty()) << e.name;
+    EXPECT_FALSE(e.columns.empty()) << e.name;
+    EXPECT_NE(e.build, nullptr) << e.name;
+    EXPECT_EQ(&figureEntry(e.name), &e);
+  }
+  for (const auto& f : fs::directory_iterator(std::string(DYNLIFT_SOURCE_DIR) + "/paper-figures"))
+    if (f.path().extension() == ".gp") scripts.insert(f.path().stem().string());
+  EXPECT_EQ(entries, scripts) << "an entry without paper-figures/NAME.gp, or a script without an entry";
+  EXPECT_THROW(figureEntry("no_such_figure"), std::logic_error);
+}
+
+// The sweep's figures write sweep.csv: the registry's columns are its header, the swept keys
+// standing in for `x` and `y`; a builder without its input refuses.
+TEST(FigureRegistry, SweepFiguresHaveTheirColumns) {
+  const Scenario s = loadScenario("");
+  const SweepResult r = runSweep(s, DesignMode::exact, {"object.mass", 5, 15, 2}, SweepAxis{"object.grasp.x", 0.2, 0.3, 2}, 1);
+  for (const char* name : {"sweep_heatmap", "sweep_line"}) {
+    SCOPED_TRACE(name);
+    const FigureEntry& e = figureEntry(name);
+    EXPECT_EQ(e.source, FigureSource::sweep);
+    const FigureData f = calcFigure(e, {nullptr, &r});
+    std::vector<std::string> header = splitCsv(f.csv.substr(0, f.csv.find('\n')));
+    ASSERT_EQ(header.size(), e.columns.size());
+    EXPECT_EQ(header[0], "object.mass");
+    EXPECT_EQ(header[1], "object.grasp.x");
+    for (std::size_t i = 2; i < header.size(); ++i) EXPECT_EQ(header[i], e.columns[i]);
+    EXPECT_THROW(calcFigure(e, {}), std::logic_error);
+  }
+  EXPECT_THROW(calcFigure(figureEntry("fig15_zmp"), {nullptr, &r}), std::logic_error);
 }
 
 TEST(FiguresCommandErrors, GnuplotErrorFailsWithItsMessage) {

@@ -26,6 +26,14 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::readFile;
+
+// The figures of the report, in registry order.
+std::vector<std::string> studyFigureNames() {
+  std::vector<std::string> names;
+  for (const FigureEntry& e : figureRegistry())
+    if (e.source == FigureSource::study) names.push_back(e.name);
+  return names;
+}
 using testing::runDynlift;
 using testing::tempDir;
 
@@ -146,7 +154,7 @@ void ReportCommand::WritesEveryOutput() {
                         "simulate/paper/summary.json", "simulate/printed/motion.csv", "simulate/exact/summary.json",
                         "simulate/static/static_lift.csv", "simulate/static/static_summary.json", kReportMarker})
     EXPECT_TRUE(fs::is_regular_file(*dir_ + "/" + f)) << f;
-  for (const std::string& name : figureNames())
+  for (const std::string& name : studyFigureNames())
     for (const char* ext : {".csv", ".gp", ".svg", ".png"})
       EXPECT_TRUE(fs::is_regular_file(*dir_ + "/figures/" + name + ext)) << name << ext;
   // The feasibility map is drawn and in the page.
@@ -176,7 +184,7 @@ void ReportCommand::ReadsLikeAWorkedExample() {
                         "identity checks hold", "approximation", "Constraints (15)", "static attempt",
                         "assumed", "estimate"})
     EXPECT_NE(html.find(s), std::string::npos) << s;
-  for (const std::string& name : figureNames()) {
+  for (const std::string& name : studyFigureNames()) {
     EXPECT_NE(html.find("id=\"fig-" + name + "\""), std::string::npos) << name;
     EXPECT_NE(md.find("figures/" + name + ".svg"), std::string::npos) << name;
   }
@@ -193,7 +201,7 @@ void ReportCommand::HtmlIsSelfContained() {
     EXPECT_TRUE(r.rfind("data:", 0) == 0 || r.rfind("#", 0) == 0) << "external reference: " << r;
     images += r.rfind("data:image/svg+xml;base64,", 0) == 0;
   }
-  EXPECT_GE(images, static_cast<int>(figureNames().size()));
+  EXPECT_GE(images, static_cast<int>(studyFigureNames().size()));
   for (const char* s : {"<link", "<script", "@import", "http://", "https://", "file:"})
     EXPECT_EQ(html.find(s), std::string::npos) << s;
   // The inlined SVGs are well-formed and reference nothing outside themselves either.

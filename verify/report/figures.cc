@@ -31,6 +31,16 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+const Study& studyOf(const FigureInputs& in) {
+  if (!in.study) throw std::logic_error("this figure is drawn from a study, and none was given");
+  return *in.study;
+}
+
+const SweepResult& sweepOf(const FigureInputs& in) {
+  if (!in.sweep) throw std::logic_error("this figure is drawn from a sweep, and none was given");
+  return *in.sweep;
+}
+
 std::string num(double v, const char* f = "%.6g") {
   char b[48];
   std::snprintf(b, sizeof b, f, v);
@@ -120,6 +130,17 @@ std::vector<Segment> stickFigure(const Scenario& s, const ArticulatedState& k) {
 
 // The box as drawn: base d_obj, height 2 z_h (a uniform box with its CoM at the grasp; the
 // paper gives no height), turned by `angle` about the grasp point.
+// The robot in its initial posture (t = 0), drawn for scale in Figs. 4 and 5.
+std::vector<Segment> initialStickFigure(const Study& st) {
+  const Scenario& s = st.scenario;
+  const Design& d = st.verification().design;
+  ArticulatedState k0;
+  const TorsoState t0 = calcTorsoState(d, 0);
+  if (!solvePose(s, t0.position, t0.lean, d.C, k0))
+    throw InputError("figures: the initial posture is out of reach");
+  return stickFigure(s, k0);
+}
+
 std::vector<Segment> boxOutline(const Scenario& s, const Vec2& grasp, double angle) {
   const double d = s.object.base_length, H = 2 * s.object.handle.y();
   const Vec2 h = s.object.handle;
@@ -205,14 +226,17 @@ const char* kAssumedAll =
     "I_rob, D, phi, |r_D0D|, t_f, mu_foot and the torso pitch are assumed and every limb mass is an "
     "estimate (conventions §8)";
 
-FigureData fig04(const Study& st, const Ssra& a, const std::vector<Segment>& robot) {
+FigureBody fig04(const FigureEntry& e, const FigureInputs& in) {
+  const Study& st = studyOf(in);
+  const Ssra& a = st.ssra;
+  const std::vector<Segment> robot = initialStickFigure(st);
   const Scenario& s = st.scenario;
-  Csv csv(figureColumns("fig04_ssra_free"));
+  Csv csv(e.columns);
   addRuns(csv, a, a.reach, "reachable");
   addRuns(csv, a, a.free_ok, "ssra");
   addSegments(csv, robot, "robot");
   csv.row({"foot", s.robot.heel, 0.0, s.robot.toe, 0.0});
-  FigureData f{"fig04_ssra_free", "Fig. 4: static stable reachable area, no load", "", csv.text(), true};
+  FigureBody f{csv.text(), ""};
   f.caption =
       "Grey: hand positions some torso pose reaches with the legs' and the arm's IK (ankle and J7 fixed, knee "
       "bent forward, elbow flexed). Dark: the static stable reachable area (SsRA), where the robot's own CoM is "
@@ -227,10 +251,13 @@ FigureData fig04(const Study& st, const Ssra& a, const std::vector<Segment>& rob
   return f;
 }
 
-FigureData fig05(const Study& st, const Ssra& a, const std::vector<Segment>& robot) {
+FigureBody fig05(const FigureEntry& e, const FigureInputs& in) {
+  const Study& st = studyOf(in);
+  const Ssra& a = st.ssra;
+  const std::vector<Segment> robot = initialStickFigure(st);
   const Scenario& s = st.scenario;
   const Design& d = st.verification().design;
-  Csv csv(figureColumns("fig05_ssra_loaded"));
+  Csv csv(e.columns);
   addRuns(csv, a, a.loaded_ok, "ssra_lifted");
   const double z_c = s.object.grasp.y();
   for (int i = 0; i < a.nx;) {
@@ -254,8 +281,7 @@ FigureData fig05(const Study& st, const Ssra& a, const std::vector<Segment>& rob
   }
   csv.row({"P_s", d.C.x(), d.C.y(), d.C.x(), d.C.y()});
   csv.row({"P_e", d.C_s.x(), d.C_s.y(), d.C_s.x(), d.C_s.y()});
-  FigureData f{"fig05_ssra_loaded", "Fig. 5: static stable reachable area with the box, and the hand's path", "",
-               csv.text(), true};
+  FigureBody f{csv.text(), ""};
   const bool ps_in = [&] {
     const int i = int(std::floor((d.C.x() - a.x0) / a.h)), j = int(std::floor((d.C.y() - a.z0) / a.h));
     return i >= 0 && i < a.nx && j >= 0 && j < a.nz && a.loaded_ok[j * a.nx + i];
@@ -277,9 +303,10 @@ FigureData fig05(const Study& st, const Ssra& a, const std::vector<Segment>& rob
   return f;
 }
 
-FigureData fig10(const Study& st) {
+FigureBody fig10(const FigureEntry& e, const FigureInputs& in) {
+  const Study& st = studyOf(in);
   const Design& d = st.verification().design;
-  Csv csv(figureColumns("fig10_lifting_height"));
+  Csv csv(e.columns);
   const double R = d.C.norm();
   for (int i = 0; i <= 90; ++i) {
     const double a = kPi * i / 90;
@@ -305,7 +332,7 @@ FigureData fig10(const Study& st) {
   csv.row({"point", "C_s", d.C_s.x(), d.C_s.y()});
   csv.row({"point", "A", d.A.x(), d.A.y()});
   csv.row({"point", "A (upright)", A_up.x(), A_up.y()});
-  FigureData f{"fig10_lifting_height", "Fig. 10: lifting height", "", csv.text(), true};
+  FigureBody f{csv.text(), ""};
   f.caption =
       "The pendulum phase turns the whole body about B by phi_A = " + num(radToDeg(d.phi_A)) +
       " deg, until A is above B: the hand moves on the circle of radius |BC| = " + num(R) + " m from C_e = C = (" +
@@ -316,11 +343,12 @@ FigureData fig10(const Study& st) {
   return f;
 }
 
-FigureData fig11(const Study& st) {
+FigureBody fig11(const FigureEntry& e, const FigureInputs& in) {
+  const Study& st = studyOf(in);
   const Design& d = st.verification().design;
   const Design* printed = nullptr;
   if (st.run(DesignMode::printed).verification) printed = &st.run(DesignMode::printed).verification->design;
-  Csv csv(figureColumns("fig11_impact_geometry"));
+  Csv csv(e.columns);
   const Vec2 ez = d.e_l, ex = d.x_star;
   const Vec2 E = d.C.dot(ex) * ex, F = d.A.dot(ex) * ex, G = d.D.dot(ex) * ex;
   double s_lo = 0, s_hi = 0;
@@ -356,7 +384,7 @@ FigureData fig11(const Study& st) {
   }
   csv.row({"floor", "", std::min(-0.3, E.x() - 0.1), 0.0});
   csv.row({"floor", "", std::max(0.8, d.C.x() + 0.2), 0.0});
-  FigureData f{"fig11_impact_geometry", "Fig. 11: impact geometry, to scale", "", csv.text(), true};
+  FigureBody f{csv.text(), ""};
   f.caption =
       "Points A-G and the lines l1 (lifting direction through C, phi = " + num(d.lift_angle_deg) +
       " deg), l2 (through A) and l3 (through D), drawn to scale. E is the foot of the perpendicular from B to l1 "
@@ -370,10 +398,11 @@ FigureData fig11(const Study& st) {
   return f;
 }
 
-FigureData fig12(const Study& st) {
+FigureBody fig12(const FigureEntry& e, const FigureInputs& in) {
+  const Study& st = studyOf(in);
   const Scenario& s = st.scenario;
   const Design& d = st.verification().design;
-  Csv csv(figureColumns("fig12_torso_path"));
+  Csv csv(e.columns);
   const double t_imp = d.finish_time / 2;
   const int n = 50;
   for (int i = 0; i < n; ++i) {
@@ -390,8 +419,7 @@ FigureData fig12(const Study& st) {
   for (const Segment& g : boxOutline(s, d.C, 0)) csv.row({"box", "", g.a.x(), g.a.y(), g.b.x(), g.b.y()});
   const std::pair<const char*, Vec2> pts[] = {{"D_0", d.D0}, {"D", d.D}, {"C", d.C}, {"B", Vec2(0, 0)}};
   for (const auto& [name, p] : pts) csv.row({"point", name, p.x(), p.y(), p.x(), p.y()});
-  FigureData f{"fig12_torso_path", "Fig. 12: the torso path and the initial and impact postures", "", csv.text(),
-               true};
+  FigureBody f{csv.text(), ""};
   f.caption =
       "The torso CoM runs from D_0 = (" + num(d.D0.x()) + ", " + num(d.D0.y()) + ") m to D = (" + num(d.D.x()) +
       ", " + num(d.D.y()) + ") m along the lifting direction phi = " + num(d.lift_angle_deg) +
@@ -404,14 +432,14 @@ FigureData fig12(const Study& st) {
   return f;
 }
 
-FigureData fig13() {
-  Csv csv(figureColumns("fig13_cam_curve"));
+FigureBody fig13(const FigureEntry& e, const FigureInputs&) {
+  Csv csv(e.columns);
   for (int i = 0; i <= 400; ++i) {
     const double T = i / 400.0;
     const CamSample c = calcCam(T);
     csv.row({T, c.S, c.V, c.A});
   }
-  FigureData f{"fig13_cam_curve", "Fig. 13: the cam curve (modified constant velocity)", "", csv.text(), true};
+  FigureBody f{csv.text(), ""};
   f.caption = "Displacement S_c, velocity V_c and acceleration A_c of the modified constant velocity cam curve over "
               "dimensionless time T. The preliminary motion uses its first half; the impact is at T = 1/2, in the "
               "constant-velocity section: S_c(1/2) = 1/2, V_c(1/2) = V_m = 8 pi/(5 pi + 4) = " +
@@ -420,10 +448,11 @@ FigureData fig13() {
   return f;
 }
 
-FigureData fig14(const Study& st) {
+FigureBody fig14(const FigureEntry& e, const FigureInputs& in) {
+  const Study& st = studyOf(in);
   const Scenario& s = st.scenario;
   const WholeMotion& w = st.motion();
-  Csv csv(figureColumns("fig14_hand_force"));
+  Csv csv(e.columns);
   const double W = s.object.mass * s.world.gravity;
   double fx_lo = -0.5 * W, fx_hi = 0.5 * W, fz_lo = -1.5 * W;
   for (const MotionSample& m : w.samples) {
@@ -449,8 +478,7 @@ FigureData fig14(const Study& st) {
   }
   if (first) csv.row({"start", first->t, first->f_hand.x(), first->f_hand.y()});
   if (last) csv.row({"impact", last->t, last->f_hand.x(), last->f_hand.y()});
-  FigureData f{"fig14_hand_force", "Fig. 14: hand force on the box during the preliminary motion", "", csv.text(),
-               true};
+  FigureBody f{csv.text(), ""};
   f.caption =
       "Shaded: the hand forces (f_hx, f_hz) on the box that satisfy (15)-(18): no slip (both ways, |f_hx| < mu_obj "
       "(m_obj g - f_hz)), no tipping about either edge, box stays on the floor, with z_h = " +
@@ -466,13 +494,14 @@ FigureData fig14(const Study& st) {
   return f;
 }
 
-FigureData fig15(const Study& st) {
+FigureBody fig15(const FigureEntry& e, const FigureInputs& in) {
+  const Study& st = studyOf(in);
   const WholeMotion& w = st.motion();
-  Csv csv(figureColumns("fig15_zmp"));
+  Csv csv(e.columns);
   const double t_imp = w.design.finish_time / 2;
   for (const MotionSample& m : w.samples)
     csv.row({m.t, toString(m.phase), m.zmp_x, m.foot_cop_x, w.heel, w.toe, w.support_front, t_imp});
-  FigureData f{"fig15_zmp", "Fig. 15: the whole-system ZMP through the lift", "", csv.text(), true};
+  FigureBody f{csv.text(), ""};
   f.caption =
       "x of the whole-system ZMP (centre of pressure of foot and box together) over time, " +
       std::string(toString(st.mode)) + " design, with the support lines S_b = " + num(w.support_front) +
@@ -484,11 +513,12 @@ FigureData fig15(const Study& st) {
   return f;
 }
 
-FigureData fig16(const Study& st) {
+FigureBody fig16(const FigureEntry& e, const FigureInputs& in) {
+  const Study& st = studyOf(in);
   const Scenario& s = st.scenario;
   const WholeMotion& w = st.motion();
   const Design& d = w.design;
-  Csv csv(figureColumns("fig16_snapshots"));
+  Csv csv(e.columns);
   const double t_imp = d.finish_time / 2, t_end = w.samples.back().t;
   const double lean_imp = calcTorsoState(d, t_imp).lean;
   std::vector<double> times = {0, t_imp / 3, 2 * t_imp / 3, t_imp};
@@ -509,7 +539,7 @@ FigureData fig16(const Study& st) {
     for (const Segment& g : boxOutline(s, best->object, lifted ? lean_imp - best->torso_pitch : 0)) add(g);
     ++frame;
   }
-  FigureData f{"fig16_snapshots", "Fig. 16: snapshots through the lift", "", csv.text(), true};
+  FigureBody f{csv.text(), ""};
   f.caption =
       "The articulated robot and the box at " + std::to_string(frame) + " instants of the " + toString(st.mode) +
       " design: the preliminary motion (t < t_f/2 = " + num(t_imp) + " s, box on the floor), the impact, the "
@@ -520,7 +550,8 @@ FigureData fig16(const Study& st) {
   return f;
 }
 
-FigureData copnFigure(const Study& st) {
+FigureBody copnFigure(const FigureEntry& e, const FigureInputs& in) {
+  const Study& st = studyOf(in);
   Scenario s = st.scenario;
   const Design& exact = st.run(DesignMode::exact).verification
                             ? st.run(DesignMode::exact).verification->design
@@ -533,7 +564,7 @@ FigureData copnFigure(const Study& st) {
   // One solver for the whole sweep: only velocities and D stay put, so each solve is a
   // Velocity-stage realization (solver/impact/impact.h). The same Simbody computation as `verify`.
   ImpactSolver solver;
-  Csv csv(figureColumns("copn_vs_lift_angle"));
+  Csv csv(e.columns);
   int rows = 0;
   for (double phi : phis) {
     if (!(phi > 0 && phi < 180)) continue;
@@ -558,7 +589,7 @@ FigureData copnFigure(const Study& st) {
              pin_fixed.foot_impulse.norm(), d.finish_time, phi_star_deg});
     ++rows;
   }
-  FigureData f{"copn_vs_lift_angle", "Beyond the paper: the CoPn and the lifting direction", "", csv.text(), false};
+  FigureBody f{csv.text(), ""};
   const Design& pd = st.verification().design;
   f.caption =
       "Foot velocity |v_B| after a free impact and foot impulse |J_B| of a pinned impact, both measured by "
@@ -575,10 +606,11 @@ FigureData copnFigure(const Study& st) {
   return f;
 }
 
-FigureData pendulumFigure(const Study& st) {
+FigureBody pendulumFigure(const FigureEntry& e, const FigureInputs& in) {
+  const Study& st = studyOf(in);
   const Verification& v0 = st.verification();
   const PendulumParams& pp = v0.pendulum_params;
-  Csv csv(figureColumns("pendulum_phase"));
+  Csv csv(e.columns);
   const double lim = 1.3 * v0.theta0;
   const double k = 2 * pp.m_all * pp.g * pp.r_AB / pp.I_allB;
   for (const char* branch : {"separatrix_upper", "separatrix_lower"}) {
@@ -602,8 +634,7 @@ FigureData pendulumFigure(const Study& st) {
     }
     outcomes += std::string(outcomes.empty() ? "" : ", ") + toString(m) + ": " + toString(v.pendulum.outcome);
   }
-  FigureData f{"pendulum_phase", "Beyond the paper: the post-impact pendulum in its phase plane", "", csv.text(),
-               false};
+  FigureBody f{csv.text(), ""};
   f.caption =
       "theta_A (angle of BA from the vertical) against its rate after the impact, for the rigid body pivoting "
       "about B: I_allB theta'' = m_all g |r_AB| sin theta. Grey: the separatrix, energy m_all g |r_AB|, which is "
@@ -614,8 +645,9 @@ FigureData pendulumFigure(const Study& st) {
   return f;
 }
 
-FigureData finishTimeFigure(const Study& st) {
-  Csv csv(figureColumns("finish_time"));
+FigureBody finishTimeFigure(const FigureEntry& e, const FigureInputs& in) {
+  const Study& st = studyOf(in);
+  Csv csv(e.columns);
   ImpactSolver solver;
   std::string marks;
   // One t_f axis for both modes, from half the smaller t_f* to twice the larger t_f (or t_f*).
@@ -645,8 +677,7 @@ FigureData finishTimeFigure(const Study& st) {
     }
     marks += std::string(marks.empty() ? "" : "; ") + toString(m) + ": t_f* = " + num(tf_star) + " s";
   }
-  FigureData f{"finish_time", "Beyond the paper: the finish time and the angular momentum delivered", "",
-               csv.text(), false};
+  FigureBody f{csv.text(), ""};
   f.caption =
       "Angular momentum about B that the impact delivers, L_B(pre) (Simbody, pinned impact), over the L_B that "
       "eq. (1) asks for, against the finish time t_f of the cam curve. The paper leaves t_f free, but linear "
@@ -657,16 +688,16 @@ FigureData finishTimeFigure(const Study& st) {
   return f;
 }
 
-FigureData staticFigure(const Study& st) {
+FigureBody staticFigure(const FigureEntry& e, const FigureInputs& in) {
+  const Study& st = studyOf(in);
   const WholeMotion& w = st.motion();
   const StaticLift& sl = *st.static_lift;
-  Csv csv(figureColumns("static_vs_dynamic_zmp"));
+  Csv csv(e.columns);
   for (const MotionSample& m : sl.samples)
     csv.row({"static", m.t, m.zmp_x, m.foot_cop_x, w.heel, w.toe, w.support_front});
   for (const MotionSample& m : w.samples)
     csv.row({"dynamic", m.t, m.zmp_x, m.foot_cop_x, w.heel, w.toe, w.support_front});
-  FigureData f{"static_vs_dynamic_zmp", "Beyond the paper: the static attempt against the dynamic lift", "",
-               csv.text(), false};
+  FigureBody f{csv.text(), ""};
   f.caption =
       "The static attempt (Fig. 1(b), quasi-static, in the initial posture): the hand force ramps from the value "
       "that centres the foot's CoP (" + num(sl.start_hand_force) + " N) to the box's weight over 1 s. Its foot "
@@ -678,6 +709,74 @@ FigureData staticFigure(const Study& st) {
       toString(st.mode) + " design) keeps its ZMP within the support throughout. Depends on the assumed initial "
       "posture (D_0 from D, phi, |r_D0D|) and the estimated limb masses.";
   return f;
+}
+
+FigureBody feasibilityMapFigure(const FigureEntry& e, const FigureInputs& in) {
+  const Scenario& base = studyOf(in).scenario;
+  const SweepResult& r = sweepOf(in);
+  // Three gnuplot data blocks (two blank lines apart): the grid, the largest-mass line, the
+  // paper's box. The image needs a block that is exactly the grid, so the header is a comment.
+  std::string csv = "#";
+  for (std::size_t i = 0; i < e.columns.size(); ++i) csv += (i ? "," : " ") + e.columns[i];
+  csv += "\n";
+  char buf[96];
+  for (const SweepPoint& p : r.points) {
+    std::snprintf(buf, sizeof buf, "%.6g,%.6g,%s\n", p.x, p.y, toString(p.cls));
+    csv += buf;
+  }
+  csv += "\n\n";
+  for (const auto& [xv, yv] : largestDynamicY(r)) {
+    std::snprintf(buf, sizeof buf, "%.6g,%.6g,largest\n", xv, yv);
+    csv += buf;
+  }
+  csv += "\n\n";
+  std::snprintf(buf, sizeof buf, "%.6g,%.6g,paper\n", base.object.grasp.x(), base.object.mass);
+  csv += buf;
+  const std::string caption =
+      "Object mass against object distance (grasp x), exact design, every other value from the scenario. Green: the "
+      "paper's central claim, mapped: from the posture the lift starts in, the common CoM is ahead of the toe so a "
+      "continuous-force lift tips the robot (Fig. 1(b)), yet the dynamic lift "
+      "succeeds (design feasible, impact identities, no hop, (15)-(20) and the ZMP inside the support before the "
+      "impact, the pendulum ends over the foot). The black line is the largest mass the dynamic lift handles at each "
+      "distance. sweep.csv also says, per point, whether some other posture (foot fixed, no joint limits; "
+      "model/static_balance.h) could hold the box statically: with HRP-2's lengths a deep crouch often could. "
+      "Exact: the classification of each point by the reduced model. Assumed: I_rob, D, the torso pitch, "
+      "|r_D0D|, mu_foot and the limb geometry (conventions §8).";
+  return {csv, caption};
+}
+
+FigureBody sweepHeatmapFigure(const FigureEntry&, const FigureInputs& in) {
+  const SweepResult& r = sweepOf(in);
+  std::string caption = "Each point of the grid runs the closed-form design, Simbody's pinned impact, the CVODE pendulum and (15)-(20) "
+                        "along the reduced model's preliminary motion (mode " + std::string(toString(r.mode)) +
+                        "). Green: a static lift is impossible and the dynamic lift succeeds; blue: a static lift is possible; "
+                        "grey: neither (sweep.csv says why).";
+  return {formatSweepCsv(r), caption};
+}
+
+FigureBody sweepLineFigure(const FigureEntry& e, const FigureInputs& in) {
+  const SweepResult& r = sweepOf(in);
+  // A grid one value wide in x is a line along y: that axis goes first, where the script reads it.
+  if (r.x.n == 1 && r.y && r.y->n > 1) {
+    SweepResult along_y = r;
+    std::swap(along_y.x, *along_y.y);
+    for (SweepPoint& p : along_y.points) std::swap(p.x, p.y);
+    return sweepLineFigure(e, {in.study, &along_y});
+  }
+  std::string caption = "Each point along " + r.x.key + " runs the closed-form design, Simbody's pinned impact, the CVODE "
+                        "pendulum and (15)-(20) along the reduced model's preliminary motion (mode " +
+                        std::string(toString(r.mode)) +
+                        "). The steps give each point's class (sweep.csv says why a point is infeasible); the line is "
+                        "the smallest normalised margin of (15)-(20) before the impact, where the design exists.";
+  return {formatSweepCsv(r), caption};
+}
+
+// The registry's columns of sweep.csv: `x` and `y` stand for the swept keys' names.
+std::vector<std::string> sweepColumns() {
+  std::vector<std::string> c = {"x", "y"};
+  const std::vector<std::string>& q = sweepCsvQuantities();
+  c.insert(c.end(), q.begin(), q.end());
+  return c;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -741,54 +840,66 @@ Study runStudy(const Scenario& scenario, DesignMode mode,
     }
   }
   say("simulate (paper, printed, exact)");
+  st.ssra = calcStaticReachableAreas(scenario, StaticPostures(scenario));
+  say("static reachable areas");
   st.static_lift = simulateStaticLift(scenario, mode, st.dt);
   say("simulate --static");
   return st;
 }
 
-const std::vector<std::string>& figureNames() {
-  static const std::vector<std::string> names = {
-      "fig04_ssra_free",   "fig05_ssra_loaded",  "fig10_lifting_height", "fig11_impact_geometry",
-      "fig12_torso_path",  "fig13_cam_curve",    "fig14_hand_force",     "fig15_zmp",
-      "fig16_snapshots",   "copn_vs_lift_angle", "pendulum_phase",       "finish_time",
-      "static_vs_dynamic_zmp"};
-  return names;
+const std::vector<FigureEntry>& figureRegistry() {
+  using S = FigureSource;
+  static const std::vector<FigureEntry> registry = {
+      {"fig04_ssra_free", "Fig. 4: static stable reachable area, no load",
+       {"series", "x1", "z1", "x2", "z2"}, S::study, true, fig04},
+      {"fig05_ssra_loaded", "Fig. 5: static stable reachable area with the box, and the hand's path",
+       {"series", "x1", "z1", "x2", "z2"}, S::study, true, fig05},
+      {"fig10_lifting_height", "Fig. 10: lifting height", {"series", "label", "x", "z"}, S::study, true, fig10},
+      {"fig11_impact_geometry", "Fig. 11: impact geometry, to scale", {"series", "label", "x", "z"}, S::study, true,
+       fig11},
+      {"fig12_torso_path", "Fig. 12: the torso path and the initial and impact postures",
+       {"series", "label", "x1", "z1", "x2", "z2"}, S::study, true, fig12},
+      {"fig13_cam_curve", "Fig. 13: the cam curve (modified constant velocity)", {"T", "S_c", "V_c", "A_c"},
+       S::study, true, fig13},
+      {"fig14_hand_force", "Fig. 14: hand force on the box during the preliminary motion",
+       {"series", "t", "f_hx", "f_hz"}, S::study, true, fig14},
+      {"fig15_zmp", "Fig. 15: the whole-system ZMP through the lift",
+       {"t", "phase", "zmp_x", "foot_cop_x", "S_h", "S_t", "S_b", "t_impact"}, S::study, true, fig15},
+      {"fig16_snapshots", "Fig. 16: snapshots through the lift",
+       {"frame", "t", "phase", "part", "x1", "z1", "x2", "z2"}, S::study, true, fig16},
+      {"copn_vs_lift_angle", "Beyond the paper: the CoPn and the lifting direction",
+       {"phi_deg", "v_B_across", "v_B", "J_B", "v_B_fixed_tf", "J_B_fixed_tf", "t_f", "phi_star_deg"}, S::study,
+       false, copnFigure},
+      {"pendulum_phase", "Beyond the paper: the post-impact pendulum in its phase plane",
+       {"series", "t", "theta", "thetadot"}, S::study, false, pendulumFigure},
+      {"finish_time", "Beyond the paper: the finish time and the angular momentum delivered",
+       {"mode", "t_f", "L_B_pre", "L_B", "ratio", "t_f_star"}, S::study, false, finishTimeFigure},
+      {"static_vs_dynamic_zmp", "Beyond the paper: the static attempt against the dynamic lift",
+       {"series", "t", "zmp_x", "foot_cop_x", "S_h", "S_t", "S_b"}, S::study, false, staticFigure},
+      {"feasibility_map", "Feasibility map: object mass against distance", {"x_c", "m_obj", "class"}, S::study,
+       false, feasibilityMapFigure},
+      {"sweep_heatmap", "dynlift sweep: the grid", sweepColumns(), S::sweep, false, sweepHeatmapFigure},
+      {"sweep_line", "dynlift sweep: along one axis", sweepColumns(), S::sweep, false, sweepLineFigure},
+  };
+  return registry;
 }
 
-const std::vector<std::string>& figureColumns(const std::string& name) {
-  static const std::map<std::string, std::vector<std::string>> columns = {
-      {"fig04_ssra_free", {"series", "x1", "z1", "x2", "z2"}},
-      {"fig05_ssra_loaded", {"series", "x1", "z1", "x2", "z2"}},
-      {"fig10_lifting_height", {"series", "label", "x", "z"}},
-      {"fig11_impact_geometry", {"series", "label", "x", "z"}},
-      {"fig12_torso_path", {"series", "label", "x1", "z1", "x2", "z2"}},
-      {"fig13_cam_curve", {"T", "S_c", "V_c", "A_c"}},
-      {"fig14_hand_force", {"series", "t", "f_hx", "f_hz"}},
-      {"fig15_zmp", {"t", "phase", "zmp_x", "foot_cop_x", "S_h", "S_t", "S_b", "t_impact"}},
-      {"fig16_snapshots", {"frame", "t", "phase", "part", "x1", "z1", "x2", "z2"}},
-      {"copn_vs_lift_angle",
-       {"phi_deg", "v_B_across", "v_B", "J_B", "v_B_fixed_tf", "J_B_fixed_tf", "t_f", "phi_star_deg"}},
-      {"pendulum_phase", {"series", "t", "theta", "thetadot"}},
-      {"finish_time", {"mode", "t_f", "L_B_pre", "L_B", "ratio", "t_f_star"}},
-      {"static_vs_dynamic_zmp", {"series", "t", "zmp_x", "foot_cop_x", "S_h", "S_t", "S_b"}}};
-  const auto it = columns.find(name);
-  if (it == columns.end()) throw std::logic_error("no figure named " + name);
-  return it->second;
+const FigureEntry& figureEntry(const std::string& name) {
+  for (const FigureEntry& e : figureRegistry())
+    if (e.name == name) return e;
+  throw std::logic_error("no figure named " + name);
 }
 
-std::vector<FigureData> calcFigureData(const Study& st) {
-  const Scenario& s = st.scenario;
-  const Design& d = st.verification().design;
-  const Ssra ssra = calcStaticReachableAreas(s, StaticPostures(s));
-  ArticulatedState k0;
-  const TorsoState t0 = calcTorsoState(d, 0);
-  if (!solvePose(s, t0.position, t0.lean, d.C, k0))
-    throw InputError("figures: the initial posture is out of reach");
-  const std::vector<Segment> robot = stickFigure(s, k0);
-  return {fig04(st, ssra, robot), fig05(st, ssra, robot), fig10(st),          fig11(st),
-          fig12(st),              fig13(),                fig14(st),          fig15(st),
-          fig16(st),              copnFigure(st),         pendulumFigure(st), finishTimeFigure(st),
-          staticFigure(st)};
+FigureData calcFigure(const FigureEntry& e, const FigureInputs& in) {
+  FigureBody b = e.build(e, in);
+  return {e.name, e.title, std::move(b.caption), std::move(b.csv), e.from_paper};
+}
+
+std::vector<FigureData> calcFigures(FigureSource source, const FigureInputs& in) {
+  std::vector<FigureData> out;
+  for (const FigureEntry& e : figureRegistry())
+    if (e.source == source) out.push_back(calcFigure(e, in));
+  return out;
 }
 
 std::string figureScript(const std::string& name) {

@@ -23,9 +23,11 @@
 
 #include "model/closed_form.h"
 #include "model/scenario.h"
+#include "model/static_balance.h"
 #include "solver/motion/whole_motion.h"
 #include "verify/io/staging_folder.h"
 #include "verify/io/tool_error.h"
+#include "verify/studies/sweep.h"
 #include "verify/verification.h"
 
 namespace dynlift {
@@ -44,6 +46,7 @@ struct Study {
   Scenario scenario;             ///< the scenario studied
   DesignMode mode;               ///< the design that the paper's own figures show
   std::vector<ModeRun> modes;    ///< paper, printed, exact, in that order
+  StaticReachableAreas ssra;    ///< the static reachable areas (Figs. 4 and 5)
   std::optional<StaticLift> static_lift;  ///< simulateStaticLift in `mode`
   double dt = 1e-3;              ///< sample spacing of the motions [s]
 
@@ -74,17 +77,50 @@ struct FigureData {
   bool from_paper;      ///< a figure of the paper (true) or one beyond it
 };
 
-/// @return the figure names, in report order.
-const std::vector<std::string>& figureNames();
+/// What a figure is computed from.
+enum class FigureSource {
+  study,  ///< a Study (and the feasibility map's sweep): `dynlift figures` and `dynlift report`
+  sweep,  ///< a sweep alone: `dynlift sweep`
+};
 
-/// @param name a figure name.
-/// @return its CSV columns, in order (the first line of FigureData::csv).
-const std::vector<std::string>& figureColumns(const std::string& name);
+/// The inputs a figure's builder reads; a builder throws std::logic_error when its input is
+/// missing.
+struct FigureInputs {
+  const Study* study = nullptr;        ///< the study (FigureSource::study)
+  const SweepResult* sweep = nullptr;  ///< the sweep: `dynlift sweep`'s, or the feasibility map's
+};
 
-/// Computes every figure's data from a study.
-/// @param study the study.
-/// @return one FigureData per figure, in report order.
-std::vector<FigureData> calcFigureData(const Study& study);
+/// What a builder computes: the CSV and the caption.
+struct FigureBody {
+  std::string csv;      ///< header line (FigureEntry::columns) + rows
+  std::string caption;  ///< what it shows, what is exact, what rests on assumed values
+};
+
+/// One figure of dynlift, the one place that defines it. Adding a figure means adding an entry
+/// to figureRegistry() and its script paper-figures/NAME.gp (a test holds the two lists equal).
+struct FigureEntry {
+  std::string name;                  ///< file stem, and the script paper-figures/NAME.gp
+  std::string title;                 ///< one line, e.g. "Fig. 13: the cam curve"
+  std::vector<std::string> columns;  ///< the CSV's columns, in order
+  FigureSource source;               ///< what it is computed from
+  bool from_paper;                   ///< a figure of the paper (true) or one beyond it
+  /// Computes the CSV and the caption.
+  FigureBody (*build)(const FigureEntry& self, const FigureInputs& in);
+};
+
+/// @return every figure, in report order.
+const std::vector<FigureEntry>& figureRegistry();
+
+/// @param name a figure name. @return its entry. @throws std::logic_error for an unknown name.
+const FigureEntry& figureEntry(const std::string& name);
+
+/// @param entry a figure. @param in its inputs. @return its data.
+FigureData calcFigure(const FigureEntry& entry, const FigureInputs& in);
+
+/// @param source which figures. @param in their inputs.
+/// @return the data of every registry entry of that source, in registry order.
+/// @throws InputError when the study's initial posture is out of reach.
+std::vector<FigureData> calcFigures(FigureSource source, const FigureInputs& in);
 
 /// The gnuplot script of a figure: from `$DYNLIFT_FIGURES_DIR/NAME.gp` when that variable is
 /// set, else the copy compiled in from paper-figures/.

@@ -841,8 +841,8 @@ void writeReport(const Scenario& scenario, DesignMode mode, const RunDescription
   stage.writeFile("simulate/static/static_summary.json",
                   checkedJson(summarize(*st.static_lift, scenario), "simulate/static/static_summary.json"));
   say("JSON and CSV outputs written");
-  std::vector<FigureData> figs = calcFigureData(st);
-  figs.push_back(makeFeasibilityMapFigure(runFeasibilityMap(scenario), scenario));
+  const SweepResult feasibility_map = runFeasibilityMap(scenario);
+  std::vector<FigureData> figs = calcFigures(FigureSource::study, {&st, &feasibility_map});
   say("figure data (" + std::to_string(figs.size()) + " figures, the feasibility map's sweep included)");
   const auto warnings = drawFigures(figs, stage, "figures", jobs);
   reportWarnings(warnings, progress);
@@ -862,8 +862,8 @@ std::vector<std::string> writeFigures(const Scenario& scenario, DesignMode mode,
   Progress say(progress, "figures");
   StagingFolder stage(out_dir, StagingFolder::Commit::merge);
   const Study st = runStudy(scenario, mode, [&](const std::string& s) { say(s); });
-  std::vector<FigureData> figs = calcFigureData(st);
-  figs.push_back(makeFeasibilityMapFigure(runFeasibilityMap(scenario), scenario));
+  const SweepResult feasibility_map = runFeasibilityMap(scenario);
+  std::vector<FigureData> figs = calcFigures(FigureSource::study, {&st, &feasibility_map});
   say("figure data (" + std::to_string(figs.size()) + " figures, the feasibility map's sweep included)");
   const auto warnings = drawFigures(figs, stage, "", jobs);
   reportWarnings(warnings, progress);

@@ -260,11 +260,19 @@ SweepResult runSweep(const Scenario& base, DesignMode mode, const SweepAxis& x,
   return r;
 }
 
+const std::vector<std::string>& sweepCsvQuantities() {
+  static const std::vector<std::string> columns = {
+      "class",          "dynamic_ok",     "static_ok", "static_any_posture", "L_B",
+      "L_B_pre_ratio",  "foot_impulse_x", "foot_impulse_z", "min_margin",   "zmp_min",
+      "zmp_max",        "static_com_x",   "pendulum",  "final_angle",        "lift_angle_deg",
+      "finish_time",    "reason"};
+  return columns;
+}
+
 std::string formatSweepCsv(const SweepResult& r) {
-  std::string out = r.x.key + "," + (r.y ? r.y->key : std::string("y")) +
-                    ",class,dynamic_ok,static_ok,static_any_posture,L_B,L_B_pre_ratio,foot_impulse_x,foot_impulse_z,"
-                    "min_margin,zmp_min,zmp_max,static_com_x,pendulum,final_angle,lift_angle_deg,"
-                    "finish_time,reason\n";
+  std::string out = r.x.key + "," + (r.y ? r.y->key : std::string("y"));
+  for (const std::string& c : sweepCsvQuantities()) out += "," + c;
+  out += "\n";
   char buf[512];
   for (const SweepPoint& p : r.points) {
     std::string reason = p.reason;

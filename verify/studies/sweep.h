@@ -116,6 +116,10 @@ SweepResult runSweep(const Scenario& base, DesignMode mode, const SweepAxis& x,
                      const std::optional<SweepAxis>& y, int threads = 0,
                      const std::function<void(std::size_t, std::size_t)>& progress = {});
 
+/// @return the columns of sweep.csv after its first two, which are named after the swept keys
+///         (the second is `y` when there is one axis).
+const std::vector<std::string>& sweepCsvQuantities();
+
 /// @param r a sweep. @return sweep.csv: a header and one row per point.
 std::string formatSweepCsv(const SweepResult& r);
 
