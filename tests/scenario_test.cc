@@ -342,3 +342,49 @@ TEST(ScenarioValues, ReadBackWhatSetScenarioValueWrote) {
 
 }  // namespace
 }  // namespace dynlift
+
+namespace dynlift {
+namespace {
+
+std::string rangeNumber(double v) {
+  if (std::isinf(v)) return v > 0 ? "∞" : "−∞";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  std::string s = b;
+  if (!s.empty() && s[0] == '-') s = "−" + s.substr(1);
+  return s;
+}
+
+// The table docs/scenario.md must hold between its markers, made from the schema.
+std::string rangesTable() {
+  std::string t = "| key | unit | range | default | rule |\n|---|---|---|---|---|\n";
+  for (const ScenarioKey& k : scenarioSchema()) {
+    const std::string range = std::string(k.min_open ? "(" : "[") + rangeNumber(k.min) + ", " + rangeNumber(k.max) +
+                              (k.max_open ? ")" : "]");
+    const std::string def = k.count == 2 ? "[" + rangeNumber(k.default_value[0]) + ", " + rangeNumber(k.default_value[1]) + "]"
+                                         : rangeNumber(k.default_value[0]);
+    std::string rule = k.rule;
+    for (std::size_t p = 0; (p = rule.find('|', p)) != std::string::npos; p += 2) rule.replace(p, 1, "\\|");
+    t += "| `" + k.key + "` | " + (k.unit.empty() ? "1" : k.unit) + " | " + range + " | " + def +
+         (k.required ? "" : " (optional)") + " | " + rule + " |\n";
+  }
+  return t;
+}
+
+// The reference's ranges are the validator's own, key for key.
+TEST(ScenarioDocs, RangesTableIsTheSchema) {
+  std::ifstream in(std::string(DYNLIFT_SOURCE_DIR) + "/docs/scenario.md");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string doc = ss.str();
+  const std::string begin = "<!-- ranges: begin (tests/scenario_test.cc checks this table against the schema) -->\n";
+  const std::string end = "<!-- ranges: end -->";
+  const auto b = doc.find(begin), e = doc.find(end);
+  ASSERT_NE(b, std::string::npos) << "docs/scenario.md has no ranges table";
+  ASSERT_NE(e, std::string::npos);
+  EXPECT_EQ(doc.substr(b + begin.size(), e - b - begin.size()), rangesTable())
+      << "docs/scenario.md's ranges table differs from the schema; the schema's table is:\n" << rangesTable();
+}
+
+}  // namespace
+}  // namespace dynlift
