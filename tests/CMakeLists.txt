@@ -58,3 +58,5 @@ add_dependencies(output_safety_test dynlift)
 # The lift in forward dynamics: contact, control, outcome classes, falsifiers.
 dynlift_test(forward_dynamics_test dynlift_forward dynlift_output)
 add_dependencies(forward_dynamics_test dynlift)
+# The paper's claims on hand-made forward runs, and the drawn forward poses.
+dynlift_test(forward_claims_test dynlift_forward)

@@ -66,7 +66,9 @@ const std::map<std::string, std::pair<int, int>> kRows = {
     {"fig14_hand_force", {400, 2000}},     {"fig15_zmp", {1000, 5000}},
     {"fig16_snapshots", {100, 200}},       {"copn_vs_lift_angle", {80, 100}},
     {"pendulum_phase", {600, 3000}},       {"finish_time", {300, 320}},
-    {"static_vs_dynamic_zmp", {2000, 6000}}, {"feasibility_map", {1000, 2000}}};
+    {"static_vs_dynamic_zmp", {2000, 6000}}, {"feasibility_map", {1000, 2000}},
+    {"forward_zmp", {4000, 8000}},         {"forward_foot_contact", {2000, 3000}},
+    {"forward_box", {2000, 3000}},         {"forward_snapshots", {100, 120}}};
 
 // The figures of `dynlift figures` and `dynlift report`, in registry order.
 std::vector<std::string> studyFigureNames() {

@@ -188,6 +188,24 @@ void ReportCommand::ReadsLikeAWorkedExample() {
     EXPECT_NE(html.find("id=\"fig-" + name + "\""), std::string::npos) << name;
     EXPECT_NE(md.find("figures/" + name + ".svg"), std::string::npos) << name;
   }
+  // The claims, measured in forward dynamics: every claim is a row, and the outcome row says what
+  // each run's forward_summary.json says.
+  EXPECT_NE(html.find("id=\"claims\""), std::string::npos);
+  for (const char* claim : {"the box does not slip before the impact", "the foot does not slip", "the foot does not hop",
+                            "the robot does not tumble", "the ZMP stays in the support", "the ZMP changes little"})
+    EXPECT_NE(html.find(claim), std::string::npos) << claim;
+  const auto section = md.substr(md.find("The paper's claims, tested"));
+  const std::string outcome_row = section.substr(section.find("| outcome classes |"));
+  for (const char* mode : {"paper", "printed", "exact"}) {
+    SCOPED_TRACE(mode);
+    const auto j = nlohmann::json::parse(readFile(*dir_ + "/simulate/forward/compliant/" + mode + "/forward_summary.json"));
+    EXPECT_EQ(j["contact"], "compliant");
+    for (const auto& o : j["outcomes"]) {
+      std::string name = o.get<std::string>(), escaped;
+      for (char c : name) escaped += c == '_' ? std::string("\\_") : std::string(1, c);
+      EXPECT_NE(outcome_row.substr(0, outcome_row.find('\n')).find(escaped), std::string::npos) << name;
+    }
+  }
   EXPECT_EQ(html.find("FAIL: residual"), std::string::npos) << "a verification identity failed";
   EXPECT_NE(html.find("identity checks hold in every feasible mode"), std::string::npos);
 }

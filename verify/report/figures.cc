@@ -17,6 +17,7 @@
 #include "model/torso_trajectory.h"
 #include "solver/impact/impact.h"
 #include "solver/cvode/pendulum_cvode.h"
+#include "solver/forward/forward_pose.h"
 #include "verify/report/gnuplot_runner.h"
 #include "verify/output/simulate_report.h"
 
@@ -771,6 +772,142 @@ FigureBody sweepLineFigure(const FigureEntry& e, const FigureInputs& in) {
   return {formatSweepCsv(r), caption};
 }
 
+// ---------------------------------------------------------------------------------------------
+// The lift in forward dynamics (the study's mode, the first contact model)
+
+const ForwardResult& forwardOf(const Study& st) {
+  const Study::ForwardRun& f = st.forwardRun(st.mode, forwardContactModels().front());
+  if (!f.result)
+    throw InputError(std::string("figures: mode ") + toString(st.mode) + ": the forward lift has no result: " + f.error);
+  return *f.result;
+}
+
+// The plan's sample nearest to time t (the plan ends before the forward run's hold does).
+const MotionSample& planAt(const WholeMotion& w, double t) {
+  const double dt = w.samples.size() > 1 ? w.samples[1].t - w.samples[0].t : 1;
+  const long i = std::lround(t / dt);
+  return w.samples[static_cast<std::size_t>(std::clamp<long>(i, 0, static_cast<long>(w.samples.size()) - 1))];
+}
+
+std::string forwardTitle(const ForwardResult& r) {
+  std::string out;
+  for (const std::string& o : r.outcomes) out += (out.empty() ? "" : ", ") + o;
+  return out.empty() ? "no class" : out;
+}
+
+const char* kForwardAssumed =
+    "Depends on everything assumed (" "I_rob, D, phi, |r_D0D|, t_f, mu_foot, the torso pitch, every limb mass) and "
+    "on the assumed contact ([contact]: stiffness, dissipation, transition velocity, the lock) and control ([control]) "
+    "values.";
+
+FigureBody forwardZmpFigure(const FigureEntry& e, const FigureInputs& in) {
+  const Study& st = studyOf(in);
+  const ForwardResult& r = forwardOf(st);
+  const WholeMotion& w = st.motion();
+  const Scenario& s = st.scenario;
+  Csv csv(e.columns);
+  const double S_b = s.objectFarEdgeX();
+  for (const ForwardSample& m : r.samples) csv.row({"measured", m.t, m.zmp_x, s.robot.heel, s.robot.toe, S_b, r.t_impact});
+  for (const ForwardSample& m : r.samples)
+    csv.row({"measured_foot", m.t, m.foot_zmp_x, s.robot.heel, s.robot.toe, S_b, r.t_impact});
+  for (const MotionSample& m : w.samples) csv.row({"planned", m.t, m.zmp_x, s.robot.heel, s.robot.toe, S_b, r.t_impact});
+  FigureBody f{csv.text(), ""};
+  f.caption =
+      "The forward-dynamics Fig. 15 (mode " + std::string(toString(st.mode)) + ", " + toString(r.contact) +
+      " contact): the whole-system ZMP measured from the four floor contacts' forces (heel, toe, both box corners), "
+      "the way force sensors would measure it, and the foot's own centre of pressure (heel and toe only), against "
+      "the ZMP of the prescribed plan (`dynlift simulate`, Fig. 15). Nothing is prescribed here: a computed-torque "
+      "controller tracks the plan's joint angles and the floor answers. Outcome: " + forwardTitle(r) +
+      ". Measured ZMP in [" + num(r.zmp_min, "%.4f") + ", " + num(r.zmp_max, "%.4f") + "] m. " + kForwardAssumed;
+  return f;
+}
+
+FigureBody forwardFootFigure(const FigureEntry& e, const FigureInputs& in) {
+  const Study& st = studyOf(in);
+  const ForwardResult& r = forwardOf(st);
+  Csv csv(e.columns);
+  for (const ForwardSample& m : r.samples)
+    csv.row({m.t, m.contact[kHeel].normal, m.contact[kToe].normal, 1e3 * m.height[kHeel], 1e3 * m.height[kToe],
+             r.t_impact});
+  FigureBody f{csv.text(), ""};
+  f.caption =
+      "Heel and toe: the floor's normal force on each (top) and its height above the floor (bottom, mm; negative is "
+      "the compliant sole's penetration), mode " + std::string(toString(st.mode)) + ", " + toString(r.contact) +
+      " contact. A foot that hops shows a normal force of zero and a height above zero. Measured: foot lift " +
+      num(1e3 * r.foot_lift_max, "%.3g") + " mm (heel " + num(1e3 * r.heel_lift_max, "%.3g") + ", toe " +
+      num(1e3 * r.toe_lift_max, "%.3g") + "; the hop threshold is 1 mm), airborne " +
+      num(1e3 * r.foot_airborne_time, "%.3g") + " ms, slip " + num(1e3 * r.foot_slip_max, "%.3g") + " mm. " +
+      kForwardAssumed;
+  return f;
+}
+
+FigureBody forwardBoxFigure(const FigureEntry& e, const FigureInputs& in) {
+  const Study& st = studyOf(in);
+  const ForwardResult& r = forwardOf(st);
+  const WholeMotion& w = st.motion();
+  Csv csv(e.columns);
+  for (const ForwardSample& m : r.samples) {
+    const MotionSample& p = planAt(w, m.t);
+    csv.row({m.t, m.box[0], m.box[1], radToDeg(m.box[2]), 1e3 * m.height[kBoxNear], 1e3 * m.height[kBoxFar],
+             p.object.x(), p.object.y(), r.t_impact});
+  }
+  FigureBody f{csv.text(), ""};
+  f.caption =
+      "The box in forward dynamics (mode " + std::string(toString(st.mode)) + ", " + toString(r.contact) +
+      " contact): its CoM against the plan's (top), its pitch, and the heights of its two base corners (bottom, mm). "
+      "Before the impact it must neither slide nor tip (constraints (15)-(18)); measured slide " +
+      num(1e3 * r.box_slide_max, "%.3g") + " mm, corner lift " + num(1e3 * r.box_corner_lift_max, "%.3g") +
+      " mm; lift-off " + (r.box_liftoff_time >= 0 ? "at t = " + num(r.box_liftoff_time, "%.4g") + " s" : std::string("never")) +
+      ", final rise " + num(1e3 * r.box_rise, "%.3g") + " mm against the plan's " + num(1e3 * r.plan_box_rise, "%.3g") +
+      " mm. The box is a uniform block of inertia " + num(r.box_inertia, "%.3g") +
+      " kg m^2 about its CoM when the scenario gives none (assumed). " + kForwardAssumed;
+  return f;
+}
+
+FigureBody forwardSnapshotFigure(const FigureEntry& e, const FigureInputs& in) {
+  const Study& st = studyOf(in);
+  const ForwardResult& r = forwardOf(st);
+  const Scenario& s = st.scenario;
+  Csv csv(e.columns);
+  const double t_imp = r.t_impact, t_end = r.samples.back().t;
+  std::vector<double> times = {0, t_imp / 3, 2 * t_imp / 3, t_imp};
+  for (int i = 1; i <= 4; ++i) times.push_back(t_imp + (t_end - t_imp) * i / 4);
+  std::vector<ForwardSample> picked;
+  for (double t : times) {
+    const ForwardSample* best = &r.samples.front();
+    for (const ForwardSample& m : r.samples)
+      if (std::abs(m.t - t) < std::abs(best->t - t)) best = &m;
+    picked.push_back(*best);
+  }
+  const std::vector<ForwardPose> poses = calcForwardPoses(s, picked);
+  for (std::size_t i = 0; i < picked.size(); ++i) {
+    const ForwardSample& m = picked[i];
+    const ForwardPose& p = poses[i];
+    const int frame = static_cast<int>(i);
+    auto add = [&](const char* part, const Vec2& a, const Vec2& b) {
+      csv.row({frame, m.t, m.phase, part, a.x(), a.y(), b.x(), b.y()});
+    };
+    add("sole", p.heel, p.toe);
+    add("foot", p.heel, p.ankle);
+    add("foot", p.toe, p.ankle);
+    add("shank", p.ankle, p.knee);
+    add("thigh", p.knee, p.hip);
+    add("torso", p.hip, p.shoulder);
+    add("upper_arm", p.shoulder, p.elbow);
+    add("forearm", p.elbow, p.wrist);
+    add("hand", p.wrist, p.grasp);
+    for (const Segment& g : boxOutline(s, Vec2(m.box[0], m.box[1]), m.box[2])) add("box", g.a, g.b);
+  }
+  FigureBody f{csv.text(), ""};
+  f.caption =
+      "Snapshots of the lift in forward dynamics (mode " + std::string(toString(st.mode)) + ", " + toString(r.contact) +
+      " contact) at " + std::to_string(picked.size()) + " instants: the preliminary motion, the arm lock at t_f/2 = " +
+      num(t_imp) + " s, and after it until " + num(t_end, "%.3g") + " s. Every point comes from the forward model's "
+      "own kinematics at the measured joint angles and foot pose; the box is drawn at its measured pose. Outcome: " +
+      forwardTitle(r) + ". " + kForwardAssumed;
+  return f;
+}
+
 // The registry's columns of sweep.csv: `x` and `y` stand for the swept keys' names.
 std::vector<std::string> sweepColumns() {
   std::vector<std::string> c = {"x", "y"};
@@ -798,6 +935,17 @@ const Study::ModeRun& Study::run(DesignMode m) const {
   for (const ModeRun& r : modes)
     if (r.mode == m) return r;
   throw std::logic_error("Study: no run for mode " + std::string(toString(m)));
+}
+
+const Study::ForwardRun& Study::forwardRun(DesignMode m, ContactModel c) const {
+  for (const ForwardRun& r : forward)
+    if (r.mode == m && r.contact == c) return r;
+  throw std::logic_error("Study: no forward run for mode " + std::string(toString(m)) + ", contact " + toString(c));
+}
+
+const std::vector<ContactModel>& forwardContactModels() {
+  static const std::vector<ContactModel> models = {ContactModel::compliant};
+  return models;
 }
 
 Study runStudy(const Scenario& scenario, DesignMode mode,
@@ -840,6 +988,26 @@ Study runStudy(const Scenario& scenario, DesignMode mode,
     }
   }
   say("simulate (paper, printed, exact)");
+  for (ContactModel c : forwardContactModels()) {
+    for (const Study::ModeRun& r : st.modes) {
+      Study::ForwardRun f{r.mode, c, std::nullopt, ""};
+      if (!r.motion) {
+        f.error = "no plan: " + (r.motion_error.empty() ? r.error : r.motion_error);
+      } else {
+        ForwardOptions o;
+        o.contact = c;
+        o.dt = st.dt;
+        // A run that cannot finish is a finding of this mode, not a failure of the report.
+        try {
+          f.result = simulateForward(scenario, r.mode, o);
+        } catch (const std::exception& e) {
+          f.error = e.what();
+        }
+      }
+      st.forward.push_back(std::move(f));
+    }
+    say(std::string("simulate --forward --contact ") + toString(c) + " (paper, printed, exact)");
+  }
   st.ssra = calcStaticReachableAreas(scenario, StaticPostures(scenario));
   say("static reachable areas");
   st.static_lift = simulateStaticLift(scenario, mode, st.dt);
@@ -876,6 +1044,17 @@ const std::vector<FigureEntry>& figureRegistry() {
        {"mode", "t_f", "L_B_pre", "L_B", "ratio", "t_f_star"}, S::study, false, finishTimeFigure},
       {"static_vs_dynamic_zmp", "Beyond the paper: the static attempt against the dynamic lift",
        {"series", "t", "zmp_x", "foot_cop_x", "S_h", "S_t", "S_b"}, S::study, false, staticFigure},
+      {"forward_zmp", "Forward dynamics: the measured ZMP against the plan's",
+       {"series", "t", "x", "S_h", "S_t", "S_b", "t_impact"}, S::study, false, forwardZmpFigure},
+      {"forward_foot_contact", "Forward dynamics: heel and toe, force and height",
+       {"t", "heel_normal", "toe_normal", "heel_height_mm", "toe_height_mm", "t_impact"}, S::study, false,
+       forwardFootFigure},
+      {"forward_box", "Forward dynamics: the box's trajectory",
+       {"t", "box_x", "box_z", "box_pitch_deg", "near_corner_mm", "far_corner_mm", "plan_box_x", "plan_box_z",
+        "t_impact"},
+       S::study, false, forwardBoxFigure},
+      {"forward_snapshots", "Forward dynamics: snapshots of the lift",
+       {"frame", "t", "phase", "part", "x1", "z1", "x2", "z2"}, S::study, false, forwardSnapshotFigure},
       {"feasibility_map", "Feasibility map: object mass against distance", {"x_c", "m_obj", "class"}, S::study,
        false, feasibilityMapFigure},
       {"sweep_heatmap", "dynlift sweep: the grid", sweepColumns(), S::sweep, false, sweepHeatmapFigure},

@@ -24,6 +24,7 @@
 #include "model/closed_form.h"
 #include "model/scenario.h"
 #include "model/static_balance.h"
+#include "solver/forward/forward_simulation.h"
 #include "solver/motion/whole_motion.h"
 #include "verify/io/staging_folder.h"
 #include "verify/io/tool_error.h"
@@ -43,22 +44,36 @@ struct Study {
     std::optional<WholeMotion> motion;         ///< simulateWholeMotion; empty when infeasible
     std::string motion_error;                  ///< why, when it is
   };
+  /// One design mode in forward dynamics with one contact model (simulateForward).
+  struct ForwardRun {
+    DesignMode mode;                      ///< the design mode of the plan
+    ContactModel contact;                 ///< the floor contact model
+    std::optional<ForwardResult> result;  ///< empty when the mode has no plan or the run failed
+    std::string error;                    ///< why, when it is
+  };
   Scenario scenario;             ///< the scenario studied
   DesignMode mode;               ///< the design that the paper's own figures show
   std::vector<ModeRun> modes;    ///< paper, printed, exact, in that order
   StaticReachableAreas ssra;    ///< the static reachable areas (Figs. 4 and 5)
   std::optional<StaticLift> static_lift;  ///< simulateStaticLift in `mode`
+  std::vector<ForwardRun> forward;  ///< every mode with every contact model of forwardContactModels()
   double dt = 1e-3;              ///< sample spacing of the motions [s]
 
   /// @param m a design mode. @return its run.
   const ModeRun& run(DesignMode m) const;
+  /// @param m a design mode. @param c a contact model of forwardContactModels().
+  /// @return its forward run.
+  const ForwardRun& forwardRun(DesignMode m, ContactModel c) const;
   /// @return the verification of `mode` (never empty: runStudy() throws first).
   const Verification& verification() const { return *run(mode).verification; }
   /// @return the motion of `mode` (never empty: runStudy() throws first).
   const WholeMotion& motion() const { return *run(mode).motion; }
 };
 
-/// Runs design + verify and simulate in every mode, and the static attempt.
+/// @return the contact models the study runs the forward lift with.
+const std::vector<ContactModel>& forwardContactModels();
+
+/// Runs design + verify, simulate and the forward lift in every mode, and the static attempt.
 /// @param scenario a validated scenario with the articulated sections.
 /// @param mode the design the paper's own figures show.
 /// @param progress called with a stage name after each stage (may be empty).

@@ -15,6 +15,8 @@
 #include <thread>
 
 #include "model/cam_curve.h"
+#include "solver/forward/forward_claims.h"
+#include "verify/output/forward_report.h"
 #include "verify/output/design_report.h"
 #include "verify/output/json_output.h"
 #include "verify/output/simulate_report.h"
@@ -679,6 +681,69 @@ void writeSimulateSection(Doc& doc, const Study& st) {
   }
 }
 
+void writeClaimsSection(Doc& doc, const Study& st) {
+  doc.heading(2, "claims", "7. The paper's claims, tested");
+  doc.p("The paper says the robot lifts the box \"without any slip, tumble and hop of the whole system\". The "
+        "prescribed `simulate` of §6 cannot show a failure: it imposes the motion and fixes the ankle. Here the same "
+        "lift runs in *forward dynamics* (`dynlift simulate --forward`): the foot and the box are free bodies on a "
+        "floor with unilateral frictional contacts (heel, toe, both box corners), a computed-torque controller tracks "
+        "the plan's joint angles without seeing any contact force, and at t_{f}/2 the arms lock. Each claim is "
+        "measured on the run; FAIL means the physics says no.");
+  std::vector<std::string> head = {"claim"};
+  std::vector<const Study::ForwardRun*> runs;
+  for (ContactModel c : forwardContactModels())
+    for (DesignMode m : kModeList) {
+      head.push_back(std::string(toString(m)) + " (" + toString(c) + ")");
+      runs.push_back(&st.forwardRun(m, c));
+    }
+  std::vector<std::vector<ClaimVerdict>> verdicts;
+  for (const Study::ForwardRun* r : runs)
+    verdicts.push_back(r->result ? calcClaimVerdicts(*r->result) : std::vector<ClaimVerdict>{});
+  std::vector<ClaimVerdict> names;
+  for (const auto& v : verdicts)
+    if (!v.empty()) names = v;
+  std::vector<std::vector<std::string>> rows;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    std::vector<std::string> row = {names[k].claim};
+    for (std::size_t i = 0; i < runs.size(); ++i)
+      row.push_back(verdicts[i].empty() ? "no run"
+                                        : (verdicts[i][k].holds ? "holds: " : "FAIL: ") + verdicts[i][k].measured);
+    rows.push_back(row);
+  }
+  std::vector<std::string> outcome = {"outcome classes"};
+  for (const Study::ForwardRun* r : runs) {
+    if (!r->result) {
+      outcome.push_back("no run: " + r->error);
+      continue;
+    }
+    std::string o;
+    for (const std::string& c : r->result->outcomes) o += (o.empty() ? "" : ", ") + c;
+    outcome.push_back(o.empty() ? "none" : o);
+  }
+  rows.push_back(outcome);
+  doc.table(head, rows, "checks");
+  std::string plan_jumps;
+  for (DesignMode m : kModeList) {
+    const auto& r = st.run(m);
+    if (!r.motion) continue;
+    const nlohmann::json j = summarize(*r.motion);
+    if (j.contains("zmp_jump_at_impact"))
+      plan_jumps += std::string(plan_jumps.empty() ? "" : ", ") + toString(m) + " " +
+                    num(1e3 * std::abs(j["zmp_jump_at_impact"].get<double>()), "%.3g") + " mm";
+  }
+  if (!plan_jumps.empty())
+    doc.p("For comparison, the prescribed plan's own ZMP jump at the impact (§6, the box's support vanishing at once): " +
+          plan_jumps + ".");
+  doc.p("Thresholds (solver/forward/forward_result.h and forward_claims.h): slip and hop 1 mm, box slide and corner "
+        "lift 1 mm before the impact, tumble 5° of foot pitch or the CoM off the foot at the end; the ZMP is \"in the "
+        "support\" when the foot's centre of pressure keeps 1 mm from heel and toe and no box corner carries load "
+        "after the lock (a ZMP measured from contact forces is inside their hull by construction, so it fails where "
+        "the foot would start to turn); it \"changes little\" when it moves less than a tenth of the foot within 50 "
+        "ms of the lock. Contact (Hunt–Crossley, modulus " + num(st.scenario.contact.stiffness, "%.3g") +
+        " Pa) and control gains are *assumed* (the paper gives none). Rigid contact (Simbody's time stepper) is run "
+        "where it is validated; the columns above are every contact model the study ran.");
+}
+
 const char* kCss = R"css(
 body{font-family:"DejaVu Sans",Helvetica,Arial,sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222;line-height:1.45}
 h1{font-size:1.7em;border-bottom:2px solid #1f77b4;padding-bottom:.2em}
@@ -736,17 +801,30 @@ ReportDocuments formatReport(const Study& st, const std::vector<FigureData>& fig
                      num(ex.verification->design.finish_time) + " s) puts the CoPn at B: foot impulse " +
                      num(ex.verification->pinned_impact.foot_impulse.norm(), "%.1e") + " N s.");
   for (DesignMode m : kModeList) glance.push_back(std::string("mode ") + toString(m) + ": " + modeSummary(st.run(m)));
+  for (ContactModel c : forwardContactModels()) {
+    std::string line = std::string("**In forward dynamics** (") + toString(c) + " contact, §7):";
+    for (DesignMode m : kModeList) {
+      const Study::ForwardRun& f = st.forwardRun(m, c);
+      std::string o;
+      if (f.result)
+        for (const std::string& k : f.result->outcomes) o += (o.empty() ? "" : ", ") + k;
+      line += std::string(" ") + toString(m) + ": " + (f.result ? (o.empty() ? "no class" : o) : "no run") + ";";
+    }
+    line.back() = '.';
+    glance.push_back(line);
+  }
   doc.heading(2, "glance", "At a glance");
   doc.list(glance);
   for (std::size_t i = 0; i < figures.size(); ++i)
     if (figures[i].name == "fig16_snapshots")
       doc.figure("glance-fig16", figures[i].title, "The lift of mode " + std::string(toString(st.mode)) +
-                                                       " on the articulated model (details in §7).",
+                                                       " on the articulated model (details in §8).",
                  svgs[i], "figures/" + figures[i].name + ".svg", filesOf(figures[i].name));
   doc.rawHtml("<nav><ol><li><a href=\"#model\">The model and its conventions</a></li><li><a href=\"#scenario\">The "
               "scenario</a></li><li><a href=\"#equations\">The design, equation by equation</a></li><li><a "
               "href=\"#simplifications\">The three simplifications</a></li><li><a href=\"#exact\">The exact "
               "design</a></li><li><a href=\"#simulate\">Constraints and the whole lift</a></li><li><a "
+              "href=\"#claims\">The paper's claims, tested</a></li><li><a "
               "href=\"#figures\">Figures</a></li><li><a href=\"#files\">Files</a></li></ol></nav>\n");
 
   writeModelSection(doc);
@@ -755,8 +833,9 @@ ReportDocuments formatReport(const Study& st, const std::vector<FigureData>& fig
   writeSimplificationSection(doc, st);
   writeExactSection(doc, st);
   writeSimulateSection(doc, st);
+  writeClaimsSection(doc, st);
 
-  doc.heading(2, "figures", "7. Figures");
+  doc.heading(2, "figures", "8. Figures");
   doc.p("Each figure is drawn by gnuplot from the CSV beside it (folder figures/), with the script that drew it: "
         "`gnuplot NAME.gp` in that folder redraws it. Captions say what is exact and what rests on the values the "
         "paper does not give (I_{rob}, D, φ, |r_{D0D}|, t_{f}, μ_{foot}, the torso pitch and all limb masses). The "
@@ -766,12 +845,14 @@ ReportDocuments formatReport(const Study& st, const std::vector<FigureData>& fig
     doc.figure("fig-" + f.name, f.title, f.caption, svgs[i], "figures/" + f.name + ".svg", filesOf(f.name));
   }
 
-  doc.heading(2, "files", "8. Files of this report");
+  doc.heading(2, "files", "9. Files of this report");
   doc.list({"report.html (this page, self-contained) and report.md",
             "design/{paper,printed,exact}.json: `dynlift design --json --mode M`",
             "verify/{paper,printed,exact}.json: `dynlift verify --json --mode M`",
             "simulate/{paper,printed,exact}/motion.csv and summary.json: `dynlift simulate --mode M`",
             "simulate/static/static_lift.csv and static_summary.json: `dynlift simulate --static`",
+            "simulate/forward/CONTACT/{paper,printed,exact}/forward.csv and forward_summary.json: `dynlift simulate "
+            "--forward --contact CONTACT --mode M`",
             "figures/NAME.{csv,gp,svg,png}: `dynlift figures`"});
   doc.rawHtml("</body></html>\n");
   return {doc.html(), "<!-- Generated by dynlift report. -->\n" + doc.md()};
@@ -836,6 +917,12 @@ void writeReport(const Scenario& scenario, DesignMode mode, const RunDescription
     const std::string dir = std::string("simulate/") + toString(m) + "/";
     stage.writeFile(dir + "motion.csv", formatMotionCsv(r.motion->samples));
     stage.writeFile(dir + "summary.json", checkedJson(summarize(*r.motion), dir + "summary.json"));
+  }
+  for (const Study::ForwardRun& f : st.forward) {
+    if (!f.result) continue;
+    const std::string dir = std::string("simulate/forward/") + toString(f.contact) + "/" + toString(f.mode) + "/";
+    stage.writeFile(dir + "forward.csv", formatForwardCsv(*f.result));
+    stage.writeFile(dir + "forward_summary.json", checkedJson(summarize(*f.result), dir + "forward_summary.json"));
   }
   stage.writeFile("simulate/static/static_lift.csv", formatMotionCsv(st.static_lift->samples));
   stage.writeFile("simulate/static/static_summary.json",
