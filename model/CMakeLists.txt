@@ -11,6 +11,7 @@ add_library(dynlift_model STATIC
   cam_curve.cc
   closed_form.cc
   constraints.cc
+  lift_verdict.cc
   scenario.cc
   static_balance.cc
   support_sharing.cc

@@ -21,10 +21,9 @@ constexpr double kHoldDuration = 0.5;  // s of static hold at the end
 // "Practically upright": within 1e-3 of the lift angle, at 1e-3 of the impact rate. On the
 // separatrix the rest of the creep takes forever and rounding decides its side.
 constexpr double kUprightFraction = 1e-3;
-// A turn-back within 2 % of φ_A of upright counts as reaching it: the angle goes as the square
+// kReachedFraction (model/lift_verdict.h): a turn-back within 2 % of φ_A of upright counts as reaching it: the angle goes as the square
 // root of the momentum shortfall, so a 1e-4 relative shortfall (the light-limb model's limb
 // masses) already stops it ≈ 1 % of φ_A short.
-constexpr double kReachedFraction = 0.02;
 
 std::string fmt(double v) {
   char b[32];
@@ -143,24 +142,28 @@ const char* toString(MotionPhase phase) {
   return "?";
 }
 
-LiftVerdict calcLiftVerdict(const WholeMotion& w) {
-  LiftVerdict v{true, true, true, {}};
+LiftEvidence calcLiftEvidence(const WholeMotion& w) {
+  LiftEvidence e;
   for (const MotionSample& m : w.samples) {
     const bool on_floor = m.phase == MotionPhase::preliminary;
-    v.zmp_inside_support = v.zmp_inside_support && m.zmp_x >= w.heel && m.zmp_x <= (on_floor ? w.support_front : w.toe);
-    v.constraints_hold = v.constraints_hold && m.support_feasible;
+    e.zmp_inside_support = e.zmp_inside_support && m.zmp_x >= w.heel && m.zmp_x <= (on_floor ? w.support_front : w.toe);
+    e.constraints_hold = e.constraints_hold && m.support_feasible;
   }
-  if (w.outcome == LiftOutcome::fell_back) v.reasons.push_back("the pendulum falls back");
-  if (w.outcome == LiftOutcome::left_floor) {
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "infeasible: the robot leaves the floor at t = %.4g s", w.left_floor_time);
-    v.reasons.push_back(buf);
+  if (w.impact_reached) {
+    e.foot_impulse = w.impact.foot_impulse;
+    e.impulse_scale = w.impact.linear_momentum_pre.norm();
+    e.phi_A = std::atan2(w.impact.A_upper.x(), w.impact.A_upper.y());
   }
-  if (!v.zmp_inside_support) v.reasons.push_back("the ZMP leaves the support");
-  if (!v.constraints_hold) v.reasons.push_back("no hand force meets (15)-(20) at some samples");
-  v.success = v.reasons.empty();
-  return v;
+  e.left_floor = w.outcome == LiftOutcome::left_floor;
+  e.left_floor_time = w.left_floor_time;
+  e.fell_back = w.outcome == LiftOutcome::fell_back;
+  e.final_angle = w.final_angle;
+  e.box_rise = w.samples.empty() ? 0 : w.samples.back().object.y() - w.samples.front().object.y();
+  e.design_rise = w.design.z_lift - w.design.C.y();
+  return e;
 }
+
+LiftVerdict calcLiftVerdict(const WholeMotion& w) { return calcLiftVerdict(calcLiftEvidence(w)); }
 
 RobotLoad calcRobotLoad(const MotionSample& m, const Vec2& C) {
   const double R_z = -m.f_foot.y();

@@ -27,6 +27,7 @@
 
 #include "model/closed_form.h"
 #include "model/constraints.h"
+#include "model/lift_verdict.h"
 #include "model/scenario.h"
 #include "model/support_sharing.h"
 #include "solver/cvode/pendulum_cvode.h"
@@ -162,17 +163,16 @@ struct WholeMotion {
 ///         (LiftOutcome::left_floor), not an error.
 WholeMotion simulateWholeMotion(const Scenario& s, DesignMode mode, double dt = 1e-3);
 
-/// Whether the articulated lift succeeds, decided from the motion alone: it neither falls back
-/// nor leaves the floor, its ZMP stays inside the support ([S_h, S_b] with the box on the floor,
-/// [S_h, S_t] after) and the support policy meets (15)–(20) at every sample.
-struct LiftVerdict {
-  bool zmp_inside_support;           ///< the ZMP never leaves the support
-  bool constraints_hold;             ///< no sample where the policy misses (15)–(20)
-  bool success;                      ///< all of the above, and neither fell_back nor left_floor
-  std::vector<std::string> reasons;  ///< why it fails, in words, in a fixed order (empty on success)
-};
+/// What the articulated motion measured, for the one criterion (model/lift_verdict.h): the
+/// foot impulse of the impact; left_floor; fell_back; the ZMP inside the support ([S_h, S_b]
+/// with the box on the floor, [S_h, S_t] after) and the support policy meeting (15)–(20) at
+/// every sample; the final θ of the upper body against its own φ_A at the impact; the box's
+/// rise from its first to its last sample against the design's z_lift − C_z.
 /// @param w a whole motion.
-/// @return its verdict.
+/// @return its evidence.
+LiftEvidence calcLiftEvidence(const WholeMotion& w);
+/// @param w a whole motion.
+/// @return calcLiftVerdict(calcLiftEvidence(w)).
 LiftVerdict calcLiftVerdict(const WholeMotion& w);
 
 /// The paper's Fig. 1(b) case, quasi-statically: in the initial posture (t = 0 of the

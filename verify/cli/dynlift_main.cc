@@ -31,6 +31,7 @@
 #include "verify/studies/optimize.h"
 #include "verify/report/report.h"
 #include "verify/output/simulate_report.h"
+#include "verify/output/keys_report.h"
 #include "verify/report/sweep_figures.h"
 #include "verify/studies/sweep.h"
 #include "verify/output/verify_report.h"
@@ -71,7 +72,7 @@ dynlift::Scenario loadScenarioFor(const CommonOptions& o) {
 
 void addCommonOptions(CLI::App* cmd, CommonOptions& o) {
   cmd->add_option("--scenario", o.scenario_path, "scenario TOML file (default: built-in HRP-2 box)");
-  cmd->add_option("--set", o.overrides, "override one value, KEY=VALUE (dotted key), repeatable")
+  cmd->add_option("--set", o.overrides, "override one value, KEY=VALUE (dotted key), repeatable; `dynlift keys` lists every key")
       ->take_all()
       ->allow_extra_args(false);
   cmd->add_option("--mode", o.mode, "paper | printed | exact");
@@ -212,9 +213,17 @@ int runReport(const CommonOptions& o, const OutputOptions& oo) {
 }
 
 struct SweepOptions {
-  std::string x, y, out_dir = "out/sweep";
+  std::string x, y, out_dir = "out/sweep", model = "reduced";
   int threads = 0;
 };
+
+int runKeys(bool json) {
+  if (json)
+    std::cout << dynlift::checkedJson(dynlift::keysJson(), "keys");
+  else
+    std::cout << dynlift::formatKeysTable();
+  return 0;
+}
 
 int runSweepCommand(const CommonOptions& o, const SweepOptions& so) {
   const dynlift::DesignMode mode = designMode(o);
@@ -238,7 +247,9 @@ int runSweepCommand(const CommonOptions& o, const SweepOptions& so) {
                  std::string(width - filled, '.').c_str(), static_cast<int>(100 * done / total), done, total);
     if (done == total) std::fprintf(stderr, "\n");
   };
-  const dynlift::SweepResult r = dynlift::runSweep(s, mode, x, y, so.threads, progress);
+  const dynlift::SweepModel model =
+      so.model == "articulated" ? dynlift::SweepModel::articulated : dynlift::SweepModel::reduced;
+  const dynlift::SweepResult r = dynlift::runSweep(s, mode, x, y, so.threads, progress, model);
   std::size_t counts[3] = {0, 0, 0};
   for (const dynlift::SweepPoint& p : r.points) ++counts[static_cast<int>(p.cls)];
   nlohmann::json j = {{"points", r.points.size()},
@@ -249,6 +260,7 @@ int runSweepCommand(const CommonOptions& o, const SweepOptions& so) {
                       {"static_lift", counts[1]},
                       {"infeasible", counts[2]},
                       {"mode", dynlift::toString(mode)},
+                      {"model", dynlift::toString(model)},
                       {"x", x.key},
                       {"y", y ? y->key : ""}};
   // Per x: whether some y lifts dynamically, and the largest such y (left out when none does).
@@ -324,6 +336,11 @@ int main(int argc, char** argv) {
   sweep->add_option("--y", sw.y, "a second axis, KEY=FROM:TO:N");
   sweep->add_option("--out", sw.out_dir, "output folder (default out/sweep)");
   sweep->add_option("--threads", sw.threads, "worker threads (default 0: every core)");
+  sweep->add_option("--model", sw.model, "reduced (default: the pinned impact and pendulum of verify) or articulated (simulate's whole motion, ~1000x slower)")
+      ->check(CLI::IsMember({"reduced", "articulated"}));
+  bool keys_json = false;
+  CLI::App* keys = app.add_subcommand("keys", "every scenario key with its unit, range, default and rule (for --set)");
+  keys->add_flag("--json", keys_json, "print one JSON array instead of the table");
   CommonOptions simulate_opts;
   SimulateOptions sim;
   CLI::App* simulate = app.add_subcommand("simulate", "the whole lift on the articulated Simbody model");
@@ -377,6 +394,7 @@ int main(int argc, char** argv) {
     }
     if (min_box_height_flag->count() > 0) opt.search.min_box_height = min_box_height;
 
+    if (keys->parsed()) return runKeys(keys_json);
     if (design->parsed()) return runDesign(design_opts);
     if (verify->parsed()) return runVerify(verify_opts);
     if (simulate->parsed()) return runSimulate(simulate_opts, sim);

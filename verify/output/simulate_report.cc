@@ -46,6 +46,20 @@ nlohmann::json minMargins(const std::vector<MotionSample>& samples) {
 
 }  // namespace
 
+nlohmann::json toJson(const LiftVerdict& v) {
+  return {{"class", toString(v.verdict)},
+          {"success", v.success},
+          {"hops", v.hops},
+          {"zmp_inside_support", v.zmp_inside_support},
+          {"constraints_hold", v.constraints_hold},
+          {"reached_upright", v.reached_upright},
+          {"held_angle_deg", radToDeg(v.held_angle)},
+          {"box_rise", v.box_rise},
+          {"design_box_rise", v.design_rise},
+          {"foot_impulse", toJson(v.foot_impulse)},
+          {"reasons", v.reasons}};
+}
+
 const std::vector<std::string>& motionCsvColumns() {
   static const std::vector<std::string> c = {
       "t", "phase", "torso_x", "torso_z", "torso_pitch", "q1", "q2", "q3", "q4", "q5", "q6", "q7",
@@ -96,6 +110,7 @@ nlohmann::json summarize(const WholeMotion& w) {
   j["zmp_inside_support"] = verdict.zmp_inside_support;
   j["constraints_hold"] = verdict.constraints_hold;
   j["success"] = verdict.success;
+  j["verdict"] = toJson(verdict);
   j["rigid_during_impact"] =
       "arms (J5, J6; J4 and J7 are always fixed), the grasp, and the torso's point at B; the leg joints follow";
   // A range no sample fell in (a motion that left the floor before that phase) is left out.
@@ -158,8 +173,11 @@ nlohmann::json summarize(const StaticLift& st, const Scenario& s) {
 std::string formatSimulateSummary(const WholeMotion& w, const Scenario& s) {
   const nlohmann::json j = summarize(w);
   char buf[1024];
+  const LiftVerdict verdict = calcLiftVerdict(w);
   std::string out = std::string("dynlift simulate (mode ") + toString(w.design.mode) + "): " + toString(w.outcome) +
-                    (calcLiftVerdict(w).success ? "  -- the lift succeeds\n" : "  -- THE LIFT FAILS\n");
+                    "  -- verdict: " + toString(verdict.verdict) +
+                    (verdict.success ? " (the lift succeeds)\n" : " (THE LIFT FALLS SHORT)\n");
+  for (const std::string& r : verdict.reasons) out += "  " + r + "\n";
   if (w.outcome == LiftOutcome::left_floor) {
     std::snprintf(buf, sizeof buf,
                   "  infeasible: the robot leaves the floor at t = %.4g s (%s phase): the motion asks for a vertical "

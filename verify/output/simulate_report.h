@@ -18,6 +18,10 @@ const std::vector<std::string>& motionCsvColumns();
 /// @return them as CSV text (header + one row per sample; nan where a margin does not apply).
 std::string formatMotionCsv(const std::vector<MotionSample>& samples);
 
+/// @param v a lift verdict (model/lift_verdict.h).
+/// @return it as JSON: summary.json's `verdict`, optimize.json's `verdict` (docs/cli.md).
+nlohmann::json toJson(const LiftVerdict& v);
+
 /// @param w a whole motion.
 /// @return its summary.json.
 nlohmann::json summarize(const WholeMotion& w);

@@ -370,15 +370,19 @@ PostureVariables postureOf(const Scenario& s) {
   return {s.impact.torso_com, s.impact.torso_pitch_deg, s.preliminary.path_length};
 }
 
-PostureMargins evaluatePosture(const Scenario& s, double dt, WholeMotion* w_out) {
+PostureMargins evaluatePosture(const Scenario& s, double dt, WholeMotion* w_out, DesignMode mode) {
   PostureMargins out;
   WholeMotion w;
   try {
     validateScenario(s);
-    w = simulateWholeMotion(s, DesignMode::exact, dt);
+    w = simulateWholeMotion(s, mode, dt);
   } catch (const InputError& e) {
     out.simulated = false;
     out.failure = e.what();
+    LiftEvidence none;
+    none.ran = false;
+    none.failure = std::string("invalid: ") + e.what();
+    out.verdict = calcLiftVerdict(none);
     out.worst = kInfeasibleMargin;
     out.binding = "infeasible";
     out.binding_time = kNaN;
@@ -437,6 +441,7 @@ PostureMargins evaluatePosture(const Scenario& s, double dt, WholeMotion* w_out)
   out.finish_time = w.design.finish_time;
   out.design_z_lift = w.design.z_lift;
   out.box_height_end = w.samples.back().object.y();
+  out.verdict = calcLiftVerdict(w);
   if (w_out != nullptr) *w_out = std::move(w);
   return out;
 }
@@ -605,6 +610,7 @@ nlohmann::json toJson(const PostureMargins& m) {
   j["policy_infeasible_samples"] = m.policy_infeasible_samples;
   j["split_infeasible_samples"] = m.split_infeasible_samples;
   j["outcome"] = toString(m.outcome);
+  j["verdict"] = toJson(m.verdict);
   j["arm_stretch"] = m.arm_stretch;
   j["final_angle_deg"] = m.final_angle_deg;
   j["lift_angle_deg"] = m.lift_angle_deg;
@@ -690,6 +696,8 @@ std::string formatOptimizeTable(const OptimizeResult& r) {
                 toString(a.outcome), toString(b.outcome), "arm stretch at impact", a.arm_stretch, b.arm_stretch,
                 "final angle [deg]", a.final_angle_deg, b.final_angle_deg, "static lift possible",
                 a.static_lift_possible ? "yes" : "no", b.static_lift_possible ? "yes" : "no");
+  out += buf;
+  std::snprintf(buf, sizeof buf, "  %-26s %14s %14s\n", "verdict", toString(a.verdict.verdict), toString(b.verdict.verdict));
   out += buf;
   const IdentityTally tally = tallyIdentities(r.verification.checks);
   const int identities = tally.identities, failed = static_cast<int>(tally.failed.size());

@@ -115,6 +115,7 @@ struct PostureMargins {
   double design_z_lift = 0;   ///< height of C_s the closed form promises (Fig. 10) [m]
   double box_height_end = 0;  ///< height of the grasp point where the simulated lift ends [m]
   bool static_lift_possible = false;           ///< the paper's premise (Fig. 1(b)) is lost
+  LiftVerdict verdict;  ///< the one criterion on the simulated motion (calcLiftVerdict())
 };
 
 /// @param s a scenario.
@@ -124,13 +125,16 @@ Scenario withPosture(const Scenario& s, const PostureVariables& x);
 /// @param s a scenario. @return its searched variables.
 PostureVariables postureOf(const Scenario& s);
 
-/// Scores a scenario's whole motion in the exact design. Never throws for a design or pose the
-/// model rejects: that is a result (simulated = false, worst = kInfeasibleMargin).
+/// Scores a scenario's whole motion, in the exact design unless told otherwise (the search
+/// always uses exact). Never throws for a design or pose the model rejects: that is a result
+/// (simulated = false, worst = kInfeasibleMargin, verdict invalid).
 /// @param s the scenario.
 /// @param dt sample spacing [s].
 /// @param w the simulated motion, filled when non-null and simulated.
+/// @param mode the design mode.
 /// @return the margins.
-PostureMargins evaluatePosture(const Scenario& s, double dt, WholeMotion* w = nullptr);
+PostureMargins evaluatePosture(const Scenario& s, double dt, WholeMotion* w = nullptr,
+                               DesignMode mode = DesignMode::exact);
 
 /// What an infeasible design scores (the search adds the distance from the start, so that it
 /// is led back).

@@ -18,6 +18,7 @@
 #include "model/upright_braking.h"
 #include "model/zmp.h"
 #include "solver/impact/impact.h"
+#include "solver/motion/whole_motion.h"
 #include "solver/cvode/pendulum_cvode.h"
 #include "verify/verification.h"
 
@@ -43,14 +44,55 @@ std::string fmt(double v) {
   return b;
 }
 
-SweepPoint failed(SweepPoint p, const std::string& why) {
-  p.dynamic_ok = false;
-  p.reason = why;
-  p.cls = p.static_ok ? PointClass::static_lift : PointClass::infeasible;
+// Every point ends here: the one criterion names it (model/lift_verdict.h).
+SweepPoint finish(SweepPoint p, const LiftEvidence& e) {
+  const LiftVerdict v = calcLiftVerdict(e);
+  p.verdict = v.verdict;
+  p.dynamic_ok = v.success;
+  p.reason.clear();
+  for (const std::string& r : v.reasons) p.reason += (p.reason.empty() ? "" : "; ") + r;
+  p.cls = p.static_ok ? PointClass::static_lift : v.success ? PointClass::dynamic_lift : PointClass::infeasible;
   return p;
 }
 
+SweepPoint failed(SweepPoint p, const std::string& why) {
+  LiftEvidence e;
+  e.ran = false;
+  e.failure = why;
+  return finish(p, e);
+}
+
+SweepPoint leftFloor(SweepPoint p, double t) {
+  LiftEvidence e;
+  e.left_floor = true;
+  e.left_floor_time = t;
+  return finish(p, e);
+}
+
+// The articulated model of `simulate` at this point, at its default sample spacing.
+SweepPoint evaluateArticulated(SweepPoint p, const Scenario& s, DesignMode mode) {
+  WholeMotion w;
+  try {
+    w = simulateWholeMotion(s, mode, 1e-3);
+  } catch (const std::exception& e) {  // InputError (out of reach), NumericalError
+    return failed(p, std::string("invalid: ") + e.what());
+  }
+  p.pendulum = toString(w.outcome);
+  if (w.impact_reached) {
+    p.foot_impulse_x = w.impact.foot_impulse.x();
+    p.foot_impulse_z = w.impact.foot_impulse.y();
+  }
+  double zmin = std::numeric_limits<double>::infinity(), zmax = -zmin;
+  for (const MotionSample& m : w.samples)
+    if (m.phase == MotionPhase::preliminary) zmin = std::min(zmin, m.zmp_x), zmax = std::max(zmax, m.zmp_x);
+  if (zmin <= zmax) p.zmp_min = zmin, p.zmp_max = zmax;
+  p.final_angle = w.outcome == LiftOutcome::left_floor ? kNaN : w.final_angle;
+  return finish(p, calcLiftEvidence(w));
+}
+
 }  // namespace
+
+const char* toString(SweepModel m) { return m == SweepModel::reduced ? "reduced" : "articulated"; }
 
 const char* toString(PointClass c) {
   switch (c) {
@@ -98,7 +140,7 @@ SweepAxis parseSweepAxis(const std::string& spec, const Scenario& base) {
   return a;
 }
 
-SweepPoint evaluateSweepPoint(const Scenario& s, DesignMode mode, SweepWorkspace& ws) {
+SweepPoint evaluateSweepPoint(const Scenario& s, DesignMode mode, SweepWorkspace& ws, SweepModel model) {
   SweepPoint p{};
   p.x = p.y = kNaN;
   p.L_B = p.L_B_pre_ratio = p.foot_impulse_x = p.foot_impulse_z = p.min_margin = kNaN;
@@ -123,6 +165,7 @@ SweepPoint evaluateSweepPoint(const Scenario& s, DesignMode mode, SweepWorkspace
   p.static_ok = p.static_com_x >= s.robot.heel && p.static_com_x <= s.robot.toe;
   if (!ws.postures || !ws.postures->sameGeometry(s)) ws.postures = std::make_unique<StaticPostures>(s);
   p.static_any_posture = ws.postures->canLiftStatically(d.C, d.m_obj);
+  if (model == SweepModel::articulated) return evaluateArticulated(p, s, mode);
 
   // Preliminary motion: the reduced model's loads and the support policy.
   double min_margin = std::numeric_limits<double>::infinity();
@@ -140,7 +183,7 @@ SweepPoint evaluateSweepPoint(const Scenario& s, DesignMode mode, SweepWorkspace
     const std::vector<BodyMotion> bodies = {{d.m_rob, d.I_rob, ts.position, ts.acceleration, ts.alpha_dot},
                                             {d.m_obj, d.I_obj, d.C, Vec2(0, 0), 0}};
     // The floor cannot pull: a motion that asks it to is infeasible, and that is a result.
-    if (!(calcFloorReactionZ(bodies, g) > 0)) return failed(p, "the robot leaves the floor at t = " + fmt(t) + " s");
+    if (!(calcFloorReactionZ(bodies, g) > 0)) return leftFloor(p, t);
     const double z = calcZmpX(bodies, g);
     zmin = std::min(zmin, z);
     zmax = std::max(zmax, z);
@@ -159,7 +202,7 @@ SweepPoint evaluateSweepPoint(const Scenario& s, DesignMode mode, SweepWorkspace
   try {
     pin = ws.solver.calcPinnedImpact(makeImpactInput(d));
   } catch (const std::exception& e) {
-    return failed(p, std::string("impact solve failed: ") + e.what());
+    return failed(p, std::string("invalid: the impact solve failed: ") + e.what());
   }
   // Right after the impact the whole system turns about B with ω and α = −m_all g A_x / I_allB;
   // the floor must push it up with m_all (g + α A_x − ω² A_z). Both terms shrink in magnitude as
@@ -167,8 +210,7 @@ SweepPoint evaluateSweepPoint(const Scenario& s, DesignMode mode, SweepWorkspace
   {
     const double omega = pin.omega, alpha = -d.m_all * g * d.A.x() / d.I_allB;
     const double f_z = d.m_all * (g + alpha * d.A.x() - omega * omega * d.A.y());
-    if (!(f_z > 0))
-      return failed(p, "the robot leaves the floor at t = " + fmt(d.finish_time / 2) + " s (right after the impact)");
+    if (!(f_z > 0)) return leftFloor(p, d.finish_time / 2);
   }
   p.foot_impulse_x = pin.foot_impulse.x();
   p.foot_impulse_z = pin.foot_impulse.y();
@@ -176,7 +218,7 @@ SweepPoint evaluateSweepPoint(const Scenario& s, DesignMode mode, SweepWorkspace
   const double p_pre = pin.linear_momentum_pre.norm();
   if (!(std::abs(pin.L_B_post - pin.L_B_pre) <= kTolIdentity * std::abs(pin.L_B_pre) + 1e-300 &&
         pin.v_B_post.norm() <= kTolIdentity * std::max(pin.v_A.norm(), 1e-300)))
-    return failed(p, "an impact identity failed");
+    return failed(p, "invalid: an impact identity failed");
 
   // The pendulum from the pinned post-impact state.
   const double r = d.r_AB;
@@ -191,30 +233,35 @@ SweepPoint evaluateSweepPoint(const Scenario& s, DesignMode mode, SweepWorkspace
     opts.t_max = 15 / std::sqrt(d.m_all * g * r / d.I_allB);
     run = runPendulum(pp, d.phi_A, -pin.omega, opts);
   } catch (const std::exception& e) {
-    return failed(p, std::string("pendulum: ") + e.what());
+    return failed(p, std::string("invalid: the pendulum failed: ") + e.what());
   }
   p.pendulum = toString(run.outcome);
 
-  if (!sharing_ok) return failed(p, "no hand force meets (15)-(20) with the foot CoP in the foot");
-  if (zmin < s.robot.heel || zmax > s.objectFarEdgeX()) return failed(p, "the ZMP leaves [S_h, S_b] before the impact");
-  if (pin.foot_impulse.y() < -1e-9 * p_pre) return failed(p, "the foot impulse points down: the foot hops");
+  LiftEvidence e;
+  e.foot_impulse = pin.foot_impulse;
+  e.impulse_scale = p_pre;
+  e.constraints_hold = sharing_ok;
+  e.zmp_inside_support = zmin >= s.robot.heel && zmax <= s.objectFarEdgeX();
+  e.phi_A = d.phi_A;
   switch (run.outcome) {
-    case PendulumOutcome::approaches_upright: p.final_angle = 0; break;
+    case PendulumOutcome::approaches_upright: e.final_angle = 0; break;
     case PendulumOutcome::crosses_upright: {
-      // The same brake as the whole lift's: the one that keeps the ZMP nearest B.
+      // The same brake as the whole lift's: the one that keeps the ZMP nearest B. A brake
+      // whose ZMP passes behind the heel leaves the support.
       const UprightBraking b = calcUprightBraking(run.rate_at_upright, d.m_all, d.I_allB, r, g);
-      if (b.zmp_peak_behind_B > -s.robot.heel) return failed(p, "crosses upright too fast to brake inside the foot");
-      p.final_angle = -b.angle_past_upright;
+      if (b.zmp_peak_behind_B > -s.robot.heel) e.zmp_inside_support = false;
+      e.final_angle = -b.angle_past_upright;
       break;
     }
     case PendulumOutcome::falls_back:
-      if (r * std::sin(run.extreme_angle) > s.robot.toe) return failed(p, "the pendulum falls back with its CoM ahead of the toe");
-      p.final_angle = run.extreme_angle;
+      e.fell_back = r * std::sin(run.extreme_angle) > s.robot.toe;
+      e.final_angle = run.extreme_angle;
       break;
   }
-  p.dynamic_ok = true;
-  p.cls = p.static_ok ? PointClass::static_lift : PointClass::dynamic_lift;
-  return p;
+  p.final_angle = e.fell_back ? kNaN : e.final_angle;
+  e.box_rise = calcGraspRise(d.C, d.phi_A, e.final_angle);
+  e.design_rise = d.z_lift - d.C.y();
+  return finish(p, e);
 }
 
 void checkSweepGrid(const SweepAxis& x, const std::optional<SweepAxis>& y) {
@@ -228,9 +275,9 @@ void checkSweepGrid(const SweepAxis& x, const std::optional<SweepAxis>& y) {
 
 SweepResult runSweep(const Scenario& base, DesignMode mode, const SweepAxis& x,
                      const std::optional<SweepAxis>& y, int threads,
-                     const std::function<void(std::size_t, std::size_t)>& progress) {
+                     const std::function<void(std::size_t, std::size_t)>& progress, SweepModel model) {
   checkSweepGrid(x, y);
-  SweepResult r{x, y, mode, {}, 0, 0};
+  SweepResult r{x, y, mode, {}, 0, 0, model};
   const int ny = y ? y->n : 1;
   const std::size_t total = static_cast<std::size_t>(x.n) * ny;
   r.points.resize(total);
@@ -248,7 +295,7 @@ SweepResult runSweep(const Scenario& base, DesignMode mode, const SweepAxis& x,
       Scenario s = base;
       setScenarioValue(s, x.key, x.value(ix));
       if (y) setScenarioValue(s, y->key, y->value(iy));
-      SweepPoint p = evaluateSweepPoint(s, mode, ws);
+      SweepPoint p = evaluateSweepPoint(s, mode, ws, model);
       p.x = x.value(ix);
       p.y = y ? y->value(iy) : kNaN;
       r.points[i] = std::move(p);
@@ -262,7 +309,7 @@ SweepResult runSweep(const Scenario& base, DesignMode mode, const SweepAxis& x,
 
 const std::vector<std::string>& sweepCsvQuantities() {
   static const std::vector<std::string> columns = {
-      "class",          "dynamic_ok",     "static_ok", "static_any_posture", "L_B",
+      "class",          "verdict",        "dynamic_ok",     "static_ok", "static_any_posture", "L_B",
       "L_B_pre_ratio",  "foot_impulse_x", "foot_impulse_z", "min_margin",   "zmp_min",
       "zmp_max",        "static_com_x",   "pendulum",  "final_angle",        "lift_angle_deg",
       "finish_time",    "reason"};
@@ -278,8 +325,8 @@ std::string formatSweepCsv(const SweepResult& r) {
     std::string reason = p.reason;
     for (char& c : reason)
       if (c == ',' || c == '"' || c == '\n') c = ';';
-    std::snprintf(buf, sizeof buf, "%.10g,%.10g,%s,%d,%d,%d,%.10g,%.10g,%.10g,%.10g,%.6g,%.6g,%.6g,%.6g,%s,%.6g,%.8g,%.8g,",
-                  p.x, p.y, toString(p.cls), p.dynamic_ok, p.static_ok, p.static_any_posture, p.L_B, p.L_B_pre_ratio, p.foot_impulse_x,
+    std::snprintf(buf, sizeof buf, "%.10g,%.10g,%s,%s,%d,%d,%d,%.10g,%.10g,%.10g,%.10g,%.6g,%.6g,%.6g,%.6g,%s,%.6g,%.8g,%.8g,",
+                  p.x, p.y, toString(p.cls), toString(p.verdict), p.dynamic_ok, p.static_ok, p.static_any_posture, p.L_B, p.L_B_pre_ratio, p.foot_impulse_x,
                   p.foot_impulse_z, p.min_margin, p.zmp_min, p.zmp_max, p.static_com_x,
                   p.pendulum.empty() ? "none" : p.pendulum.c_str(), p.final_angle, p.lift_angle_deg, p.finish_time);
     out += buf;

@@ -7,10 +7,14 @@
 /// impact (the foot impulse, L_B(pre), and its identities: L_B conserved, the body point at B
 /// still); the CVODE pendulum from the pinned post-impact state; and (15)–(20) with the
 /// support-sharing policy along the preliminary motion (64 samples of the torso on its
-/// cam-curve trajectory and the box at rest). The dynamic lift succeeds when the design
-/// exists, the identities hold, the foot is not asked to be pulled down, the support policy
-/// and the whole-system ZMP stay inside [S_h, S_b] before the impact, and the pendulum ends
-/// upright, braked inside the foot, or turned back with its CoM over the foot. A static lift
+/// cam-curve trajectory and the box at rest). Whether the dynamic lift succeeds is the one
+/// criterion of model/lift_verdict.h on that evidence: no design or a failed identity is
+/// `invalid`; a foot impulse that pulls down, or a floor reaction ≤ 0, `hops`; the pendulum
+/// turning back with its CoM ahead of the toe `falls_back`; the ZMP outside [S_h, S_b] before
+/// the impact, or a brake after an upright crossing that cannot keep it in the foot,
+/// `zmp_outside`; the policy missing (15)–(20) `unsupported`; turning back short of upright
+/// `held_short`; the grasp point (turned rigidly about B) below the design's z_lift `partial`.
+/// With SweepModel::articulated each point runs `simulate`'s whole motion instead. A static lift
 /// is possible, as in the paper's Fig. 1(b) and `simulate --static`, when from the posture the
 /// dynamic lift starts in (torso at D0, box at C) the common CoM is over the foot [S_h, S_t];
 /// otherwise "the body leans forward around the toe". Whether some other posture could lift
@@ -22,6 +26,7 @@
 #include <vector>
 
 #include "model/closed_form.h"
+#include "model/lift_verdict.h"
 #include "model/scenario.h"
 
 namespace dynlift {
@@ -54,6 +59,14 @@ SweepAxis parseSweepAxis(const std::string& spec, const Scenario& base);
 /// @throws InputError when the grid has more than kMaxSweepPoints points (naming the cap).
 void checkSweepGrid(const SweepAxis& x, const std::optional<SweepAxis>& y);
 
+/// Which model a sweep evaluates.
+enum class SweepModel {
+  reduced,     ///< the reduced model of `verify` (fast: the default)
+  articulated  ///< the articulated whole motion of `simulate` (simulateWholeMotion(), dt = 1 ms)
+};
+/// @param m a model. @return "reduced" or "articulated".
+const char* toString(SweepModel m);
+
 /// How a grid point is classified.
 enum class PointClass {
   dynamic_lift,  ///< a static lift is impossible from the starting posture; the dynamic lift succeeds
@@ -71,7 +84,8 @@ struct SweepPoint {
   bool dynamic_ok;  ///< the dynamic lift succeeds
   bool static_ok;   ///< a static lift is possible from the starting posture (common CoM over the foot)
   bool static_any_posture;  ///< some posture (foot fixed, no joint limits) holds it statically
-  std::string reason;  ///< why the dynamic lift fails ("" when it succeeds)
+  LiftVerdictClass verdict;  ///< the one criterion (model/lift_verdict.h); dynamic_ok iff succeeds
+  std::string reason;  ///< the verdict's reasons, "; "-separated ("" when it succeeds)
   double L_B;            ///< eq. (1) [kg m²/s]
   double L_B_pre_ratio;  ///< L_B(pre) of the pinned impact / L_B
   double foot_impulse_x;  ///< pinned impact's foot impulse, floor on robot [N s]
@@ -91,8 +105,11 @@ struct SweepWorkspace;
 /// @param s the scenario of this point.
 /// @param mode the design mode.
 /// @param ws opaque per-thread workspace (pass the same object for a thread's points).
+/// @param model the model evaluated (the articulated one fills foot_impulse, zmp, pendulum
+///        (its LiftOutcome) and final_angle from the whole motion; min_margin, L_B_pre_ratio stay NaN).
 /// @return the point, with x and y NaN (runSweep() sets them).
-SweepPoint evaluateSweepPoint(const Scenario& s, DesignMode mode, SweepWorkspace& ws);
+SweepPoint evaluateSweepPoint(const Scenario& s, DesignMode mode, SweepWorkspace& ws,
+                              SweepModel model = SweepModel::reduced);
 
 /// A whole sweep.
 struct SweepResult {
@@ -102,6 +119,7 @@ struct SweepResult {
   std::vector<SweepPoint> points;  ///< x fastest
   double seconds;                  ///< wall time [s]
   int threads;                     ///< worker threads used
+  SweepModel model = SweepModel::reduced;  ///< the model evaluated
 };
 
 /// Runs every grid point in parallel; the result does not depend on the number of threads.
@@ -111,10 +129,12 @@ struct SweepResult {
 /// @param y the second axis, if any.
 /// @param threads worker threads, 0 = every core.
 /// @param progress called now and then with (done, total) from the calling thread's view.
+/// @param model the model evaluated at every point.
 /// @return every point, x fastest.
 SweepResult runSweep(const Scenario& base, DesignMode mode, const SweepAxis& x,
                      const std::optional<SweepAxis>& y, int threads = 0,
-                     const std::function<void(std::size_t, std::size_t)>& progress = {});
+                     const std::function<void(std::size_t, std::size_t)>& progress = {},
+                     SweepModel model = SweepModel::reduced);
 
 /// @return the columns of sweep.csv after its first two, which are named after the swept keys
 ///         (the second is `y` when there is one axis).

@@ -1,0 +1,144 @@
+// The one criterion of "does the lift succeed" (model/lift_verdict.h): its classes on
+// hand-made evidence, and the same verdict for the default scenario in every output that
+// states one: `simulate`'s summary.json (through the executable), a one-point `sweep` and
+// `optimize`'s evaluation, in every mode.
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "model/lift_verdict.h"
+#include "tests/run_command.h"
+#include "verify/output/simulate_report.h"
+#include "verify/studies/optimize.h"
+#include "verify/studies/sweep.h"
+
+namespace dynlift {
+namespace {
+
+// A lift that meets everything: upright, the box at its designed height, the floor pushing.
+LiftEvidence good() {
+  LiftEvidence e;
+  e.foot_impulse = Vec2(0.3, 2.0);
+  e.impulse_scale = 10;
+  e.phi_A = 0.12;
+  e.final_angle = 0;
+  e.box_rise = e.design_rise = 0.06;
+  return e;
+}
+
+TEST(LiftVerdict, EveryShortfallIsNamedWorstFirst) {
+  EXPECT_EQ(calcLiftVerdict(good()).verdict, LiftVerdictClass::succeeds);
+  EXPECT_TRUE(calcLiftVerdict(good()).success);
+  EXPECT_TRUE(calcLiftVerdict(good()).reasons.empty());
+
+  LiftEvidence e = good();
+  e.box_rise = 0.05;  // upright, but the box 1 cm short of its designed rise
+  EXPECT_EQ(calcLiftVerdict(e).verdict, LiftVerdictClass::partial);
+  e.final_angle = 0.1;  // and held 0.1 rad short of upright
+  EXPECT_EQ(calcLiftVerdict(e).verdict, LiftVerdictClass::held_short);
+  e.constraints_hold = false;
+  EXPECT_EQ(calcLiftVerdict(e).verdict, LiftVerdictClass::unsupported);
+  e.zmp_inside_support = false;
+  EXPECT_EQ(calcLiftVerdict(e).verdict, LiftVerdictClass::zmp_outside);
+  e.fell_back = true;
+  EXPECT_EQ(calcLiftVerdict(e).verdict, LiftVerdictClass::falls_back);
+  e.foot_impulse = Vec2(0, -1);  // the floor would have to pull the foot down
+  const LiftVerdict v = calcLiftVerdict(e);
+  EXPECT_EQ(v.verdict, LiftVerdictClass::hops);
+  EXPECT_TRUE(v.hops);
+  EXPECT_FALSE(v.success);
+  ASSERT_EQ(v.reasons.size(), 4u);  // hops, falls back, ZMP, (15)-(20): a fall has no held angle
+  EXPECT_EQ(v.reasons[0].rfind("hops", 0), 0u);
+
+  LiftEvidence lf = good();
+  lf.left_floor = true;  // the continuous floor reaction fails: a hop too
+  EXPECT_EQ(calcLiftVerdict(lf).verdict, LiftVerdictClass::hops);
+  LiftEvidence none;
+  none.ran = false;
+  none.failure = "invalid: out of reach";
+  EXPECT_EQ(calcLiftVerdict(none).verdict, LiftVerdictClass::invalid);
+  EXPECT_EQ(calcLiftVerdict(none).reasons.at(0), "invalid: out of reach");
+}
+
+TEST(LiftVerdict, TolerancesAreTheNamedFractions) {
+  LiftEvidence e = good();
+  e.final_angle = kReachedFraction * e.phi_A;  // at the edge: reached
+  EXPECT_TRUE(calcLiftVerdict(e).reached_upright);
+  e.final_angle = 1.01 * kReachedFraction * e.phi_A;
+  EXPECT_FALSE(calcLiftVerdict(e).reached_upright);
+  e = good();
+  e.box_rise = (1 - 1.01 * kReachedFraction) * e.design_rise;
+  EXPECT_EQ(calcLiftVerdict(e).verdict, LiftVerdictClass::partial);
+  e = good();
+  e.foot_impulse = Vec2(0, -0.5 * kHopFraction * e.impulse_scale);  // rounding, not a pull
+  EXPECT_FALSE(calcLiftVerdict(e).hops);
+  e.foot_impulse = Vec2(0, -2 * kHopFraction * e.impulse_scale);
+  EXPECT_TRUE(calcLiftVerdict(e).hops);
+}
+
+// The grasp point turned rigidly about B from φ_A to upright is the design's C_s (Fig. 10),
+// computed by calcDesign() independently.
+TEST(LiftVerdict, GraspRiseAtUprightIsTheDesignsZLift) {
+  for (DesignMode mode : {DesignMode::paper, DesignMode::printed, DesignMode::exact}) {
+    const Design d = calcDesign(loadScenario(""), mode);
+    EXPECT_NEAR(calcGraspRise(d.C, d.phi_A, 0), d.z_lift - d.C.y(), 1e-15) << toString(mode);
+    EXPECT_EQ(calcGraspRise(d.C, d.phi_A, d.phi_A), 0.0);
+  }
+}
+
+// The same verdict for the same model, whichever output states it. simulate and optimize run
+// the articulated model; sweep runs it with SweepModel::articulated.
+TEST(LiftVerdict, SimulateSweepAndOptimizeAgreeInEveryMode) {
+  const Scenario s = loadScenario("");
+  for (DesignMode mode : {DesignMode::paper, DesignMode::printed, DesignMode::exact}) {
+    const std::string m = toString(mode);
+    const testing::CommandResult r =
+        testing::runDynlift("simulate --json --mode " + m + " --out " + ::testing::TempDir() + "lift_verdict_" + m);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const nlohmann::json sim = nlohmann::json::parse(r.out).at("verdict");
+
+    const SweepAxis x{"object.mass", s.object.mass, s.object.mass, 1};
+    const SweepResult sw = runSweep(s, mode, x, std::nullopt, 1, {}, SweepModel::articulated);
+    ASSERT_EQ(sw.points.size(), 1u);
+    const SweepPoint& p = sw.points[0];
+
+    const PostureMargins opt = evaluatePosture(s, 1e-3, nullptr, mode);
+    ASSERT_TRUE(opt.simulated) << opt.failure;
+
+    EXPECT_EQ(sim.at("class").get<std::string>(), toString(p.verdict)) << m;
+    EXPECT_EQ(sim.at("class").get<std::string>(), toString(opt.verdict.verdict)) << m;
+    EXPECT_EQ(sim.at("success").get<bool>(), p.dynamic_ok) << m;
+    EXPECT_EQ(sim.at("success").get<bool>(), opt.verdict.success) << m;
+    // The measured quantities behind it, to the JSON's 17 digits.
+    EXPECT_DOUBLE_EQ(sim.at("foot_impulse")[1].get<double>(), p.foot_impulse_z) << m;
+    EXPECT_DOUBLE_EQ(sim.at("foot_impulse")[1].get<double>(), opt.verdict.foot_impulse.y()) << m;
+    EXPECT_DOUBLE_EQ(sim.at("box_rise").get<double>(), opt.verdict.box_rise) << m;
+    EXPECT_DOUBLE_EQ(sim.at("held_angle_deg").get<double>(), opt.verdict.held_angle * 180 / M_PI) << m;
+
+    // The default design hops in every mode: the floor's impulse on the robot at the impact,
+    // the change of the robot's own linear momentum (Simbody), points down.
+    WholeMotion w;
+    evaluatePosture(s, 1e-3, &w, mode);
+    EXPECT_LT((w.impact.linear_momentum_post - w.impact.linear_momentum_pre).y(), 0) << m;
+    EXPECT_EQ(sim.at("class").get<std::string>(), "hops") << m;
+  }
+}
+
+// The reduced model's sweep names the same criterion: its exact design puts the CoPn at B
+// (J_B = 0, no hop) and reaches upright, so it succeeds; the paper's design hops.
+TEST(LiftVerdict, ReducedSweepUsesTheSameCriterion) {
+  const Scenario s = loadScenario("");
+  const SweepAxis x{"object.mass", s.object.mass, s.object.mass, 1};
+  const SweepPoint exact = runSweep(s, DesignMode::exact, x, std::nullopt, 1).points.at(0);
+  EXPECT_EQ(exact.verdict, LiftVerdictClass::succeeds) << exact.reason;
+  EXPECT_TRUE(exact.dynamic_ok);
+  const SweepPoint paper = runSweep(s, DesignMode::paper, x, std::nullopt, 1).points.at(0);
+  EXPECT_EQ(paper.verdict, LiftVerdictClass::hops) << paper.reason;
+  EXPECT_LT(paper.foot_impulse_z, 0);
+  EXPECT_FALSE(paper.dynamic_ok);
+}
+
+}  // namespace
+}  // namespace dynlift
