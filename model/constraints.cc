@@ -26,10 +26,10 @@ double calcMargin18(const Scenario& s, const Vec2& f_h) {
 }
 
 double calcMargin19(const Scenario& s, const Vec2& f_foot) {
-  return -s.robot.mu_foot * f_foot.y() - std::abs(f_foot.x());
+  return s.robot.mu_foot * f_foot.y() - std::abs(f_foot.x());
 }
 
-double calcMargin20(const Vec2& f_foot) { return -f_foot.y(); }
+double calcMargin20(const Vec2& f_foot) { return f_foot.y(); }
 
 double ConstraintMargins::min() const { return std::min({m15, m16, m17, m18, m19, m20}); }
 

@@ -2,8 +2,9 @@
 /// @file
 /// Constraints (15)–(20) of the paper (§III-D), each as a margin: positive when the constraint
 /// holds, its size the distance to the limit in N or N·m. Conventions §7: f_h is the force the
-/// hand applies to the object, τ_h its torque (0 for a point grasp), f_foot the force the foot
-/// applies to the floor (f_foot,z < 0 in contact). The object frame has its origin at the near
+/// hand applies to the object, τ_h its torque (0 for a point grasp), f_foot the force the floor
+/// applies to the robot's foot (f_foot,z > 0 in contact; the paper writes (19), (20) for the
+/// foot's force on the floor, the opposite sign). The object frame has its origin at the near
 /// edge (edge 1) on the floor; [x_h, z_h] is the grasp, x_obj the CoM, d_obj the base length.
 
 #include "model/planar.h"
@@ -42,16 +43,16 @@ double calcMargin17(const Scenario& s, const Vec2& f_h, double tau_h = 0);
 /// @return the margin \f$m_{obj} g - f_{hz}\f$ [N].
 double calcMargin18(const Scenario& s, const Vec2& f_h);
 
-/// Eq. (19), the foot does not slip: \f$|f_{foot,x}| < -\mu_{foot} f_{foot,z}\f$ (two-sided,
-/// as for (15)); margin \f$-\mu_{foot} f_{foot,z} - |f_{foot,x}|\f$.
+/// Eq. (19), the foot does not slip: \f$|f_{foot,x}| < \mu_{foot} f_{foot,z}\f$ (two-sided,
+/// as for (15)); margin \f$\mu_{foot} f_{foot,z} - |f_{foot,x}|\f$.
 /// @param s the scenario (μ_foot).
-/// @param f_foot force of the foot on the floor [N] in Σ.
+/// @param f_foot force of the floor on the foot [N] in Σ.
 /// @return the margin [N].
 double calcMargin19(const Scenario& s, const Vec2& f_foot);
 
-/// Eq. (20), the foot stays on the floor: \f$f_{foot,z} < 0\f$.
-/// @param f_foot force of the foot on the floor [N] in Σ.
-/// @return the margin \f$-f_{foot,z}\f$ [N].
+/// Eq. (20), the foot stays on the floor (the floor can only push): \f$f_{foot,z} > 0\f$.
+/// @param f_foot force of the floor on the foot [N] in Σ.
+/// @return the margin \f$f_{foot,z}\f$ [N].
 double calcMargin20(const Vec2& f_foot);
 
 /// All six margins at one instant.
@@ -70,7 +71,7 @@ struct ConstraintMargins {
 /// @param s the scenario (object geometry, masses, friction).
 /// @param f_h hand force on the object [N] in Σ.
 /// @param tau_h hand torque on the object [N m].
-/// @param f_foot force of the foot on the floor [N] in Σ.
+/// @param f_foot force of the floor on the foot [N] in Σ.
 /// @return the six margins.
 ConstraintMargins calcConstraintMargins(const Scenario& s, const Vec2& f_h, double tau_h,
                                         const Vec2& f_foot);

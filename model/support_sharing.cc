@@ -116,7 +116,7 @@ SupportSharing calcSupportSharing(const Scenario& s, const RobotLoad& L, const V
   SupportSharing out;
   out.f_hand = best;
   const Vec2 R = L.F_rob + best;
-  out.f_foot = -R;
+  out.f_foot = R;
   out.foot_cop_x = (L.M_rob + cross(C, best)) / R.y();
   out.feasible = found;
   out.worst_violation = found ? 0 : best_violation;

@@ -66,7 +66,7 @@ double calcMinSupportMargin(const SupportHalfPlanes& H, const Vec2& f_hand);
 /// The minimum-force policy's result.
 struct SupportSharing {
   Vec2 f_hand;       ///< force of the hand on the box [N]
-  Vec2 f_foot;       ///< force of the foot on the floor = −(F_rob + f_hand) [N]
+  Vec2 f_foot;       ///< force of the floor on the foot = F_rob + f_hand [N]
   double foot_cop_x;  ///< the foot's own centre of pressure [m]
   bool feasible;      ///< false: no hand force meets every constraint; f_hand is the least-violating one
   double worst_violation;  ///< largest constraint violation [N or N m], 0 when feasible

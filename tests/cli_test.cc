@@ -1,5 +1,6 @@
 // End-to-end tests of the `dynlift` executable: the JSON of `design` against 40-digit
 // reference values, and the exit-2 contract for bad input (one line on stderr, no stdout).
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <random>
@@ -227,6 +228,76 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"r_BF", "--mode printed --set impact.lift_angle_deg=85", "the exact design has one"},
         BadInput{"unknown_option", "--frobnicate", "frobnicate"}),
     [](const auto& info) { return info.param.name; });
+
+// `dynlift keys --json` is scenarioSchema(), field by field, key by key, in schema order.
+TEST(KeysCli, JsonIsTheSchemaFieldByField) {
+  const testing::CommandResult r = runDynlift("keys --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j.is_array());
+  const std::vector<ScenarioKey>& schema = scenarioSchema();
+  ASSERT_EQ(j.size(), schema.size());
+  const auto end = [](const nlohmann::json& v, double x) {
+    return std::isinf(x) ? v.is_null() : v.get<double>() == x;
+  };
+  for (std::size_t i = 0; i < schema.size(); ++i) {
+    const ScenarioKey& k = schema[i];
+    const nlohmann::json& o = j[i];
+    EXPECT_EQ(o.at("key").get<std::string>(), k.key);
+    EXPECT_EQ(o.at("count").get<int>(), k.count) << k.key;
+    EXPECT_EQ(o.at("unit").get<std::string>(), k.unit) << k.key;
+    EXPECT_TRUE(end(o.at("min"), k.min)) << k.key;
+    EXPECT_TRUE(end(o.at("max"), k.max)) << k.key;
+    EXPECT_EQ(o.at("min_open").get<bool>(), k.min_open) << k.key;
+    EXPECT_EQ(o.at("max_open").get<bool>(), k.max_open) << k.key;
+    if (k.count == 2) {
+      EXPECT_EQ(o.at("default")[0].get<double>(), k.default_value[0]) << k.key;
+      EXPECT_EQ(o.at("default")[1].get<double>(), k.default_value[1]) << k.key;
+    } else {
+      EXPECT_EQ(o.at("default").get<double>(), k.default_value[0]) << k.key;
+    }
+    EXPECT_EQ(o.at("optional").get<bool>(), !k.required) << k.key;
+    EXPECT_EQ(o.at("articulated").get<bool>(), k.articulated) << k.key;
+    EXPECT_EQ(o.at("rule").get<std::string>(), k.rule) << k.key;
+  }
+}
+
+// Every schema key is listed with its unit and optionality, and the defaults the schema gives
+// are the built-in scenario's own, as the TOML parser reads them (scenarioValues()).
+TEST(KeysCli, TableListsEveryKeyWithItsUnitAndDefault) {
+  const testing::CommandResult r = runDynlift("keys");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  for (const ScenarioKey& k : scenarioSchema()) {
+    const std::size_t at = r.out.find("\n" + k.key + " ");
+    ASSERT_NE(at, std::string::npos) << k.key;
+    const std::string line = r.out.substr(at + 1, r.out.find('\n', at + 1) - at - 1);
+    if (!k.unit.empty()) {
+      EXPECT_NE(line.find(" " + k.unit + " "), std::string::npos) << line;
+    }
+    if (!k.required) {
+      EXPECT_NE(line.find("(optional)"), std::string::npos) << line;
+    }
+  }
+  for (const ScenarioValue& v : scenarioValues(loadScenario(""))) {
+    const ScenarioKey& k = *std::find_if(scenarioSchema().begin(), scenarioSchema().end(),
+                                         [&](const ScenarioKey& x) { return x.key == v.key; });
+    EXPECT_EQ(v.value[0], k.default_value[0]) << k.key;
+    if (k.count == 2) {
+      EXPECT_EQ(v.value[1], k.default_value[1]) << k.key;
+    }
+  }
+}
+
+// `--help` of the commands that take --set points to `keys`.
+TEST(KeysCli, SetHelpPointsToKeys) {
+  for (const char* cmd : {"simulate --help", "design --help"}) {
+    const testing::CommandResult r = runDynlift(cmd);
+    EXPECT_EQ(r.exit_code, 0) << cmd;
+    EXPECT_NE(r.out.find("dynlift keys"), std::string::npos) << cmd << ":\n" << r.out;
+  }
+}
 
 }  // namespace
 }  // namespace dynlift

@@ -221,7 +221,8 @@ TEST(ClosedFormRandomPaper, PaperReadingIsTheDistanceToL2) {
 TEST(Constraints, MarginsAtRestAreTheStaticMoments) {
   const Scenario s = defaultScenario();
   const double W = 4.5 * 9.80665;
-  const ConstraintMargins m = calcConstraintMargins(s, Vec2(0, 0), 0, Vec2(0, -62.5 * 9.80665));
+  // At rest the floor carries the whole weight: it pushes the foot up with m_all g (conventions §1).
+  const ConstraintMargins m = calcConstraintMargins(s, Vec2(0, 0), 0, Vec2(0, 62.5 * 9.80665));
   EXPECT_DOUBLE_EQ(m.m15, 0.4 * W);
   EXPECT_DOUBLE_EQ(m.m16, W * 0.15);   // weight at x_obj holds edge 1 down
   EXPECT_DOUBLE_EQ(m.m17, W * 0.15);   // and edge 2
@@ -229,14 +230,14 @@ TEST(Constraints, MarginsAtRestAreTheStaticMoments) {
   EXPECT_DOUBLE_EQ(m.m19, 0.8 * 62.5 * 9.80665);
   EXPECT_DOUBLE_EQ(m.m20, 62.5 * 9.80665);
   // Pulling the box up by its full weight zeroes (18) and, with the grasp at the CoM, (15).
-  const ConstraintMargins up = calcConstraintMargins(s, Vec2(0, W), 0, Vec2(0, -1));
+  const ConstraintMargins up = calcConstraintMargins(s, Vec2(0, W), 0, Vec2(0, 1));
   EXPECT_NEAR(up.m18, 0, 1e-12);
   EXPECT_NEAR(up.m15, 0, 1e-12);
   // A forward push at the handle height tips the box about edge 2: τ_edg2 = W (d − x) − f z_h.
   const double f_tip = W * 0.15 / 0.495;
   EXPECT_NEAR(calcMargin17(s, Vec2(f_tip, 0)), 0, 1e-12);
   EXPECT_NEAR(calcMargin16(s, Vec2(-f_tip, 0)), 0, 1e-12);
-  EXPECT_LT(calcMargin20(Vec2(0, 1)), 0);
+  EXPECT_LT(calcMargin20(Vec2(0, -1)), 0);  // a floor that would pull the foot down: (20) broken
 }
 
 TEST(Zmp, StaticZmpIsTheGroundProjectionOfTheCoM) {

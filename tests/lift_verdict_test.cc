@@ -140,5 +140,22 @@ TEST(LiftVerdict, ReducedSweepUsesTheSameCriterion) {
   EXPECT_FALSE(paper.dynamic_ok);
 }
 
+// One sign for the foot (conventions §1): f_foot is the floor's force on the robot. Held
+// still at the end, the floor carries robot and box: f_foot = (0, (m_rob + m_obj) g), by
+// statics alone; and it pushes up (z > 0) at every sample of a motion that stays on the floor.
+TEST(LiftVerdict, FootForceIsTheFloorsOnTheRobot) {
+  const Scenario s = loadScenario("");
+  for (DesignMode mode : {DesignMode::paper, DesignMode::exact}) {
+    const WholeMotion w = simulateWholeMotion(s, mode);
+    ASSERT_NE(w.outcome, LiftOutcome::left_floor);
+    const MotionSample& last = w.samples.back();
+    ASSERT_EQ(last.phase, MotionPhase::hold);
+    const double W = (s.robot.mass + s.object.mass) * s.world.gravity;
+    EXPECT_NEAR(last.f_foot.y(), W, 1e-12 * W) << toString(mode);
+    EXPECT_NEAR(last.f_foot.x(), 0, 1e-12 * W) << toString(mode);
+    for (const MotionSample& m : w.samples) ASSERT_GT(m.f_foot.y(), 0) << toString(mode) << " t = " << m.t;
+  }
+}
+
 }  // namespace
 }  // namespace dynlift

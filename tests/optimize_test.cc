@@ -139,7 +139,7 @@ TEST(Optimize, BestSplitIsTheOptimumOfItsLinearProgramme) {
         ASSERT_LE(calcMinSupportMargin(H, f), sp.t + 1e-12) << "t = " << m.t;
       }
     const ConstraintMargins& c = m.margins;
-    const double R_z = -m.f_foot.y();
+    const double R_z = m.f_foot.y();
     const double policy = std::min({c.m15 / W, c.m16 / (W * s.object.base_length), c.m17 / (W * s.object.base_length),
                                     c.m18 / W, c.m19 / Wall, c.m20 / Wall, (m.foot_cop_x - s.robot.heel) * R_z / (Wall * L),
                                     (s.robot.toe - m.foot_cop_x) * R_z / (Wall * L)});

@@ -46,7 +46,7 @@ JointPlan::JointPlan(const WholeMotion& w, double C_x, double cop_target) : t_im
     t_.push_back(m.t);
     q_.push_back(q);
     Vec2 f = m.f_hand;
-    const double N = -m.f_foot.y();
+    const double N = m.f_foot.y();
     if (m.t < t_imp_ && m.foot_cop_x > cop_target) f.y() += N * (cop_target - m.foot_cop_x) / (C_x - cop_target);
     f_hand_.push_back(f);
   }

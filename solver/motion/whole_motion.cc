@@ -108,7 +108,7 @@ MotionSample sampleLifted(const Scenario& s, const Loads& L, double t, const cha
   m.zmp_x = calcZmpX(L.all, s.world.gravity);
   m.foot_cop_x = m.zmp_x;
   m.f_hand = L.box_F;
-  m.f_foot = -(L.robot.F_rob + L.box_F);
+  m.f_foot = L.robot.F_rob + L.box_F;
   m.margins = {kNaN, kNaN, kNaN, kNaN, calcMargin19(s, m.f_foot), calcMargin20(m.f_foot)};
   m.support_feasible = m.margins.m19 >= 0 && m.margins.m20 >= 0 && m.zmp_x >= s.robot.heel &&
                        m.zmp_x <= s.robot.toe;
@@ -166,8 +166,8 @@ LiftEvidence calcLiftEvidence(const WholeMotion& w) {
 LiftVerdict calcLiftVerdict(const WholeMotion& w) { return calcLiftVerdict(calcLiftEvidence(w)); }
 
 RobotLoad calcRobotLoad(const MotionSample& m, const Vec2& C) {
-  const double R_z = -m.f_foot.y();
-  return {-m.f_foot - m.f_hand, m.foot_cop_x * R_z - cross(C, m.f_hand)};
+  const double R_z = m.f_foot.y();
+  return {m.f_foot - m.f_hand, m.foot_cop_x * R_z - cross(C, m.f_hand)};
 }
 
 const char* toString(LiftOutcome o) {
@@ -407,7 +407,7 @@ StaticLift simulateStaticLift(const Scenario& s, DesignMode mode, double dt, dou
     m.phase = MotionPhase::static_lift;
     fillPose(m, k, C_rest);
     m.f_hand = Vec2(0, f_z);
-    m.f_foot = -(L.robot.F_rob + m.f_hand);
+    m.f_foot = L.robot.F_rob + m.f_hand;
     m.foot_cop_x = footCop(f_z);
     m.zmp_x = out.zmp_final;
     m.margins = calcConstraintMargins(s, m.f_hand, 0, m.f_foot);

@@ -18,8 +18,8 @@
 ///   otherwise it falls back and the lift fails.
 /// - *hold*: static at the end.
 /// Forces are inverse dynamics: Simbody's body accelerations for the prescribed u̇, summed by
-/// Newton–Euler about B. Forces are in N in Σ (conventions §7): f_foot is the force of the
-/// foot on the floor, f_hand that of the hand on the box.
+/// Newton–Euler about B. Forces are in N in Σ (conventions §1): f_foot is the force of the
+/// floor on the foot (z > 0: it pushes up), f_hand that of the hand on the box.
 
 #include <cstddef>
 #include <string>
@@ -55,15 +55,15 @@ struct MotionSample {
   Vec2 object;        ///< box CoM [m]
   double zmp_x;       ///< whole-system ZMP [m]
   double foot_cop_x;  ///< the foot's own centre of pressure [m]
-  Vec2 f_foot;        ///< force of the foot on the floor [N]
+  Vec2 f_foot;        ///< force of the floor on the foot [N] (z > 0: it pushes up)
   Vec2 f_hand;        ///< force of the hand on the box [N]
   ConstraintMargins margins;  ///< (15)–(18) are NaN once the box is off the floor
   bool support_feasible;      ///< the sharing policy met every constraint
 };
 
 /// The robot's Newton–Euler load about B at a sample with the box on the floor, recovered from
-/// its forces: the floor reaction on the foot is \f$R = F_{rob} + f_h = -f_{foot}\f$ and the foot
-/// CoP is \f$(M_{rob} + C \times f_h)/R_z\f$.
+/// its forces: the floor reaction on the foot is \f$f_{foot} = F_{rob} + f_h\f$ and the foot
+/// CoP is \f$(M_{rob} + C \times f_h)/f_{foot,z}\f$.
 /// @param m a sample of the preliminary phase.
 /// @param C the grasp point.
 /// @return the robot's load.

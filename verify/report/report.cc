@@ -612,21 +612,22 @@ void writeExactSection(Doc& doc, const Study& st) {
         "the last millimetres. Values here rest on the same assumed D, I_{rob} and |r_{D0D}| as everywhere.");
 }
 
-// Why an articulated lift counts as failed, in the library's words (calcLiftVerdict()).
-std::string failureReason(const WholeMotion& w) {
+// The one verdict (calcLiftVerdict()), in the library's words: its class, then every shortfall.
+std::string verdictText(const WholeMotion& w) {
+  const LiftVerdict v = calcLiftVerdict(w);
   std::string why;
-  for (const std::string& r : calcLiftVerdict(w).reasons) why += ", " + r;
-  return ": the lift fails" + (why.empty() ? std::string() : " (" + why.substr(2) + ")");
+  for (const std::string& r : v.reasons) why += "; " + r;
+  return std::string(": verdict ") + toString(v.verdict) + (why.empty() ? std::string() : " (" + why.substr(2) + ")");
 }
 
 void writeSimulateSection(Doc& doc, const Study& st) {
   doc.heading(2, "simulate", "6. Constraints (15)–(20) and the whole lift");
   doc.p("While the box is on the floor the hand force f_{h} must not make it slip, tip or leave the floor; the foot "
-        "must neither slip nor lift off (conventions: f_{h} is the hand's force on the box, f_{foot} the foot's "
-        "force on the floor, so f_{foot,z} < 0 in contact):");
+        "must neither slip nor lift off (conventions: f_{h} is the hand's force on the box, f_{foot} and the foot "
+        "impulse are the floor's on the robot, so f_{foot,z} > 0 in contact and a negative z is a pull: a hop):");
   doc.formula("(15) |f_{hx}| < μ_{obj} (m_{obj} g − f_{hz})     (16) τ_{edg1} = τ_{h} − m_{obj} g x_{obj} + f_{hz} x_{h} − f_{hx} z_{h} < 0");
   doc.formula("(17) τ_{edg2} = τ_{h} + m_{obj} g (d_{obj} − x_{obj}) − f_{hz} (d_{obj} − x_{h}) − f_{hx} z_{h} > 0     (18) m_{obj} g − f_{hz} > 0");
-  doc.formula("(19) |f_{footx}| < −μ_{foot} f_{footz}     (20) f_{footz} < 0");
+  doc.formula("(19) |f_{footx}| < μ_{foot} f_{footz}     (20) f_{footz} > 0");
   doc.p("`dynlift simulate` runs the whole lift on the articulated model (inverse dynamics on Simbody, every "
         "millisecond): preliminary motion with the box on the floor (the hand force is the smallest that keeps the "
         "foot's own CoP in the foot), the plastic impact with the arms locked, the pendulum phase from CVODE, and "
@@ -642,7 +643,7 @@ void writeSimulateSection(Doc& doc, const Study& st) {
     const WholeMotion& w = *r.motion;
     const nlohmann::json j = summarize(w);
     if (!j.contains("zmp_range_preliminary") || !j.contains("zmp_range_after")) {
-      rows.push_back({toString(m), std::string(toString(w.outcome)) + ": the lift fails", "", "", "", "", ""});
+      rows.push_back({toString(m), std::string(toString(w.outcome)) + verdictText(w), "", "", "", "", ""});
       continue;
     }
     std::string margins;
@@ -651,14 +652,14 @@ void writeSimulateSection(Doc& doc, const Study& st) {
       margins += "(" + k + ") " + (j["min_margins"].contains(k) ? num(j["min_margins"][k].get<double>(), "%.3g") : std::string("n/a")) + " ";
     }
     rows.push_back({toString(m),
-                    std::string(toString(w.outcome)) + (calcLiftVerdict(w).success ? ": the lift succeeds" : failureReason(w)),
+                    std::string(toString(w.outcome)) + verdictText(w),
                     "[" + num(j["zmp_range_preliminary"][0].get<double>(), "%.3f") + ", " +
                         num(j["zmp_range_preliminary"][1].get<double>(), "%.3f") + "]",
                     "[" + num(j["zmp_range_after"][0].get<double>(), "%.3f") + ", " +
                         num(j["zmp_range_after"][1].get<double>(), "%.3f") + "]",
                     num(j["zmp_jump_at_impact"].get<double>(), "%.3g"), vec(w.impact.foot_impulse, "%.3g"), margins});
   }
-  doc.table({"mode", "outcome", "ZMP before impact [m]", "ZMP after [m]", "ZMP jump [m]", "foot impulse [N s]",
+  doc.table({"mode", "outcome and verdict", "ZMP before impact [m]", "ZMP after [m]", "ZMP jump [m]", "foot impulse, floor on robot [N s]",
              "smallest margins [N, N m]"},
             rows);
   const Scenario& s = st.scenario;

@@ -78,8 +78,8 @@ const char* marginWhat(int i) {
     case k16: return "(16) box does not tip back about edge 1, -tau_edg1, over m_obj g d_obj";
     case k17: return "(17) box does not tip forward about edge 2, tau_edg2, over m_obj g d_obj";
     case k18: return "(18) box stays on the floor, m_obj g - f_hz, over m_obj g";
-    case k19: return "(19) foot does not slip, -mu_foot f_foot,z - |f_foot,x|, over m_all g";
-    case k20: return "(20) foot stays on the floor, -f_foot,z, over m_all g";
+    case k19: return "(19) foot does not slip, mu_foot f_foot,z - |f_foot,x| (floor on foot), over m_all g";
+    case k20: return "(20) foot stays on the floor, f_foot,z (floor on foot), over m_all g";
     case kFootCop: return "foot's own CoP inside [S_h, S_t] (box on the floor), moment over m_all g L_foot";
     case kZmpSupport: return "ZMP inside [S_h, S_b] before the impact, distance over L_foot";
     case kZmpFoot: return "ZMP inside [S_h, S_t] after the impact, distance over L_foot";
