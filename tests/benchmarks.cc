@@ -230,6 +230,22 @@ void BM_ForwardLiftCompliant(benchmark::State& state, DesignMode mode) {
 BENCHMARK_CAPTURE(BM_ForwardLiftCompliant, paper, DesignMode::paper)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(BM_ForwardLiftCompliant, exact, DesignMode::exact)->Unit(benchmark::kMillisecond)->Iterations(3);
 
+// The same lift on rigid contacts: SemiExplicitEulerTimeStepper at its fixed 20 µs step
+// (forward_simulation.h), the PGS lock impact, locked mobilizers after it.
+void BM_ForwardLiftRigid(benchmark::State& state, DesignMode mode) {
+  const Scenario& scenario = defaultScenario();
+  ForwardOptions o;
+  o.contact = ContactModel::rigid;
+  ForwardResult r;
+  for (auto _ : state) {
+    r = simulateForward(scenario, mode, o);
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["steps"] = r.steps;
+  state.counters["simulated_s"] = r.t_end;
+}
+BENCHMARK_CAPTURE(BM_ForwardLiftRigid, paper, DesignMode::paper)->Unit(benchmark::kMillisecond)->Iterations(1);
+
 }  // namespace
 }  // namespace dynlift
 

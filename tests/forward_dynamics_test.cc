@@ -1,6 +1,7 @@
-// The forward lift: passive identities of the free model, the compliant contact against the
-// textbook block, the whole compliant lift with its falsifiers, the rigid lock impact's
-// identities, bad input on the command line, and the stdout silencer.
+// The forward lift: passive identities of the free model, the compliant and rigid contacts
+// against the textbook block, the rigid lock impact's identities and its PGS solve against the
+// sticking solve, the whole compliant and rigid lifts with their falsifiers, the command line,
+// and the stdout silencer.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -23,6 +24,15 @@ namespace {
 
 // Rigid-body identities of one solve: rounding of a 9-dof system's momenta.
 constexpr double kIdentityTol = 1e-9;
+// The rigid stepper's friction transition speed at its proximity band (2 × kRigidProximity,
+// SemiExplicitEulerTimeStepper's default rule), as simulateForward() hands it to the impact.
+constexpr double kRigidTransitionVelocity = 2 * kRigidProximity;
+// The PGS lock impact stops at kLockImpactPgsTol (RMS of the enforced rows); its largest row
+// is within a few times that (measured: 1.1e-12 and 1.3e-12 m/s).
+constexpr double kPgsImpactResidual = 1e-11;
+// PGS against the exact sticking solve, relative to the largest speed jump (13 rad/s): the
+// velocity errors PGS leaves, ~1e-12, through the contacts' compliance (measured: 5.5e-14).
+constexpr double kPgsImpactSpeedTol = 1e-12;
 
 struct ImpactCase {
   Scenario s;
@@ -59,6 +69,55 @@ TEST(ForwardImpact, FloorImpulseIsTheChangeOfMomentumAndMatchesDenseKkt) {
     if (hold_foot) {
       EXPECT_NEAR(model.getFootPose(st)[0], 0, 1e-12);
     }
+  }
+}
+
+// The run's lock impact (PGS, unilateral frictional contacts) against the sticking active-set
+// solve (Simbody's solveForConstraintImpulses, checked by a dense KKT): at the plan's impact
+// the box's corners release, heel and toe hold inside the friction cone, so both must give the
+// same velocity jump.
+TEST(ForwardImpact, PgsLockImpactGivesTheStickingSolvesVelocityJump) {
+  Scenario s = loadScenario("");
+  s.object.inertia = forwardBoxInertia(s);
+  const WholeMotion w = simulateWholeMotion(s, DesignMode::paper, 1e-3);
+  const JointPlan plan(w, w.design.C.x(), s.control.foot_cop_target);
+  const JointReference r = plan.at(plan.impactTime() - 1e-9);
+  const ForwardModel model(s, {ContactModel::rigid, true, true});
+  SimTK::State a = model.makeState(r.q, r.qd);
+  SimTK::State b = a;
+  Vec2 p0, p1;
+  double L0, L1;
+  model.calcMomentum(a, p0, L0);
+  model.engageLock(a);
+  model.engageLock(b);
+  const ForwardModel::LockImpact pgs = model.applyUnilateralLockImpact(a, 1e-5, kRigidTransitionVelocity);
+  const ForwardModel::LockImpact stick = model.applyLockImpact(b, false, 1e-5);
+  EXPECT_TRUE(pgs.solver_converged);
+  EXPECT_LT(pgs.residual, kPgsImpactResidual);
+  EXPECT_TRUE(pgs.friction_cone_holds);
+  EXPECT_TRUE(stick.friction_cone_holds);
+  for (int i = 0; i < kNumContacts; ++i) EXPECT_EQ(pgs.active[i], stick.active[i]) << "contact " << i;
+  EXPECT_TRUE(pgs.active[kHeel] && pgs.active[kToe]);
+  // The impact is not trivial: the arm's rates are large before it and zero after.
+  EXPECT_GT(std::abs(pgs.u_pre[model.box().getFirstUIndex(a)]), 1.0);
+  double du = 0, jump = 0;
+  for (int k = 0; k < pgs.u_post.size(); ++k) {
+    du = std::max(du, std::abs(pgs.u_post[k] - stick.u_post[k]));
+    jump = std::max(jump, std::abs(stick.u_post[k] - stick.u_pre[k]));
+  }
+  EXPECT_LT(du, kPgsImpactSpeedTol * jump) << "jump " << jump;
+  // The PGS impulses account for the system's change of momentum (the locks are internal).
+  model.calcMomentum(a, p1, L1);
+  Vec2 J(0, 0);
+  for (const ContactForce2& f : pgs.impulse) J += Vec2(f.friction, f.normal);
+  EXPECT_NEAR((p1 - p0 - J).norm(), 0, kIdentityTol * (1 + p0.norm()));
+  // Both leave the arm and the grasp locked.
+  for (const SimTK::State* st : {&a, &b}) {
+    EXPECT_TRUE(model.isLocked(*st));
+    const auto u = model.getJointU(*st);
+    EXPECT_EQ(u[3], 0.0);
+    EXPECT_EQ(u[4], 0.0);
+    EXPECT_EQ(u[5], 0.0);
   }
 }
 
@@ -404,6 +463,118 @@ TEST(ForwardFalsifier, AFootImpulseThatPullsDownHops) {
   EXPECT_TRUE(has(r, "foot_hopped")) << outcomesOf(r);
 }
 
+// --- The whole rigid lift ---------------------------------------------------------------------
+// The same lift on SemiExplicitEulerTimeStepper: unilateral frictional point contacts, the PGS
+// lock impact, locked mobilizers after it (forward_simulation.h). Its cases mirror the
+// compliant ones.
+
+ForwardOptions rigidOptions() {
+  ForwardOptions o;
+  o.contact = ContactModel::rigid;
+  return o;
+}
+
+const ForwardResult& rigidPaperLift() {
+  static const ForwardResult r = [] {
+    ForwardOptions o = rigidOptions();
+    o.hold = 2.0;
+    return simulateForward(loadScenario(""), DesignMode::paper, o);
+  }();
+  return r;
+}
+
+ForwardResult shortRigidLift(Scenario s, DesignMode mode, double after_impact) {
+  ForwardOptions o = rigidOptions();
+  const WholeMotion w = simulateWholeMotion(s, mode, o.dt);
+  o.t_stop = w.design.finish_time / 2 + after_impact;
+  return simulateForward(s, mode, o);
+}
+
+// The paper's design on rigid contacts: lifted, upright, the foot neither hops nor slips beyond
+// its thresholds; the impact's unilateral solve released the box and kept the foot down.
+TEST(ForwardRigidLift, PaperDesignLiftsTheBox) {
+  const ForwardResult& r = rigidPaperLift();
+  EXPECT_EQ(r.contact, ContactModel::rigid);
+  EXPECT_TRUE(has(r, "lifted")) << outcomesOf(r);
+  EXPECT_FALSE(has(r, "foot_hopped") || has(r, "tumbled_forward") || has(r, "tumbled_backward") || has(r, "fell_back") ||
+               has(r, "tracking_failed"))
+      << outcomesOf(r);
+  EXPECT_LT(r.foot_lift_max, OutcomeThresholds::kHop);
+  EXPECT_LT(r.impact_residual, kPgsImpactResidual);
+  EXPECT_TRUE(r.impact_friction_cone_holds);
+  EXPECT_GT(r.impact_impulse[kHeel].normal + r.impact_impulse[kToe].normal, 0);
+  EXPECT_EQ(r.impact_impulse[kBoxNear].normal + r.impact_impulse[kBoxFar].normal, 0);
+  EXPECT_GT(r.box_rise, OutcomeThresholds::kLiftedFraction * r.plan_box_rise);
+}
+
+// Standing still on rigid contacts: over the 2 s hold, box in hand, the foot stays put.
+TEST(ForwardRigidLift, HoldingTheBoxTheFootStaysPutForTwoSeconds) {
+  const ForwardResult& r = rigidPaperLift();
+  const double t_hold = r.t_end - 2.0;
+  double x0 = NAN, drift = 0, lift = 0;
+  for (const ForwardSample& m : r.samples) {
+    if (m.t < t_hold - 1e-9) continue;
+    if (std::isnan(x0)) x0 = m.foot[0];
+    drift = std::max(drift, std::abs(m.foot[0] - x0));
+    lift = std::max({lift, m.height[kHeel], m.height[kToe]});
+  }
+  EXPECT_LE(drift, 0.1e-3);
+  EXPECT_LT(lift, OutcomeThresholds::kHop);
+  EXPECT_TRUE(r.at_rest);
+}
+
+// The light-limbed robot in the exact design on rigid contacts: lifted, no hop, no slip.
+TEST(ForwardRigidLift, LightLimbsExactDesignIsLiftedWithoutSlipOrHop) {
+  const ForwardResult r = simulateForward(loadScenario(std::string(DYNLIFT_SOURCE_DIR) + "/data/hrp2_box_light_limbs.toml"),
+                                          DesignMode::exact, rigidOptions());
+  EXPECT_TRUE(has(r, "lifted")) << outcomesOf(r);
+  EXPECT_EQ(r.outcomes.size(), 1u) << outcomesOf(r);
+  EXPECT_LT(r.foot_lift_max, OutcomeThresholds::kHop);
+  EXPECT_LT(r.foot_slip_max, OutcomeThresholds::kSlip);
+}
+
+TEST(ForwardRigidLift, TheSameScenarioGivesTheSameCsvBitForBit) {
+  const Scenario s = loadScenario("");
+  const std::string a = formatForwardCsv(shortRigidLift(s, DesignMode::paper, 0.05));
+  const std::string b = formatForwardCsv(shortRigidLift(s, DesignMode::paper, 0.05));
+  EXPECT_GT(a.size(), 10000u);
+  EXPECT_TRUE(a == b);
+}
+
+// Halving the stepper's step changes no outcome and moves the foot's lift and slip by less
+// than a tenth of their thresholds: the default step is converged, not tuned.
+TEST(ForwardRigidLift, HalvedStepChangesNoOutcome) {
+  const Scenario s = loadScenario("");
+  ForwardOptions o = rigidOptions();
+  const WholeMotion w = simulateWholeMotion(s, DesignMode::paper, o.dt);
+  o.t_stop = w.design.finish_time / 2 + 0.2;
+  const ForwardResult a = simulateForward(s, DesignMode::paper, o);
+  o.rigid_step /= 2;
+  const ForwardResult b = simulateForward(s, DesignMode::paper, o);
+  EXPECT_EQ(a.outcomes, b.outcomes);
+  EXPECT_EQ(b.steps, 2 * a.steps);
+  EXPECT_NEAR(a.foot_lift_max, b.foot_lift_max, 0.1 * OutcomeThresholds::kHop);
+  EXPECT_NEAR(a.foot_slip_max, b.foot_slip_max, 0.1 * OutcomeThresholds::kSlip);
+}
+
+TEST(ForwardRigidFalsifier, SlipperyFloorSlips) {
+  Scenario s = loadScenario("");
+  s.robot.mu_foot = 0.05;
+  const ForwardResult r = shortRigidLift(s, DesignMode::paper, 0.2);
+  EXPECT_TRUE(has(r, "foot_slipped")) << outcomesOf(r);
+}
+
+TEST(ForwardRigidFalsifier, NonPositiveStepIsRejectedNamingIt) {
+  ForwardOptions o = rigidOptions();
+  o.rigid_step = 0;
+  try {
+    simulateForward(loadScenario(""), DesignMode::paper, o);
+    FAIL() << "a zero rigid step was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("rigid time step = 0 s"), std::string::npos) << e.what();
+  }
+}
+
 TEST(StdoutSilencer, SwallowsLibraryPrintsAndRestores) {
   ::testing::internal::CaptureStdout();
   {
@@ -426,16 +597,21 @@ TEST(ForwardCli, BadControlGainIsRejectedNamingTheKey) {
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
-// The rigid path is not validated: it refuses with one line instead of printing its physics.
-TEST(ForwardCli, RigidContactIsRefusedUntilValidated) {
+// The rigid lift on the command line: its JSON summary alone on stdout (the stepper's DBG lines
+// silenced), its files written.
+TEST(ForwardCli, RigidContactRunsTheDefaultScenario) {
   const std::filesystem::path out = std::filesystem::temp_directory_path() / "dynlift_forward_rigid";
   std::filesystem::remove_all(out);
-  const testing::CommandResult r = testing::runDynlift("simulate --forward --contact rigid --out " + out.string());
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("rigid contact is not validated yet: use compliant"), std::string::npos) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_TRUE(r.out.empty());
-  EXPECT_FALSE(std::filesystem::exists(out));
+  const testing::CommandResult r = testing::runDynlift("simulate --forward --contact rigid --json --out " + out.string());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.find("DBG"), std::string::npos);
+  ASSERT_FALSE(r.out.empty());
+  EXPECT_EQ(r.out.front(), '{');
+  EXPECT_NE(r.out.find("\"contact\": \"rigid\""), std::string::npos) << r.out.substr(0, 400);
+  EXPECT_NE(r.out.find("\"lifted\""), std::string::npos) << r.out.substr(0, 400);
+  EXPECT_TRUE(std::filesystem::exists(out / "forward.csv"));
+  EXPECT_TRUE(std::filesystem::exists(out / "forward_summary.json"));
+  std::filesystem::remove_all(out);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include <Eigen/Dense>
 
+#include "solver/forward/stdout_silencer.h"
 #include "solver/impact/plastic_impact.h"
 #include "solver/models/planar_body.h"
 
@@ -244,7 +245,7 @@ void ForwardModel::engageLock(SimTK::State& s) const {
 }
 
 bool ForwardModel::isLocked(const SimTK::State& s) const {
-  return !locks_[0].isDisabled(s) || lock_force_->get(s)[0] != 0;
+  return !locks_[0].isDisabled(s) || upper_arm_.isLocked(s) || lock_force_->get(s)[0] != 0;
 }
 
 ForwardModel::LockImpact ForwardModel::applyLockImpact(SimTK::State& s, bool hold_foot, double contact_tol) const {
@@ -307,7 +308,143 @@ ForwardModel::LockImpact ForwardModel::applyLockImpact(SimTK::State& s, bool hol
   }
   system_.realizeModel(s);
   s.updU() = out.u_post;
+  holdLock(s);
+  return out;
+}
+
+void ForwardModel::holdLock(SimTK::State& s) const {
+  // SemiExplicitEulerTimeStepper hands its impulse solver no bilateral constraint: it would
+  // let the ConstantSpeed locks drift (measured: the lock rates left 0 by 0.05 rad/s in the
+  // first 1 ms step). A locked mobilizer is prescribed motion, which its M⁻¹ and tree
+  // operators respect.
+  const SimTK::Vector u = s.getU();
+  for (const SimTK::Constraint& c : locks_) c.disable(s);
+  system_.realizeModel(s);
+  s.updU() = u;
+  for (int k = 3; k < 6; ++k) {
+    joint(k).setOneU(s, 0, 0.0);  // the impact left them at rounding (sticking solve) or at the PGS tolerance
+    joint(k).lockAt(s, 0.0, SimTK::Motion::Velocity);
+  }
   system_.realize(s, SimTK::Stage::Velocity);
+}
+
+ForwardModel::LockImpact ForwardModel::applyUnilateralLockImpact(SimTK::State& s, double contact_tol,
+                                                                  double transition_velocity) const {
+  LockImpact out;
+  system_.realize(s, SimTK::Stage::Position);
+  const auto height = calcContactHeights(s);
+  // The stepper's own contacts, enabled as its step enables the proximal ones.
+  for (int i = 0; i < kNumContacts; ++i) {
+    const SimTK::UnilateralContact& uc = matter_.getUnilateralContact(SimTK::UnilateralContactIndex(i));
+    out.active[i] = height[i] <= contact_tol;
+    if (out.active[i]) {
+      uc.setInstanceParameter(s, uc.getPositionInfo(s));
+      uc.enable(s);
+    } else {
+      uc.disable(s);
+    }
+  }
+  for (const SimTK::Constraint& c : locks_) c.enable(s);
+  system_.realizeModel(s);
+  system_.realize(s, SimTK::Stage::Velocity);
+  out.u_pre = s.getU();
+  const SimTK::Vector verr0 = s.getUErr();
+  const int m = verr0.size();
+  SimTK::Matrix A;
+  matter_.calcProjectedMInv(s, A);
+
+  SimTK::Array_<SimTK::MultiplierIndex> participating;
+  SimTK::Array_<SimTK::ImpulseSolver::UncondRT> unconditional;
+  for (const SimTK::Constraint& c : locks_) {
+    int mp, mv, ma;
+    c.getNumConstraintEquationsInUse(s, mp, mv, ma);
+    SimTK::MultiplierIndex px, vx, ax;
+    c.getIndexOfMultipliersInUse(s, px, vx, ax);
+    SimTK::ImpulseSolver::UncondRT rt;
+    rt.m_constraint = c.getConstraintIndex();
+    for (int k = 0; k < mv; ++k) rt.m_mults.push_back(SimTK::MultiplierIndex(vx + k));
+    for (const SimTK::MultiplierIndex mx : rt.m_mults) participating.push_back(mx);
+    unconditional.push_back(rt);
+  }
+  SimTK::Array_<SimTK::ImpulseSolver::UniContactRT> contacts;
+  std::array<int, kNumContacts> rt_of{-1, -1, -1, -1};
+  for (int i = 0; i < kNumContacts; ++i) {
+    if (!out.active[i]) continue;
+    const SimTK::UnilateralContact& uc = matter_.getUnilateralContact(SimTK::UnilateralContactIndex(i));
+    SimTK::ImpulseSolver::UniContactRT rt;
+    rt.m_ucx = SimTK::UnilateralContactIndex(i);
+    rt.m_Nk = uc.getContactMultiplierIndex(s);
+    rt.m_sign = uc.getSignConvention();
+    rt.m_Fk.resize(2);
+    uc.getFrictionMultiplierIndices(s, rt.m_Fk[0], rt.m_Fk[1]);
+    const double slip = std::hypot(verr0[rt.m_Fk[0]], verr0[rt.m_Fk[1]]);
+    rt.m_effMu = uc.calcEffectiveCOF(s, transition_velocity, slip);
+    rt.m_effCOR = 0;  // plastic
+    rt.m_slipVel = SimTK::Vec2(0);
+    rt.m_slipMag = 0;
+    rt.m_type = SimTK::ImpulseSolver::Participating;
+    participating.push_back(rt.m_Nk);
+    participating.push_back(rt.m_Fk[0]);
+    participating.push_back(rt.m_Fk[1]);
+    rt_of[i] = static_cast<int>(contacts.size());
+    contacts.push_back(rt);
+  }
+  SimTK::PGSImpulseSolver pgs(transition_velocity);
+  pgs.setConvergenceTol(kLockImpactPgsTol);
+  pgs.setMaxIterations(kLockImpactPgsIterations);
+  SimTK::Array_<SimTK::ImpulseSolver::UniSpeedRT> no_speed;
+  SimTK::Array_<SimTK::ImpulseSolver::BoundedRT> no_bounded;
+  SimTK::Array_<SimTK::ImpulseSolver::ConstraintLtdFrictionRT> no_cons_ltd;
+  SimTK::Array_<SimTK::ImpulseSolver::StateLtdFrictionRT> no_state_ltd;
+  SimTK::Vector D(m, 0.0), pi_expand(m, 0.0), verr = verr0, no_applied, pi(m, 0.0);
+  const StdoutSilencer quiet;  // the solver's DBG lines (Simbody built without NDEBUG)
+  out.solver_converged = pgs.solve(0, participating, A, D, SimTK::Array_<SimTK::MultiplierIndex>(), pi_expand, verr,
+                                   no_applied, pi, unconditional, contacts, no_speed, no_bounded, no_cons_ltd, no_state_ltd);
+  // Each contact's impulse on its body from its own rows of the generalized impulse −Gᵀπ:
+  // the station Jacobian's least-squares inverse (friction acts at the contact point).
+  for (int i = 0; i < kNumContacts; ++i) {
+    out.impulse[i] = {};
+    if (rt_of[i] < 0) continue;
+    const SimTK::ImpulseSolver::UniContactRT& rt = contacts[rt_of[i]];
+    SimTK::Vector pi_i(m, 0.0), g;
+    for (const SimTK::MultiplierIndex mx : {rt.m_Nk, rt.m_Fk[0], rt.m_Fk[1]}) pi_i[mx] = -pi[mx];
+    matter_.multiplyByGTranspose(s, pi_i, g);
+    SimTK::Matrix JS;
+    matter_.calcStationJacobian(s, contactBody(i).getMobilizedBodyIndex(), station_[i], JS);
+    Eigen::MatrixXd J(s.getNU(), 2);
+    Eigen::VectorXd b(s.getNU());
+    for (int j = 0; j < s.getNU(); ++j) J(j, 0) = JS(0, j), J(j, 1) = JS(1, j), b[j] = g[j];
+    const Eigen::Vector2d f = J.completeOrthogonalDecomposition().solve(b);
+    out.impulse[i] = {f[1], f[0]};
+    out.active[i] = rt.m_contactCond == SimTK::ImpulseSolver::UniActive;
+  }
+  SimTK::Vector gen, du;
+  matter_.multiplyByGTranspose(s, -pi, gen);
+  matter_.multiplyByMInv(s, gen, du);
+  s.updU() = out.u_pre + du;
+  system_.realize(s, SimTK::Stage::Velocity);
+  // What the solve left: the locks' and the held contacts' velocity errors.
+  out.residual = 0;
+  for (const SimTK::ImpulseSolver::UncondRT& rt : unconditional)
+    for (const SimTK::MultiplierIndex mx : rt.m_mults) out.residual = std::max(out.residual, std::abs(s.getUErr()[mx]));
+  for (const SimTK::ImpulseSolver::UniContactRT& rt : contacts)
+    if (rt.m_contactCond == SimTK::ImpulseSolver::UniActive) {
+      out.residual = std::max(out.residual, std::abs(s.getUErr()[rt.m_Nk]));
+      if (rt.m_frictionCond == SimTK::ImpulseSolver::Rolling)
+        for (const SimTK::MultiplierIndex mx : rt.m_Fk) out.residual = std::max(out.residual, std::abs(s.getUErr()[mx]));
+    }
+  out.friction_cone_holds = true;
+  for (int i = 0; i < kNumContacts; ++i) {
+    const double mu = i < 2 ? s_.robot.mu_foot : s_.object.mu;
+    if (std::abs(out.impulse[i].friction) > mu * out.impulse[i].normal + 1e-12) out.friction_cone_holds = false;
+  }
+  out.u_post = s.getU();
+  // The stepper enables its proximal contacts itself at its next step.
+  for (int i = 0; i < kNumContacts; ++i) matter_.getUnilateralContact(SimTK::UnilateralContactIndex(i)).disable(s);
+  system_.realizeModel(s);
+  s.updU() = out.u_post;
+  holdLock(s);
+  out.u_post = s.getU();
   return out;
 }
 

@@ -22,10 +22,11 @@
 ///   friction with transition velocity \f$v_t\f$; the lock is a stiff damped joint stop
 ///   \f$\tau = -k (q - q_{lock}) - c\,\dot q\f$ on J5, J6 and the grasp, engaged at t_f/2.
 /// - *rigid*: Simbody's PointPlaneContact (unilateral, Coulomb, restitution 0), advanced by
-///   SemiExplicitEulerTimeStepper with the PGS impulse solver; the lock is ConstantSpeed 0 on
-///   J5, J6 and the grasp, with the plastic impact of applyLockImpact(). Not validated for the
-///   lift (the controlled robot falls within a second on this stepper): `simulate --forward`
-///   refuses it; the lock impact's identities are tested.
+///   SemiExplicitEulerTimeStepper with the PGS impulse solver. The lock's plastic impact
+///   (applyUnilateralLockImpact()) is one PGS solve of ConstantSpeed 0 on J5, J6 and the grasp
+///   (unconditional) with the stepper's own contacts near the floor (unilateral, frictional:
+///   each holds, slides or releases); after it the three mobilizers are locked (holdLock()),
+///   since the stepper passes no bilateral constraint to its impulse solver.
 ///
 /// The foot: mass legs.foot_mass, CoM at (0, ankle_height/2), inertia of a uniform block
 /// \f$m (L^2 + h^2)/12\f$ with L = toe − heel, h = ankle_height (*assumed*: the scenario gives
@@ -47,7 +48,7 @@ namespace dynlift {
 /// How the floor contacts and the arm lock are modelled (see the file comment).
 enum class ContactModel {
   compliant,  ///< Hunt–Crossley spheres and a stiff damped joint stop: the validated lift model
-  rigid       ///< PointPlaneContact and ConstantSpeed locks with a plastic impact: not validated for the lift
+  rigid       ///< PointPlaneContact on the time-stepper, a PGS plastic lock impact, then locked mobilizers
 };
 /// @param model the contact model.
 /// @return its name as the summary writes it: "compliant" or "rigid".
@@ -74,6 +75,12 @@ enum ContactPoint {
 };
 /// Number of contact points (the size of every per-contact array).
 constexpr int kNumContacts = 4;
+/// PGS convergence of the lock impact: the RMS of the enforced rows' velocity error [m/s, rad/s].
+/// Far below the stepper's own 1e-6 (its per-step solve), so the impact's identities hold to
+/// rounding of the momenta (the test's 1e-9), yet reachable in a few hundred sweeps.
+constexpr double kLockImpactPgsTol = 1e-12;
+/// PGS sweeps allowed for the lock impact (reported through LockImpact::solver_converged).
+constexpr int kLockImpactPgsIterations = 100000;
 /// The five actuated joints J1, J2, J3, J5, J6 and the grasp pin, in this order everywhere.
 constexpr int kNumActuated = 5;
 
@@ -135,29 +142,45 @@ class ForwardModel {
   void setJointLaw(JointLaw law) const;
 
   /// Engages the arm lock (J5, J6, grasp) at the present joint angles: the compliant joint stop,
-  /// or the rigid ConstantSpeed constraints (then call applyLockImpact()).
+  /// or the rigid ConstantSpeed constraints (then call applyUnilateralLockImpact() or
+  /// applyLockImpact(), which leave the mobilizers locked).
   /// @param s the state to lock; its Stage::Model is invalidated for the rigid model.
   void engageLock(SimTK::State& s) const;
   /// @param s the state.
   /// @return whether engageLock() has engaged the arm lock in `s`.
   bool isLocked(const SimTK::State& s) const;
 
-  /// The rigid lock's plastic impact with the floor contacts included: the enabled constraints
-  /// are the three locks and, for every contact point within `contact_tol` of the floor, a
-  /// sticking contact (PointInPlane normal, NoSlip1D tangential). A contact whose normal
-  /// impulse would pull is dropped and the impulse solved again (largest pull first).
-  /// Each solve is Simbody's: solveForConstraintImpulses, multiplyByGTranspose, multiplyByMInv.
+  /// The rigid lock's plastic impact, as applyUnilateralLockImpact() or applyLockImpact() found it.
   struct LockImpact {
     std::array<ContactForce2, kNumContacts> impulse;  ///< floor impulse on each body [N s]
-    std::array<bool, kNumContacts> active{};  ///< the contact took part in the final solve
-    bool friction_cone_holds = true;  ///< |λ_t| ≤ μ λ_n at every active contact
-    double kkt_max_difference = 0;    ///< against a dense KKT solve from calcM, calcG
+    std::array<bool, kNumContacts> active{};  ///< the contact carries impulse (held or slid)
+    bool friction_cone_holds = true;  ///< |λ_t| ≤ μ λ_n at every contact
+    double kkt_max_difference = 0;    ///< sticking solve: against a dense KKT solve from calcM, calcG; PGS: 0
+    double residual = 0;              ///< PGS: max velocity error left on the locks and held contacts; sticking: 0
+    bool solver_converged = true;     ///< PGS: reached kLockImpactPgsTol; sticking: true
     SimTK::Vector u_pre;   ///< generalized speeds before the impact
     SimTK::Vector u_post;  ///< generalized speeds after the impact
   };
-  /// Applies the rigid lock's plastic impact (see LockImpact) to the state's speeds.
+  /// The rigid lock's plastic impact through the time-stepper's impulse solver: one PGS solve
+  /// (Simbody's PGSImpulseSolver, as SemiExplicitEulerTimeStepper uses it) of
+  /// \f$G M^{-1} G^T \pi = G u^-\f$ with the three locks unconditional and every PointPlaneContact
+  /// within `contact_tol` of the floor unilateral with Coulomb friction (μ_foot or μ_obj,
+  /// restitution 0): the solver decides which contacts hold, slide or release; then
+  /// \f$u^+ = u^- - M^{-1} G^T \pi\f$ and the mobilizers are locked (holdLock()).
+  /// @param s the state, after engageLock() on the rigid model with contacts; left with the
+  ///        post-impact speeds and locked mobilizers, realized through Stage::Velocity.
+  /// @param contact_tol a contact point at most this high above the floor takes part [m].
+  /// @param transition_velocity the solver's rolling-to-sliding speed, the stepper's [m/s].
+  /// @return the impulses, the contacts that carry impulse, the residual and convergence.
+  LockImpact applyUnilateralLockImpact(SimTK::State& s, double contact_tol, double transition_velocity) const;
+  /// The rigid lock's plastic impact with sticking contacts, the reference for
+  /// applyUnilateralLockImpact(): the enabled constraints are the three locks and, for every
+  /// contact point within `contact_tol` of the floor, a sticking contact (PointInPlane normal,
+  /// NoSlip1D tangential). A contact whose normal impulse would pull is dropped and the impulse
+  /// solved again (largest pull first); friction is checked, not enforced. Each solve is
+  /// Simbody's: solveForConstraintImpulses, multiplyByGTranspose, multiplyByMInv.
   /// @param s the state, after engageLock() on the rigid model; left with the post-impact
-  ///        speeds, realized through Stage::Velocity.
+  ///        speeds and locked mobilizers, realized through Stage::Velocity.
   /// @param hold_foot keep the foot's contacts as bilateral (the comparison with a held foot).
   /// @param contact_tol a contact point at most this high above the floor takes part [m].
   /// @return the impulses, the active set and the checks.
@@ -243,6 +266,8 @@ class ForwardModel {
   double radius_ = 0;                               // sphere radius (0 for rigid)
   double box_inertia_ = 0;
   const SimTK::MobilizedBody& contactBody(int i) const;
+  // After a rigid lock impact: the ConstantSpeed locks off, J5, J6 and the grasp locked at u = 0.
+  void holdLock(SimTK::State& s) const;
   const SimTK::MobilizedBody& joint(int i) const;
 };
 

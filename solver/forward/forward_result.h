@@ -66,6 +66,7 @@ struct ForwardResult {
   double dt;           ///< sample spacing [s]
   double step;         ///< rigid: the stepper's step; compliant: the integrator's accuracy-controlled steps' mean [s]
   int steps = 0;       ///< integrator or stepper steps
+  int impulse_solver_failures = 0;  ///< rigid: stepper PGS solves that stopped at kRigidPgsIterations; compliant: 0
   double t_impact;     ///< the arm lock's time t_f/2 [s]
   double t_end;        ///< where the run stopped: the end of the hold, t_stop or a runaway [s]
   double box_inertia;  ///< what the model used [kg m²]
@@ -100,7 +101,7 @@ struct ForwardResult {
   // The impact (rigid: the explicit plastic impulse; compliant: over the lock's first 50 ms).
   std::array<ContactForce2, kNumContacts> impact_impulse{};  ///< the floor's impulse on each body [N s]
   bool impact_friction_cone_holds = true;  ///< rigid: LockImpact::friction_cone_holds; compliant: not checked, true
-  double impact_kkt_difference = 0;        ///< rigid: LockImpact::kkt_max_difference; compliant: 0
+  double impact_residual = 0;              ///< rigid: LockImpact::residual of the PGS impact [m/s, rad/s]; compliant: 0
   // The prescribed plan (simulateWholeMotion) for comparison.
   double plan_final_angle = 0;     ///< the plan's final θ_A [rad]
   double plan_foot_impulse_x = 0;  ///< the plan's floor impulse on the robot at the impact, x [N s]

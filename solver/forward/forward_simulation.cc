@@ -17,9 +17,33 @@ namespace dynlift {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-// A contact point this close to the floor takes part in the rigid impact and force recovery;
-// the stepper's own position projection keeps resting contacts within ~1e-9 m.
-constexpr double kContactTol = 1e-5;
+// A contact point this close to the floor takes part in the rigid impact and force recovery:
+// ten times the stepper's proximity band, so that a contact the stepper held in any step of a
+// sample spacing is included (its position projection keeps resting contacts within ~1e-9 m).
+constexpr double kContactTol = 10 * kRigidProximity;
+
+// SemiExplicitEulerTimeStepper's PGS solver, counting the solves that stop at the iteration
+// limit before reaching the tolerance.
+class CountingPgs : public SimTK::PGSImpulseSolver {
+ public:
+  CountingPgs() : SimTK::PGSImpulseSolver(2 * kRigidProximity) {
+    setConvergenceTol(kRigidPgsTol);
+    setMaxIterations(kRigidPgsIterations);
+  }
+  bool solve(int phase, const SimTK::Array_<SimTK::MultiplierIndex>& participating, const SimTK::Matrix& A,
+             const SimTK::Vector& D, const SimTK::Array_<SimTK::MultiplierIndex>& expanding, SimTK::Vector& piExpand,
+             SimTK::Vector& verrStart, SimTK::Vector& verrApplied, SimTK::Vector& pi, SimTK::Array_<UncondRT>& unconditional,
+             SimTK::Array_<UniContactRT>& uniContact, SimTK::Array_<UniSpeedRT>& uniSpeed, SimTK::Array_<BoundedRT>& bounded,
+             SimTK::Array_<ConstraintLtdFrictionRT>& consLtdFriction,
+             SimTK::Array_<StateLtdFrictionRT>& stateLtdFriction) const override {
+    const bool converged =
+        SimTK::PGSImpulseSolver::solve(phase, participating, A, D, expanding, piExpand, verrStart, verrApplied, pi, unconditional,
+                                       uniContact, uniSpeed, bounded, consLtdFriction, stateLtdFriction);
+    if (!converged) ++failures;
+    return converged;
+  }
+  mutable int failures = 0;
+};
 // Beyond this the robot has left the floor or fallen: the run stops (and is classified).
 constexpr double kRunaway = 0.3;
 // Before t = 0 the controller holds the initial pose while the contacts take up the load (the
@@ -69,6 +93,8 @@ ForwardResult simulateForward(const Scenario& s_in, DesignMode mode, const Forwa
   if (!(o.dt > 0 && o.dt <= 0.01))
     throw InputError("sample spacing dt = " + fmt(o.dt) + " s: must be in (0, 0.01] s for the forward simulation",
                      "sample spacing dt");
+  if (o.contact == ContactModel::rigid && !(o.rigid_step > 0))
+    throw InputError("rigid time step = " + fmt(o.rigid_step) + " s: must be positive", "rigid time step");
   // The forward box turns in the hand before the impact: it needs an inertia (forward_model.h).
   Scenario s = s_in;
   s.object.inertia = forwardBoxInertia(s_in);
@@ -107,6 +133,7 @@ ForwardResult simulateForward(const Scenario& s_in, DesignMode mode, const Forwa
   const bool rigid = o.contact == ContactModel::rigid;
   std::unique_ptr<SimTK::Integrator> integ;
   std::unique_ptr<SimTK::SemiExplicitEulerTimeStepper> stepper;
+  const CountingPgs* pgs = nullptr;
   // The rigid stepper prints ~300 DBG lines per step on stdout (Simbody built without NDEBUG).
   std::unique_ptr<StdoutSilencer> quiet;
   if (rigid) {
@@ -114,6 +141,10 @@ ForwardResult simulateForward(const Scenario& s_in, DesignMode mode, const Forwa
     stepper = std::make_unique<SimTK::SemiExplicitEulerTimeStepper>(sys);
     stepper->setImpulseSolverType(SimTK::SemiExplicitEulerTimeStepper::PGS);
     stepper->setRestitutionModel(SimTK::SemiExplicitEulerTimeStepper::NoRestitution);
+    stepper->setConstraintTolerance(kRigidProximity);
+    auto* solver = new CountingPgs;
+    pgs = solver;
+    stepper->setImpulseSolver(solver);  // the stepper owns it
     stepper->initialize(init);
   } else {
     // Implicit BDF: the Stribeck friction's sticking slope μN/v_t and the stiff arm lock make
@@ -163,10 +194,14 @@ ForwardResult simulateForward(const Scenario& s_in, DesignMode mode, const Forwa
       model.engageLock(st);
       if (!rigid) integ->reinitialize(SimTK::Stage::Instance, false);
       if (rigid) {
-        const ForwardModel::LockImpact imp = model.applyLockImpact(st, false, kContactTol);
+        const ForwardModel::LockImpact imp =
+            model.applyUnilateralLockImpact(st, kContactTol, stepper->getDefaultFrictionTransitionVelocityInUse());
+        if (!imp.solver_converged)
+          throw std::runtime_error("forward simulation: the lock impact's impulse solver did not converge (residual " +
+                                   fmt(imp.residual) + ")");
         r.impact_impulse = imp.impulse;
         r.impact_friction_cone_holds = imp.friction_cone_holds;
-        r.impact_kkt_difference = imp.kkt_max_difference;
+        r.impact_residual = imp.residual;
       }
       locked = true;
     }
@@ -175,8 +210,9 @@ ForwardResult simulateForward(const Scenario& s_in, DesignMode mode, const Forwa
     std::array<ContactForce2, kNumContacts> f{};
     if (rigid) {
       const SimTK::State s0 = st;
-      for (int j = 1; j <= o.rigid_substeps; ++j) stepper->stepTo(t + (tn - t) * j / o.rigid_substeps);
-      r.steps += o.rigid_substeps;
+      const int n = std::max(1, static_cast<int>(std::ceil((tn - t) / o.rigid_step - 1e-9)));
+      for (int j = 1; j <= n; ++j) stepper->stepTo(t + (tn - t) * j / n);
+      r.steps += n;
       f = model.calcRigidForces(s0, stepper->getState().getU(), tn - t, kContactTol);
     } else {
       // After a reinitialize the first call only reports the start of a continuous interval.
@@ -195,7 +231,8 @@ ForwardResult simulateForward(const Scenario& s_in, DesignMode mode, const Forwa
   if (!rigid) r.steps = integ->getNumStepsTaken();
   quiet.reset();
   r.t_end = t;
-  r.step = rigid ? o.dt / o.rigid_substeps : (r.steps > 0 ? t / r.steps : 0);
+  r.step = rigid ? (t + kSettle) / r.steps : (r.steps > 0 ? t / r.steps : 0);
+  if (rigid) r.impulse_solver_failures = pgs->failures;
 
   // --- Measures --------------------------------------------------------------------------------
   const ForwardSample& first = r.samples.front();

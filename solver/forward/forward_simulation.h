@@ -12,7 +12,12 @@
 ///   contact.accuracy, stopping at every tick (no interpolation). The system is stiff (the
 ///   Stribeck friction's sticking slope μN/v_t, the arm lock): an explicit Runge–Kutta–Merson
 ///   gives the same lift in about ten times the steps;
-/// - rigid: SemiExplicitEulerTimeStepper (PGS, restitution 0) at a fixed step dt/substeps.
+/// - rigid: SemiExplicitEulerTimeStepper (PGS, restitution 0, contacts proximal within
+///   kRigidProximity) at a fixed step of at most rigid_step. The step is set by the controller,
+///   not by the contacts: the stepper evaluates the torque once per step, and the loop through
+///   the light free foot (when it lifts at the impact) diverges at 4e-5 s (measured: the paper
+///   design hops and tumbles at 1e-3, 1e-4 and 4e-5 s, is lifted at 2e-5 s and 1e-5 s, whose
+///   foot lift and slip differ by 0.6 µm and 0.3 µm).
 
 #include "model/closed_form.h"
 #include "model/scenario.h"
@@ -20,11 +25,25 @@
 
 namespace dynlift {
 
+/// The rigid stepper's proximity band (its constraint tolerance) [m]: a contact point at most
+/// this high takes part in the step. The stepper enforces a proximal contact at velocity level,
+/// so a point that enters the band hovers up to this high; its default, 1e-3 m, held the paper
+/// design's foot 0.3 mm above the floor for the whole hold.
+constexpr double kRigidProximity = 1e-6;
+/// The rigid stepper's PGS convergence: the RMS velocity error of the enforced contact rows
+/// [m/s]. Its default, 1e-6 m/s, let the light-limbed robot's toe creep out of the proximity
+/// band before its impact (0.9 µm in 0.35 s) and lose its support; at 1e-9 m/s a 3 s run
+/// drifts by nanometres.
+constexpr double kRigidPgsTol = 1e-9;
+/// PGS sweeps per solve allowed to the rigid stepper (ForwardResult::impulse_solver_failures
+/// counts the solves that stop here).
+constexpr int kRigidPgsIterations = 1000;
+
 /// How simulateForward() runs the lift.
 struct ForwardOptions {
   ContactModel contact = ContactModel::compliant;  ///< floor contact and arm lock model
   double dt = 1e-3;       ///< sample spacing [s]
-  int rigid_substeps = 1; ///< stepper steps per control period (rigid)
+  double rigid_step = 2e-5; ///< the stepper's largest step (rigid) [s]; each sample spacing takes ⌈dt / rigid_step⌉ equal steps
   double hold = 1.0;      ///< hold after the plan ends [s]
   bool controller = true; ///< false: zero torques (passive tests)
   double t_stop = 1e9;    ///< stop the run here if it comes before the end of the hold [s] (shortened runs)
@@ -36,7 +55,7 @@ struct ForwardOptions {
 /// @param options contact model, sample spacing, hold and stop time.
 /// @return the samples, the measures and the outcome classes.
 /// @throws InputError as simulateWholeMotion, when the scenario has no [legs], [torso] and
-///         [arms], or for dt outside (0, 0.01] s.
+///         [arms], for dt outside (0, 0.01] s, or (rigid) for a rigid_step that is not positive.
 /// @throws std::runtime_error when the compliant integrator stops before the end.
 ForwardResult simulateForward(const Scenario& s, DesignMode mode, const ForwardOptions& options);
 

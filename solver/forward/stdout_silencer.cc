@@ -15,9 +15,13 @@ StdoutSilencer::StdoutSilencer() {
   const int null_fd = ::open("/dev/null", O_WRONLY);
   if (saved_ >= 0 && null_fd >= 0) ::dup2(null_fd, 1);
   if (null_fd >= 0) ::close(null_fd);
+  // A failed C++ stream formats nothing: the library's `cout << Vector` lines cost no time.
+  saved_state_ = std::cout.rdstate();
+  std::cout.setstate(std::ios::badbit);
 }
 
 StdoutSilencer::~StdoutSilencer() {
+  std::cout.clear(saved_state_);
   std::cout.flush();
   std::fflush(stdout);
   if (saved_ >= 0) {

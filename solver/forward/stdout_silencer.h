@@ -6,6 +6,8 @@
 /// flushed before the switch and before the restore. Not thread-safe: it silences the whole
 /// process's stdout (the forward simulation runs on one thread).
 
+#include <ios>
+
 namespace dynlift {
 
 /// Points file descriptor 1 at /dev/null for its lifetime (RAII; see the file comment).
@@ -21,6 +23,7 @@ class StdoutSilencer {
 
  private:
   int saved_ = -1;
+  std::ios::iostate saved_state_ = std::ios::goodbit;
 };
 
 }  // namespace dynlift

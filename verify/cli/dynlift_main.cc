@@ -120,12 +120,8 @@ int runSimulate(const CommonOptions& o, const SimulateOptions& so) {
     dynlift::StagingFolder::checkTarget(so.out_dir, dynlift::StagingFolder::Commit::merge);
     // Everything is computed and checked before anything is written: a rejected input leaves no file.
     if (so.forward) {
-      // The rigid path (SemiExplicitEulerTimeStepper) loses the robot within a second: refuse it
-      // rather than print unvalidated physics.
-      if (so.contact == "rigid")
-        throw dynlift::InputError("--contact rigid: rigid contact is not validated yet: use compliant");
       dynlift::ForwardOptions fo;
-      fo.contact = dynlift::ContactModel::compliant;
+      fo.contact = so.contact == "rigid" ? dynlift::ContactModel::rigid : dynlift::ContactModel::compliant;
       fo.dt = so.dt;
       const dynlift::ForwardResult r = dynlift::simulateForward(s, mode, fo);
       const std::string summary = dynlift::checkedJson(dynlift::summarize(r), "forward_summary.json");
