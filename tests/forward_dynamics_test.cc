@@ -492,7 +492,7 @@ ForwardResult shortRigidLift(Scenario s, DesignMode mode, double after_impact) {
 
 // The paper's design on rigid contacts: lifted, upright, the foot neither hops nor slips beyond
 // its thresholds; the impact's unilateral solve released the box and kept the foot down.
-TEST(ForwardRigidLift, PaperDesignLiftsTheBox) {
+TEST(ForwardRigidLift, PaperDesignLiftsTheBoxAndTheFootStaysPutThroughTheHold) {
   const ForwardResult& r = rigidPaperLift();
   EXPECT_EQ(r.contact, ContactModel::rigid);
   EXPECT_TRUE(has(r, "lifted")) << outcomesOf(r);
@@ -505,11 +505,10 @@ TEST(ForwardRigidLift, PaperDesignLiftsTheBox) {
   EXPECT_GT(r.impact_impulse[kHeel].normal + r.impact_impulse[kToe].normal, 0);
   EXPECT_EQ(r.impact_impulse[kBoxNear].normal + r.impact_impulse[kBoxFar].normal, 0);
   EXPECT_GT(r.box_rise, OutcomeThresholds::kLiftedFraction * r.plan_box_rise);
-}
+  EXPECT_EQ(r.impulse_solver_failures, 0);
 
-// Standing still on rigid contacts: over the 2 s hold, box in hand, the foot stays put.
-TEST(ForwardRigidLift, HoldingTheBoxTheFootStaysPutForTwoSeconds) {
-  const ForwardResult& r = rigidPaperLift();
+  // Standing still: over the 2 s hold, box in hand, the foot stays put. (One run for the
+  // checks of this test: it costs 160 k steps.)
   const double t_hold = r.t_end - 2.0;
   double x0 = NAN, drift = 0, lift = 0;
   for (const ForwardSample& m : r.samples) {
@@ -521,6 +520,12 @@ TEST(ForwardRigidLift, HoldingTheBoxTheFootStaysPutForTwoSeconds) {
   EXPECT_LE(drift, 0.1e-3);
   EXPECT_LT(lift, OutcomeThresholds::kHop);
   EXPECT_TRUE(r.at_rest);
+
+  // The explicit controller's step bound against what the stepper does: this lift holds at the
+  // default 2e-5 s step and hops and tumbles at 4e-5 s (measured, forward_simulation.h), so the
+  // bound must lie between them.
+  EXPECT_GT(r.rigid_step_bound, rigidOptions().rigid_step);
+  EXPECT_LT(r.rigid_step_bound, 2 * rigidOptions().rigid_step);
 }
 
 // The light-limbed robot in the exact design on rigid contacts: lifted, no hop, no slip.
@@ -562,6 +567,19 @@ TEST(ForwardRigidFalsifier, SlipperyFloorSlips) {
   s.robot.mu_foot = 0.05;
   const ForwardResult r = shortRigidLift(s, DesignMode::paper, 0.2);
   EXPECT_TRUE(has(r, "foot_slipped")) << outcomesOf(r);
+}
+
+// The light-limbed robot's 0.28 g foot: in `paper` it leaves the floor at the impact, where
+// the step bound is ~2e-9 s; the run stops instead of reporting the divergence as a tumble.
+TEST(ForwardRigidFalsifier, AFreeFootBeyondTheStepBoundStopsTheRun) {
+  const Scenario s = loadScenario(std::string(DYNLIFT_SOURCE_DIR) + "/data/hrp2_box_light_limbs.toml");
+  try {
+    shortRigidLift(s, DesignMode::paper, 0.05);
+    FAIL() << "the diverging run was reported";
+  } catch (const NumericalError& e) {
+    EXPECT_NE(std::string(e.what()).find("the foot left the floor"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("control.kd"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ForwardRigidFalsifier, NonPositiveStepIsRejectedNamingIt) {

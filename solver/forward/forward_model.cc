@@ -448,6 +448,36 @@ ForwardModel::LockImpact ForwardModel::applyUnilateralLockImpact(SimTK::State& s
   return out;
 }
 
+double ForwardModel::calcFreeFootStepBound(const SimTK::State& s, double kd) const {
+  system_.realize(s, SimTK::Stage::Position);
+  SimTK::Matrix M;
+  matter_.calcM(s, M);
+  // Mobilities: the actuated joints that are not locked (r), the free grasp pin (o), the foot (f).
+  std::vector<int> r, o, f;
+  for (int k = 0; k < 6; ++k) {
+    if (joint(k).isLocked(s)) continue;  // prescribed: no row in the dynamics
+    (k < kNumActuated ? r : o).push_back(joint(k).getFirstUIndex(s));
+  }
+  for (int k = 0; k < 3; ++k) f.push_back(foot_.getFirstUIndex(s) + k);
+  // The joints' effective inertia with the rest of the system eliminated (a Schur complement).
+  auto effective = [&](const std::vector<int>& eliminated) {
+    const int nr = static_cast<int>(r.size()), ne = static_cast<int>(eliminated.size());
+    Eigen::MatrixXd Mrr(nr, nr), Mre(nr, ne), Mee(ne, ne);
+    for (int i = 0; i < nr; ++i) {
+      for (int j = 0; j < nr; ++j) Mrr(i, j) = M(r[i], r[j]);
+      for (int j = 0; j < ne; ++j) Mre(i, j) = M(r[i], eliminated[j]);
+    }
+    for (int i = 0; i < ne; ++i)
+      for (int j = 0; j < ne; ++j) Mee(i, j) = M(eliminated[i], eliminated[j]);
+    return Eigen::MatrixXd(ne ? Mrr - Mre * Mee.ldlt().solve(Mre.transpose()) : Mrr);
+  };
+  std::vector<int> fo = f;
+  fo.insert(fo.end(), o.begin(), o.end());
+  const Eigen::MatrixXd fixed = effective(o), free = effective(fo);
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(fixed, free);
+  return 2 / (kd * eig.eigenvalues().maxCoeff());
+}
+
 std::array<double, kNumContacts> ForwardModel::calcContactHeights(const SimTK::State& s) const {
   std::array<double, kNumContacts> h;
   for (int i = 0; i < kNumContacts; ++i) h[i] = contactBody(i).findStationLocationInGround(s, station_[i])[1] - radius_;

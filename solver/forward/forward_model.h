@@ -186,6 +186,17 @@ class ForwardModel {
   /// @return the impulses, the active set and the checks.
   LockImpact applyLockImpact(SimTK::State& s, bool hold_foot, double contact_tol) const;
 
+  /// The largest step at which a controller evaluated once per step stays stable while the
+  /// foot is off the floor. Its velocity feedback is \f$\hat M K_d \dot e\f$ with \f$\hat M\f$
+  /// the fixed-foot joint inertia; on a free foot the joints respond through the free-foot
+  /// inertia \f$M_{free}\f$ (the foot and the grasp pin eliminated), so one explicit step
+  /// multiplies the rate error by \f$1 - h K_d \mu\f$ per mode, μ the generalized eigenvalues
+  /// of \f$(\hat M, M_{free})\f$, and stays stable for \f$h < 2 / (K_d \mu_{max})\f$.
+  /// @param s a state realized through Stage::Position or later (locked mobilizers left out).
+  /// @param kd the controller's velocity gain control.kd [1/s].
+  /// @return the bound [s].
+  double calcFreeFootStepBound(const SimTK::State& s, double kd) const;
+
   /// Contact point heights above the floor (sphere bottoms for the compliant model) [m] and
   /// their x [m].
   /// @param s a state realized through Stage::Position or later.

@@ -146,6 +146,7 @@ ForwardResult simulateForward(const Scenario& s_in, DesignMode mode, const Forwa
     pgs = solver;
     stepper->setImpulseSolver(solver);  // the stepper owns it
     stepper->initialize(init);
+    r.rigid_step_bound = model.calcFreeFootStepBound(init, s.control.kd);
   } else {
     // Implicit BDF: the Stribeck friction's sticking slope μN/v_t and the stiff arm lock make
     // the system stiff; an explicit method's stability, not its accuracy, would set the step.
@@ -202,6 +203,7 @@ ForwardResult simulateForward(const Scenario& s_in, DesignMode mode, const Forwa
         r.impact_impulse = imp.impulse;
         r.impact_friction_cone_holds = imp.friction_cone_holds;
         r.impact_residual = imp.residual;
+        r.rigid_step_bound = std::min(r.rigid_step_bound, model.calcFreeFootStepBound(st, s.control.kd));
       }
       locked = true;
     }
@@ -226,6 +228,13 @@ ForwardResult simulateForward(const Scenario& s_in, DesignMode mode, const Forwa
     if (t < -1e-12) continue;
     record(current(), locked ? "after_impact" : "preliminary", f);
     const ForwardSample& m = r.samples.back();
+    // On the floor the contacts carry the foot; off it, a step beyond the bound makes the
+    // once-per-step torque diverge, and what followed would be the stepper's, not the robot's.
+    if (rigid && o.rigid_step > r.rigid_step_bound && m.height[kHeel] > kContactTol && m.height[kToe] > kContactTol)
+      throw NumericalError("rigid forward simulation: the foot left the floor at t = " + fmt(m.t) + " s, and the step " +
+                           fmt(o.rigid_step) + " s exceeds 2 / (control.kd mu_max) = " + fmt(r.rigid_step_bound) +
+                           " s, above which the torque evaluated once per step diverges through the free foot: use the "
+                           "compliant contact");
     if (!std::isfinite(m.foot[1]) || std::abs(m.foot[1]) > kRunaway || std::abs(m.foot[0]) > kRunaway) break;
   }
   if (!rigid) r.steps = integ->getNumStepsTaken();

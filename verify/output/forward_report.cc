@@ -75,6 +75,7 @@ nlohmann::json summarize(const ForwardResult& r) {
       {"dt", r.dt},
       {"steps", r.steps},
       {"impulse_solver_failures", r.impulse_solver_failures},
+      {"rigid_step_bound", r.rigid_step_bound},
       {"mean_step", r.step},
       {"box_inertia", r.box_inertia},
       {"impact", {{"floor_impulse", impulse}, {"friction_cone_holds", r.impact_friction_cone_holds},
