@@ -22,8 +22,9 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // sample spacing is included (its position projection keeps resting contacts within ~1e-9 m).
 constexpr double kContactTol = 10 * kRigidProximity;
 
-// SemiExplicitEulerTimeStepper's PGS solver, counting the solves that stop at the iteration
-// limit before reaching the tolerance.
+// SemiExplicitEulerTimeStepper's PGS solver at kRigidPgsTol, counting the solves that stop at
+// the iteration limit before reaching it. Its rolling-to-sliding speed is the stepper's default
+// rule, twice the constraint tolerance.
 class CountingPgs : public SimTK::PGSImpulseSolver {
  public:
   CountingPgs() : SimTK::PGSImpulseSolver(2 * kRigidProximity) {
@@ -198,8 +199,8 @@ ForwardResult simulateForward(const Scenario& s_in, DesignMode mode, const Forwa
         const ForwardModel::LockImpact imp =
             model.applyUnilateralLockImpact(st, kContactTol, stepper->getDefaultFrictionTransitionVelocityInUse());
         if (!imp.solver_converged)
-          throw std::runtime_error("forward simulation: the lock impact's impulse solver did not converge (residual " +
-                                   fmt(imp.residual) + ")");
+          throw NumericalError("rigid forward simulation: the lock impact's PGS solve did not converge (residual " +
+                               fmt(imp.residual) + " m/s)");
         r.impact_impulse = imp.impulse;
         r.impact_friction_cone_holds = imp.friction_cone_holds;
         r.impact_residual = imp.residual;

@@ -17,7 +17,9 @@
 ///   not by the contacts: the stepper evaluates the torque once per step, and the loop through
 ///   the light free foot (when it lifts at the impact) diverges at 4e-5 s (measured: the paper
 ///   design hops and tumbles at 1e-3, 1e-4 and 4e-5 s, is lifted at 2e-5 s and 1e-5 s, whose
-///   foot lift and slip differ by 0.6 µm and 0.3 µm).
+///   foot lift and slip differ by 0.6 µm and 0.3 µm). ForwardModel::calcFreeFootStepBound()
+///   gives the bound, 2.5e-5 s for data/hrp2_box.toml and 2e-9 s for the light limbs' 0.28 g
+///   foot; a run whose foot leaves the floor with its step above the bound stops (NumericalError).
 
 #include "model/closed_form.h"
 #include "model/scenario.h"
@@ -56,6 +58,8 @@ struct ForwardOptions {
 /// @return the samples, the measures and the outcome classes.
 /// @throws InputError as simulateWholeMotion, when the scenario has no [legs], [torso] and
 ///         [arms], for dt outside (0, 0.01] s, or (rigid) for a rigid_step that is not positive.
+/// @throws NumericalError (rigid) when the foot leaves the floor while rigid_step exceeds
+///         ForwardResult::rigid_step_bound, or when the lock impact's PGS solve does not converge.
 /// @throws std::runtime_error when the compliant integrator stops before the end.
 ForwardResult simulateForward(const Scenario& s, DesignMode mode, const ForwardOptions& options);
 
