@@ -49,7 +49,7 @@ LiftVerdict calcLiftVerdict(const LiftEvidence& e) {
     v.reasons.push_back(buf);
   }
   if (e.left_floor) {
-    std::snprintf(buf, sizeof buf, "hops: the floor would have to pull the robot at t = %.4g s", e.left_floor_time);
+    std::snprintf(buf, sizeof buf, "hops: the robot leaves the floor at t = %.4g s (the floor would have to pull)", e.left_floor_time);
     v.reasons.push_back(buf);
   }
   if (e.fell_back) v.reasons.push_back("falls back: it turns back with its CoM ahead of the toe");
