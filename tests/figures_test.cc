@@ -14,6 +14,7 @@
 
 #include "model/cam_curve.h"
 #include "model/constraints.h"
+#include "model/support_sharing.h"
 #include "tests/image_checks.h"
 #include "tests/run_command.h"
 #include "verify/report/figures.h"
@@ -215,7 +216,8 @@ TEST(FigureData, MatchesTheProgramsNumbers) {
   std::stringstream r(by["fig14_hand_force"]->csv);
   std::string line;
   std::getline(r, line);
-  int vertices = 0, curve = 0;
+  int vertices = 0;
+  std::vector<Vec2> max_margin, min_force;
   while (std::getline(r, line)) {
     const auto c = splitCsv(line);
     const Vec2 f(std::stod(c[2]), std::stod(c[3]));
@@ -224,12 +226,42 @@ TEST(FigureData, MatchesTheProgramsNumbers) {
       const ConstraintMargins m = calcConstraintMargins(s, f, 0, Vec2(0, -500));
       EXPECT_GE(std::min({m.m15, m.m16, m.m17, m.m18}), -1e-7) << line;  // 15 printed digits
     }
-    curve += c[0] == "curve";
+    if (c[0] == "max_margin") max_margin.push_back(f);
+    if (c[0] == "min_force") min_force.push_back(f);
   }
   EXPECT_GE(vertices, 4);
-  int pre = 0;
-  for (const MotionSample& m : st.motion().samples) pre += m.phase == MotionPhase::preliminary;
-  EXPECT_EQ(curve, pre);
+  std::vector<const MotionSample*> pre;
+  for (const MotionSample& m : st.motion().samples)
+    if (m.phase == MotionPhase::preliminary) pre.push_back(&m);
+  ASSERT_EQ(max_margin.size(), pre.size());
+  ASSERT_EQ(min_force.size(), pre.size());
+  // Fig. 14's max-margin curve is inside the region of (15)-(20) and the foot's CoP at every
+  // sample, by the model's own margin functions: the hand force f_h of the CSV, the foot's
+  // force on the floor -(F_rob + f_h) and its CoP (M_rob + C x f_h)/R_z, each margin over its
+  // natural size. The minimum-force curve rides a boundary, so the same measure finds it at 0:
+  // the check tells the two apart.
+  const Vec2 C = st.motion().design.C;
+  const double W = s.object.mass * s.world.gravity, Wall = (s.robot.mass + s.object.mass) * s.world.gravity;
+  const double Wd = W * s.object.base_length, L = s.robot.toe - s.robot.heel;
+  auto smallestMargin = [&](const MotionSample& m, const Vec2& f_h) {
+    const RobotLoad load = calcRobotLoad(m, C);
+    const Vec2 R = load.F_rob + f_h;
+    const ConstraintMargins c = calcConstraintMargins(s, f_h, 0, -R);
+    const double cop = (load.M_rob + (C.x() * f_h.y() - C.y() * f_h.x())) / R.y();
+    return std::min({c.m15 / W, c.m16 / Wd, c.m17 / Wd, c.m18 / W, c.m19 / Wall, c.m20 / Wall,
+                     (cop - s.robot.heel) * R.y() / (Wall * L), (s.robot.toe - cop) * R.y() / (Wall * L)});
+  };
+  int interior = 0;
+  double min_force_smallest = 1e300;
+  for (std::size_t i = 0; i < pre.size(); ++i) {
+    min_force_smallest = std::min(min_force_smallest, smallestMargin(*pre[i], min_force[i]));
+    // Where the region has an interior: some hand force, the policy's own included, meets every constraint.
+    if (calcMaxMarginSupport(calcSupportHalfPlanes(s, calcRobotLoad(*pre[i], C), C)).t <= 0) continue;
+    ++interior;
+    EXPECT_GT(smallestMargin(*pre[i], max_margin[i]), 1e-6) << "t = " << pre[i]->t;
+  }
+  EXPECT_EQ(interior, static_cast<int>(pre.size())) << "the default scenario's region has an interior throughout";
+  EXPECT_LT(min_force_smallest, 1e-9) << "the minimum-force split no longer touches a boundary";
 
   // Fig. 15 is the motion's ZMP, sample by sample.
   const Table z = [&] {

@@ -449,49 +449,101 @@ FigureBody fig13(const FigureEntry& e, const FigureInputs&) {
   return f;
 }
 
+// Direction arrows along a polyline: at evenly spaced arc lengths, the chord to a point a short
+// way further on, so that gnuplot's arrowhead sits on the curve and points along it.
+void addDirectionArrows(Csv& csv, const char* series, const std::vector<std::pair<double, Vec2>>& pts, int n) {
+  if (pts.size() < 2) return;
+  std::vector<double> s(pts.size(), 0.0);
+  for (std::size_t i = 1; i < pts.size(); ++i) s[i] = s[i - 1] + (pts[i].second - pts[i - 1].second).norm();
+  const double L = s.back();
+  if (!(L > 0)) return;
+  std::size_t i = 0;
+  for (int k = 1; k <= n; ++k) {
+    const double at = L * k / (n + 1);
+    while (i + 1 < pts.size() && s[i + 1] < at) ++i;
+    std::size_t j = i + 1;
+    while (j + 1 < pts.size() && s[j] - s[i] < 0.02 * L) ++j;
+    const Vec2 p = pts[i].second, q = pts[j].second;
+    csv.row({series, pts[i].first, p.x(), p.y(), q.x() - p.x(), q.y() - p.y()});
+  }
+}
+
 FigureBody fig14(const FigureEntry& e, const FigureInputs& in) {
   const Study& st = studyOf(in);
   const Scenario& s = st.scenario;
   const WholeMotion& w = st.motion();
+  const Vec2 C = w.design.C;
   Csv csv(e.columns);
   const double W = s.object.mass * s.world.gravity;
-  double fx_lo = -0.5 * W, fx_hi = 0.5 * W, fz_lo = -1.5 * W;
+  // The max-margin split at every sample: the Chebyshev centre of that instant's region of
+  // (15)-(20) and the foot's CoP, in the margins' natural scales.
+  std::vector<std::pair<double, Vec2>> min_force, max_margin;
+  int infeasible = 0, no_interior = 0;
+  double t_zero = kNaN, worst_t = std::numeric_limits<double>::infinity(), worst_at = kNaN;
   for (const MotionSample& m : w.samples) {
     if (m.phase != MotionPhase::preliminary) continue;
-    fx_lo = std::min(fx_lo, m.f_hand.x());
-    fx_hi = std::max(fx_hi, m.f_hand.x());
-    fz_lo = std::min(fz_lo, m.f_hand.y());
+    min_force.push_back({m.t, m.f_hand});
+    const MaxMarginSupport sp = calcMaxMarginSupport(calcSupportHalfPlanes(s, calcRobotLoad(m, C), C));
+    max_margin.push_back({m.t, sp.f_hand});
+    infeasible += !m.support_feasible;
+    no_interior += !(sp.t > 0);
+    if (sp.t < worst_t) worst_t = sp.t, worst_at = m.t;
+    if (std::isnan(t_zero) && m.f_hand.norm() == 0) t_zero = m.t;
+    if (m.f_hand.norm() != 0) t_zero = kNaN;
   }
+  double fx_lo = -0.5 * W, fx_hi = 0.5 * W, fz_lo = -1.5 * W;
+  for (const auto* c : {&min_force, &max_margin})
+    for (const auto& [t, f] : *c) {
+      fx_lo = std::min(fx_lo, f.x());
+      fx_hi = std::max(fx_hi, f.x());
+      fz_lo = std::min(fz_lo, f.y());
+    }
   const double pad = 0.4 * W;
   std::vector<Vec2> poly =
       handForceRegion(s, Vec2(fx_lo - 2 * pad, fz_lo - pad), Vec2(fx_hi + 2 * pad, 1.3 * W));
   for (std::size_t i = 0; i <= poly.size() && !poly.empty(); ++i)
-    csv.row({"region", kNaN, poly[i % poly.size()].x(), poly[i % poly.size()].y()});
-  const MotionSample* first = nullptr;
-  const MotionSample* last = nullptr;
-  int infeasible = 0;
-  for (const MotionSample& m : w.samples) {
-    if (m.phase != MotionPhase::preliminary) continue;
-    csv.row({"curve", m.t, m.f_hand.x(), m.f_hand.y()});
-    if (!first) first = &m;
-    last = &m;
-    infeasible += !m.support_feasible;
-  }
-  if (first) csv.row({"start", first->t, first->f_hand.x(), first->f_hand.y()});
-  if (last) csv.row({"impact", last->t, last->f_hand.x(), last->f_hand.y()});
+    csv.row({"region", kNaN, poly[i % poly.size()].x(), poly[i % poly.size()].y(), kNaN, kNaN});
+  for (const auto& [t, f] : max_margin) csv.row({"max_margin", t, f.x(), f.y(), kNaN, kNaN});
+  for (const auto& [t, f] : min_force) csv.row({"min_force", t, f.x(), f.y(), kNaN, kNaN});
+  addDirectionArrows(csv, "max_margin_arrow", max_margin, 4);
+  addDirectionArrows(csv, "min_force_arrow", min_force, 3);
+  for (const auto* c : {&max_margin, &min_force})
+    if (!c->empty()) {
+      const char* which = c == &max_margin ? "max_margin" : "min_force";
+      csv.row({std::string("start_") + which, c->front().first, c->front().second.x(), c->front().second.y(), kNaN, kNaN});
+      csv.row({std::string("impact_") + which, c->back().first, c->back().second.x(), c->back().second.y(), kNaN, kNaN});
+    }
   FigureBody f{csv.text(), ""};
+  const std::size_t n = max_margin.size();
   f.caption =
       "Shaded: the hand forces (f_hx, f_hz) on the box that satisfy (15)-(18): no slip (both ways, |f_hx| < mu_obj "
       "(m_obj g - f_hz)), no tipping about either edge, box stays on the floor, with z_h = " +
       num(s.object.handle.y()) + " m, x_obj = " + num(s.object.com_from_edge) + " m, d_obj = " +
       num(s.object.base_length) + " m, mu_obj = " + num(s.object.mu) +
-      " (the paper's values); the region is open downwards (pushing down adds friction) and is cut at the "
-      "plot's edge. Curve: the hand force of the preliminary motion (" + toString(st.mode) +
-      " design) from t = 0 (circle) to the impact (square), from inverse dynamics on the articulated model with "
-      "the smallest hand force that keeps the foot's own CoP in the foot (model/support_sharing.h). " +
-      (infeasible ? std::to_string(infeasible) + " samples have no feasible hand force. " : "It stays inside. ") +
-      "Exact: the region (paper's box). Depends on everything assumed (" + kAssumedAll +
-      ") and on the sharing policy, which the paper does not state.";
+      " (the paper's values) and no hand torque, tau_h = 0 (a point grasp: (16) and (17) are the moments of f_h "
+      "alone about the box's edges). The region is open downwards (pushing down adds friction) and is cut at the "
+      "plot's edge. The prescribed motion (" + toString(st.mode) + " design, inverse dynamics on the articulated "
+      "model) fixes the floor reaction on foot and box together, not how it splits: the hand force is free, and "
+      "the paper does not say which it takes. Thick: the max-margin split, the paper's curve: at each instant the "
+      "hand force that maximises the smallest margin of (15)-(20) and of the foot's own CoP within [S_h, S_t], each "
+      "margin divided by its natural size (m_obj g for forces on the box, m_obj g d_obj for its moments, the total "
+      "weight for the foot): the point deepest inside that instant's region in those sizes (its Chebyshev centre). "
+      "The force grows as the torso accelerates and falls back as it nears the impact, so each curve runs out "
+      "and back along nearly the same line. " +
+      (no_interior ? std::to_string(no_interior) + " of " + std::to_string(n) +
+                         " samples have a region with no interior (the smallest margin can at best be " +
+                         num(worst_t, "%.3g") + ", at t = " + num(worst_at, "%.3g") + " s). "
+                   : "Its smallest margin is positive at every one of the " + std::to_string(n) +
+                         " samples (at least " + num(worst_t, "%.3g") + " of its natural size, at t = " +
+                         num(worst_at, "%.3g") + " s): the curve lies inside the region, as the paper draws it. ") +
+      "Thin: the minimum-force split, the smallest |f_h| that meets the same constraints; it rides the boundary "
+      "of (17) (no tipping forward), where that constraint is tight" +
+      (std::isnan(t_zero) ? std::string(".") : ", and is exactly zero from t = " + num(t_zero, "%.3g") +
+                                                      " s to the impact (the foot alone can carry the load).") +
+      (infeasible ? " " + std::to_string(infeasible) + " samples have no feasible minimum-force split." : "") +
+      " Circles: t = 0, the start of each curve; squares: the impact (t = t_f/2); arrows: the direction of time. "
+      "Exact: the region (paper's box). Depends on everything assumed (" + kAssumedAll + ") and on the sharing "
+      "policy.";
   return f;
 }
 
@@ -1030,7 +1082,7 @@ const std::vector<FigureEntry>& figureRegistry() {
       {"fig13_cam_curve", "Fig. 13: the cam curve (modified constant velocity)", {"T", "S_c", "V_c", "A_c"},
        S::study, true, fig13},
       {"fig14_hand_force", "Fig. 14: hand force on the box during the preliminary motion",
-       {"series", "t", "f_hx", "f_hz"}, S::study, true, fig14},
+       {"series", "t", "f_hx", "f_hz", "df_hx", "df_hz"}, S::study, true, fig14},
       {"fig15_zmp", "Fig. 15: the whole-system ZMP through the lift",
        {"t", "phase", "zmp_x", "foot_cop_x", "S_h", "S_t", "S_b", "t_impact"}, S::study, true, fig15},
       {"fig16_snapshots", "Fig. 16: snapshots through the lift",
