@@ -24,4 +24,4 @@ box(c) = strcol(4) eq "box" ? c : NaN
 plot datafile using (box($5 + dx*$1)):6:($7-$5):($8-$6) with vectors nohead lw 1.5 lc rgb "#8c564b" title "box", \
      ''       using (pre($5 + dx*$1)):6:($7-$5):($8-$6) with vectors nohead lw 2.5 lc rgb "#1f77b4" title "preliminary motion", \
      ''       using (post($5 + dx*$1)):6:($7-$5):($8-$6) with vectors nohead lw 2.5 lc rgb "#2ca02c" title "after the impact", \
-     ''       using (strcol(4) eq "head" ? dx*$1 : NaN):(-0.18):(sprintf("t = %.2f s", $2)) with labels font ",10" notitle
+     ''       using (strcol(4) eq "head" ? dx*$1 : NaN):(-0.18):(strcol(3) eq "hold" ? sprintf("t ≥ %.2f s (held)", $2) : sprintf("t = %.2f s", $2)) with labels font ",10" notitle

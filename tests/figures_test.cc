@@ -65,7 +65,7 @@ const std::map<std::string, std::pair<int, int>> kRows = {
     {"fig10_lifting_height", {150, 400}},  {"fig11_impact_geometry", {15, 40}},
     {"fig12_torso_path", {70, 120}},       {"fig13_cam_curve", {401, 401}},
     {"fig14_hand_force", {400, 2000}},     {"fig15_zmp", {1000, 5000}},
-    {"fig16_snapshots", {100, 200}},       {"copn_vs_lift_angle", {80, 100}},
+    {"fig16_snapshots", {70, 200}},        {"copn_vs_lift_angle", {80, 100}},
     {"pendulum_phase", {600, 3000}},       {"finish_time", {300, 320}},
     {"static_vs_dynamic_zmp", {2000, 6000}}, {"feasibility_map", {1000, 2000}},
     {"forward_zmp", {4000, 8000}},         {"forward_foot_contact", {2000, 3000}},
@@ -275,6 +275,36 @@ TEST(FigureData, MatchesTheProgramsNumbers) {
   for (std::size_t i = 0; i < z.rows.size(); i += 97)
     EXPECT_NEAR(z.num(i, "zmp_x"), st.motion().samples[i].zmp_x, 1e-9 * (1 + std::abs(st.motion().samples[i].zmp_x)));
   EXPECT_DOUBLE_EQ(z.num(0, "t_impact"), st.verification().design.finish_time / 2);
+
+  // Fig. 16: no two frames alike (segment by segment), and the last is the final static state.
+  {
+    std::stringstream q(by["fig16_snapshots"]->csv);
+    std::getline(q, line);
+    std::map<int, std::vector<double>> frames;
+    std::map<int, double> frame_t;
+    while (std::getline(q, line)) {
+      const auto c = splitCsv(line);
+      const int k = std::stoi(c[0]);
+      frame_t[k] = std::stod(c[1]);
+      for (int i = 4; i < 8; ++i) frames[k].push_back(std::stod(c[i]));
+    }
+    ASSERT_GE(frames.size(), 5u);
+    for (auto a = frames.begin(); a != frames.end(); ++a)
+      for (auto b = std::next(a); b != frames.end(); ++b) {
+        ASSERT_EQ(a->second.size(), b->second.size());
+        double diff = 0;
+        for (std::size_t i = 0; i < a->second.size(); ++i) diff = std::max(diff, std::abs(a->second[i] - b->second[i]));
+        EXPECT_GT(diff, 1e-6) << "frames " << a->first << " and " << b->first << " are the same";
+      }
+    const MotionSample& end = st.motion().samples.back();
+    const MotionSample* at_last = &st.motion().samples.front();  // the sample the last frame was drawn from
+    for (const MotionSample& m : st.motion().samples)
+      if (std::abs(m.t - frame_t.rbegin()->second) < std::abs(at_last->t - frame_t.rbegin()->second)) at_last = &m;
+    EXPECT_EQ(at_last->torso, end.torso);
+    EXPECT_EQ(at_last->torso_pitch, end.torso_pitch);
+    for (int i = 0; i < 7; ++i) EXPECT_EQ(at_last->q[i], end.q[i]) << "J" << i + 1;
+    EXPECT_LT(at_last->t, end.t) << "the final state is shown where it begins, not at the end of the hold";
+  }
 
   // The sweep's row at the scenario's own φ and t_f is what `verify` measured.
   std::stringstream c(by["copn_vs_lift_angle"]->csv);

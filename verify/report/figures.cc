@@ -574,9 +574,23 @@ FigureBody fig16(const FigureEntry& e, const FigureInputs& in) {
   Csv csv(e.columns);
   const double t_imp = d.finish_time / 2, t_end = w.samples.back().t;
   const double lean_imp = calcTorsoState(d, t_imp).lean;
+  // The state stops changing at t_settle, the first sample from which every later one is the
+  // last one's (the hold): frames spread over the motion up to it, then the final static state.
+  const MotionSample& last = w.samples.back();
+  auto sameState = [&last](const MotionSample& m) {
+    constexpr double kSame = 1e-12;  // m or rad: a held pose repeats its numbers
+    bool same = (m.torso - last.torso).norm() <= kSame && std::abs(m.torso_pitch - last.torso_pitch) <= kSame &&
+                (m.object - last.object).norm() <= kSame;
+    for (int i = 0; i < 7; ++i) same = same && std::abs(m.q[i] - last.q[i]) <= kSame;
+    return same;
+  };
+  std::size_t settle = w.samples.size() - 1;
+  while (settle > 0 && sameState(w.samples[settle - 1])) --settle;
+  const double t_settle = std::max(w.samples[settle].t, t_imp);
   std::vector<double> times = {0, t_imp / 3, 2 * t_imp / 3, t_imp};
-  for (int i = 1; i <= 4; ++i) times.push_back(t_imp + (t_end - t_imp) * i / 4);
+  for (int i = 1; i <= 3; ++i) times.push_back(t_imp + (t_settle - t_imp) * i / 3);
   int frame = 0;
+  std::vector<std::vector<Segment>> drawn;
   for (double t : times) {
     const MotionSample* best = &w.samples.front();
     for (const MotionSample& m : w.samples)
@@ -585,18 +599,27 @@ FigureBody fig16(const FigureEntry& e, const FigureInputs& in) {
     if (!solvePose(s, best->torso, best->torso_pitch, best->object, k))
       throw InputError("figures: the posture at t = " + num(best->t) + " s is out of reach");
     const bool lifted = best->phase != MotionPhase::preliminary;
-    auto add = [&](const Segment& g) {
+    std::vector<Segment> segs = stickFigure(s, k);
+    for (const Segment& g : boxOutline(s, best->object, lifted ? lean_imp - best->torso_pitch : 0)) segs.push_back(g);
+    // A frame that repeats one already drawn (a short motion's nearest samples coincide) shows nothing new.
+    const bool repeat = std::any_of(drawn.begin(), drawn.end(), [&](const std::vector<Segment>& o) {
+      for (std::size_t i = 0; i < o.size(); ++i)
+        if ((o[i].a - segs[i].a).norm() > 1e-9 || (o[i].b - segs[i].b).norm() > 1e-9) return false;
+      return true;
+    });
+    if (repeat) continue;
+    for (const Segment& g : segs)
       csv.row({frame, best->t, toString(best->phase), g.part, g.a.x(), g.a.y(), g.b.x(), g.b.y()});
-    };
-    for (const Segment& g : stickFigure(s, k)) add(g);
-    for (const Segment& g : boxOutline(s, best->object, lifted ? lean_imp - best->torso_pitch : 0)) add(g);
+    drawn.push_back(std::move(segs));
     ++frame;
   }
   FigureBody f{csv.text(), ""};
   f.caption =
       "The articulated robot and the box at " + std::to_string(frame) + " instants of the " + toString(st.mode) +
-      " design: the preliminary motion (t < t_f/2 = " + num(t_imp) + " s, box on the floor), the impact, the "
-      "pendulum phase and the hold (until " + num(t_end) + " s). Joint positions are recomputed by the IK from "
+      " design: three of the preliminary motion (t < t_f/2 = " + num(t_imp) + " s, box on the floor), the impact, "
+      "then the pendulum phase up to t = " + num(t_settle, "%.3g") + " s, when the state stops changing; the last "
+      "frame is that final static state, held unchanged until the end of the simulation (" + num(t_end, "%.3g") +
+      " s). No two frames are alike. Joint positions are recomputed by the IK from "
       "each sample's torso pose and hand point. Outcome: " + toString(w.outcome) + ". The box is drawn " +
       num(2 * s.object.handle.y()) + " m tall, a uniform box with its CoM at the grasp (the paper gives no "
       "height). Depends on everything assumed (" + kAssumedAll + ").";
