@@ -276,6 +276,35 @@ TEST(FigureData, MatchesTheProgramsNumbers) {
     EXPECT_NEAR(z.num(i, "zmp_x"), st.motion().samples[i].zmp_x, 1e-9 * (1 + std::abs(st.motion().samples[i].zmp_x)));
   EXPECT_DOUBLE_EQ(z.num(0, "t_impact"), st.verification().design.finish_time / 2);
 
+  // Fig. 15's caption names the hold's ZMP step, the swing before the impact and the stretch on
+  // the toe, measured here on the samples.
+  {
+    const std::vector<MotionSample>& ms = st.motion().samples;
+    const double t_imp = st.motion().design.finish_time / 2, toe = st.motion().toe;
+    auto g3 = [](double v) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.3g", v);
+      return std::string(b);
+    };
+    const std::string& cap = by["fig15_zmp"]->caption;
+    double lo = 1e300, hi = -1e300, on_toe = -1;
+    bool still_on_toe = true;
+    for (std::size_t i = 0; i < ms.size(); ++i) {
+      if (ms[i].phase == MotionPhase::preliminary && t_imp - ms[i].t <= 0.02 + 1e-9) {  // the last 20 ms
+        lo = std::min(lo, ms[i].zmp_x);
+        hi = std::max(hi, ms[i].zmp_x);
+      }
+      still_on_toe = still_on_toe && std::abs(ms[i].foot_cop_x - toe) < 1e-12;  // m: clamped there, to round-off
+      if (still_on_toe) on_toe = ms[i].t;
+      if (i > 0 && ms[i].phase == MotionPhase::hold && ms[i - 1].phase == MotionPhase::pendulum)
+        EXPECT_NE(cap.find("steps by " + g3(100 * (ms[i].zmp_x - ms[i - 1].zmp_x)) + " cm"), std::string::npos) << cap;
+    }
+    EXPECT_GT(hi - lo, 0.05) << "the swing before the impact is gone: rewrite the caption";
+    EXPECT_NE(cap.find("swings back by " + g3(100 * (hi - lo)) + " cm"), std::string::npos) << cap;
+    EXPECT_GT(on_toe, 0.1);
+    EXPECT_NE(cap.find("to t = " + g3(on_toe) + " s"), std::string::npos) << cap;
+  }
+
   // Fig. 16: no two frames alike (segment by segment), and the last is the final static state.
   {
     std::stringstream q(by["fig16_snapshots"]->csv);

@@ -554,6 +554,41 @@ FigureBody fig15(const FigureEntry& e, const FigureInputs& in) {
   const double t_imp = w.design.finish_time / 2;
   for (const MotionSample& m : w.samples)
     csv.row({m.t, toString(m.phase), m.zmp_x, m.foot_cop_x, w.heel, w.toe, w.support_front, t_imp});
+  // The features the plot shows and the eye might miss, measured on the samples.
+  constexpr double kSwingWindow = 0.02;  // s: the last stretch before the impact, where the ZMP turns fastest
+  double swing_lo = std::numeric_limits<double>::infinity(), swing_hi = -swing_lo;
+  double toe_until = kNaN, hold_step = kNaN, hold_at = kNaN;
+  bool on_toe = true;
+  const double on_toe_tol = 1e-12 * (w.toe - w.heel);  // the CoP is clamped at the toe, to round-off
+  for (std::size_t i = 0; i < w.samples.size(); ++i) {
+    const MotionSample& m = w.samples[i];
+    if (m.phase == MotionPhase::preliminary && m.t >= t_imp - kSwingWindow - 1e-9) {  // the window's first sample included
+      swing_lo = std::min(swing_lo, m.zmp_x);
+      swing_hi = std::max(swing_hi, m.zmp_x);
+    }
+    if (on_toe && m.phase == MotionPhase::preliminary) {
+      if (std::abs(m.foot_cop_x - w.toe) <= on_toe_tol) toe_until = m.t;
+      else on_toe = false;
+    }
+    if (i > 0 && m.phase == MotionPhase::hold && w.samples[i - 1].phase != MotionPhase::hold && std::isnan(hold_at)) {
+      hold_step = m.zmp_x - w.samples[i - 1].zmp_x;
+      hold_at = m.t;
+    }
+  }
+  std::string features;
+  if (!std::isnan(toe_until))
+    features += " The minimum-force split keeps the hand force as small as the foot allows, so the foot's own CoP "
+                "sits exactly on the toe (x = S_t) from t = 0 to t = " + num(toe_until, "%.3g") +
+                " s: the foot is on the verge of tipping forward there, and the box carries the rest.";
+  if (swing_hi >= swing_lo)
+    features += " In the last " + num(1000 * kSwingWindow, "%.0f") + " ms before the impact the ZMP swings back by " +
+                num(100 * (swing_hi - swing_lo), "%.3g") + " cm (from " + num(swing_hi, "%.3g") + " m to " +
+                num(swing_lo, "%.3g") + " m).";
+  if (!std::isnan(hold_step))
+    features += " At the start of the hold (t = " + num(hold_at, "%.3g") + " s) the ZMP steps by " +
+                num(100 * hold_step, "%.3g") + " cm: while the body turns about B the ZMP stays near B, and once it is "
+                "held the ZMP is the whole CoM's ground projection; the held posture switches on at once, not by a "
+                "smooth hand-over.";
   FigureBody f{csv.text(), ""};
   f.caption =
       "x of the whole-system ZMP (centre of pressure of foot and box together) over time, " +
@@ -561,8 +596,8 @@ FigureBody fig15(const FigureEntry& e, const FigureInputs& in) {
       " m (box's far edge), S_t = " + num(w.toe) + " m (toe) and S_h = " + num(w.heel) +
       " m (heel), and the impact at t_f/2 = " + num(t_imp) + " s (dashed). Thin: the foot's own CoP. Before the "
       "impact the ZMP must stay within [S_h, S_b], after it within [S_h, S_t]; it jumps by " +
-      num(w.zmp_after_impact - w.zmp_before_impact, "%.3g") + " m at the impact. Outcome: " + toString(w.outcome) +
-      ". Depends on everything assumed (" + kAssumedAll + ").";
+      num(w.zmp_after_impact - w.zmp_before_impact, "%.3g") + " m at the impact." + features + " Outcome: " +
+      toString(w.outcome) + ". Depends on everything assumed (" + kAssumedAll + ").";
   return f;
 }
 
