@@ -19,7 +19,7 @@ set yrange [-0.05:1.8]
 set grid lc rgb "#eeeeee"
 set key outside bottom center horizontal maxrows 2 samplen 2
 rect(s) = is(s) ? ($2 + $4) / 2 : NaN
-plot datafile using (rect("reachable")):(($3+$5)/2):2:4:($3-0.001):($5+0.001) with boxxy fs solid 1.0 noborder fc rgb "#d9d9d9" title "reachable by the hand", \
-     ''       using (rect("ssra")):(($3+$5)/2):2:4:($3-0.001):($5+0.001) with boxxy fs solid 1.0 noborder fc rgb "#555555" title "SsRA: robot CoM over the foot", \
+plot datafile using (rect("reachable")):(($3+$5)/2):2:4:($3-0.001):($5+0.001) with boxxy fs solid 1.0 noborder fc rgb "#fde9c4" title "reachable, robot tips", \
+     ''       using (rect("ssra")):(($3+$5)/2):2:4:($3-0.001):($5+0.001) with boxxy fs solid 1.0 noborder fc rgb "#a6a6a6" title "SsRA (grey, as the paper)", \
      ''       using (is("robot") ? $2 : NaN):3:($4-$2):($5-$3) with vectors nohead lw 3 lc rgb "#1f77b4" title "initial posture (scale)", \
      ''       using (is("foot") ? $2 : NaN):3:($4-$2):($5-$3) with vectors nohead lw 6 lc rgb "#d62728" title "foot [S_h, S_t]"

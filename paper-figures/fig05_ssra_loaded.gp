@@ -20,7 +20,7 @@ set grid lc rgb "#eeeeee"
 set key outside bottom center horizontal maxrows 3 samplen 2
 rect(s) = is(s) ? ($2 + $4) / 2 : NaN
 seg(s) = is(s) ? $2 : NaN
-plot datafile using (rect("ssra_lifted")):(($3+$5)/2):2:4:($3-0.001):($5+0.001) with boxxy fs pattern 4 noborder lc rgb "#7f7f7f" title "SsRA, box lifted (whole CoM over the foot)", \
+plot datafile using (rect("ssra_lifted")):(($3+$5)/2):2:4:($3-0.001):($5+0.001) with boxxy fs pattern 4 noborder lc rgb "#7f7f7f" title "SsRA, box lifted (hatched, as the paper)", \
      ''       using (seg("floor_line")):3:($4-$2):($5-$3) with vectors nohead lw 6 lc rgb "#ff7f0e" title "SsRA, box on the floor (CoM within [S_h, S_b])", \
      ''       using (seg("box")):3:($4-$2):($5-$3) with vectors nohead lw 1.5 lc rgb "#8c564b" title "box", \
      ''       using (seg("robot")):3:($4-$2):($5-$3) with vectors nohead lw 3 lc rgb "#1f77b4" title "initial posture", \

@@ -239,10 +239,11 @@ FigureBody fig04(const FigureEntry& e, const FigureInputs& in) {
   csv.row({"foot", s.robot.heel, 0.0, s.robot.toe, 0.0});
   FigureBody f{csv.text(), ""};
   f.caption =
-      "Grey: hand positions some torso pose reaches with the legs' and the arm's IK (ankle and J7 fixed, knee "
-      "bent forward, elbow flexed). Dark: the static stable reachable area (SsRA), where the robot's own CoM is "
-      "also over the foot [S_h, S_t] = [" + num(s.robot.heel) + ", " + num(s.robot.toe) +
-      "] m. " + std::to_string(a.poses_feasible) + " of " + std::to_string(a.poses) +
+      "Grey, as in the paper's Fig. 4: the static stable reachable area (SsRA), hand positions some torso pose "
+      "reaches with the legs' and the arm's IK (ankle and J7 fixed, knee bent forward, elbow flexed) with the "
+      "robot's own CoM over the foot [S_h, S_t] = [" + num(s.robot.heel) + ", " + num(s.robot.toe) +
+      "] m. Pale: positions the hand reaches only in postures whose CoM is outside the foot, where a static robot "
+      "tips; the paper leaves them blank. " + std::to_string(a.poses_feasible) + " of " + std::to_string(a.poses) +
       " sampled torso poses (D on a 2 cm x 3 cm grid, forward lean -15..90 deg in 5 deg steps) have the hip in "
       "the legs' reach; the same postures decide whether some posture could hold the box statically. Cells are " + num(100 * a.h) + " cm, so the edges are good to about a cell. The robot is "
       "drawn in its initial posture (t = 0) for scale. The paper's Fig. 4 is a sketch; this one is computed. "
@@ -294,11 +295,18 @@ FigureBody fig05(const FigureEntry& e, const FigureInputs& in) {
       " without load (Fig. 4): the load shrinks the area and pulls it towards the ankle, as the paper says. "
       "Thick line at z = z_c = " + num(z_c) +
       " m: hand positions with the box resting on the floor, where the whole CoM only has to be within the "
-      "support [S_h, S_b] (S_b moves with the box). P_s = C is the start (on the line" +
-      (ps_in ? ", and inside the lifted area: some posture, without joint limits, could hold the box at C; the "
-               "premise of Fig. 1(b) is a property of the posture the design starts from, see the static attempt"
-             : ", outside the lifted area: the premise of Fig. 1(b)") +
-      "), P_e = C_s the end of the pendulum phase; the dashed arc is the hand's path about B. Exact: the box's "
+      "support [S_h, S_b] (S_b moves with the box). Hatched area and line are the paper's two kinds of SsRA. "
+      "P_s = C is the start, on the line; P_e = C_s the end of the pendulum phase; the dashed arc is the hand's "
+      "path about B. " +
+      (ps_in ? "This differs from the paper's premise. The paper puts P_s outside the hatched area, so that no "
+               "posture could lift the box from there by steady force; here P_s lies inside it: with HRP-2's link "
+               "lengths and the estimated limb masses, some posture (a deeper crouch, no joint limits modelled) "
+               "could hold the box lifted at C. The premise of Fig. 1(b), that a steady-force lift tips the robot, "
+               "holds for the posture the design starts from (the static attempt tests exactly that), not for "
+               "every posture that puts the hand at C. "
+             : "As the paper assumes, P_s lies outside the hatched area: no posture could hold the box lifted at C, "
+               "which is the premise of Fig. 1(b). ") +
+      "Exact: the box's "
       "mass and grasp (paper), the link lengths (HRP-2 specifications). Depends on estimates: the limb masses, "
       "the torso's joint offsets; P_e depends on the assumed D through phi_A.";
   return f;
