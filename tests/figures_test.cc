@@ -203,7 +203,10 @@ TEST(FigureData, MatchesTheProgramsNumbers) {
   for (const FigureData& f : figs) {
     by[f.name] = &f;
     EXPECT_GT(f.caption.size(), 200u) << f.name;
-    // Every caption says what rests on assumed values (conventions §8).
+    // Captions cite only what the report holds: no source file, no section of another document.
+    for (const char* cite : {"conventions §", "model/", "solver/", "verify/", ".h)", ".h,", ".h ", ".cc"})
+      EXPECT_EQ(f.caption.find(cite), std::string::npos) << f.name << " cites " << cite << ": " << f.caption;
+    // Every caption says what rests on assumed values.
     if (f.name != "fig13_cam_curve") {
       EXPECT_TRUE(f.caption.find("ssum") != std::string::npos || f.caption.find("stimate") != std::string::npos)
           << f.name << ": " << f.caption;

@@ -225,7 +225,7 @@ std::vector<Vec2> handForceRegion(const Scenario& s, const Vec2& lo, const Vec2&
 
 const char* kAssumedAll =
     "I_rob, D, phi, |r_D0D|, t_f, mu_foot and the torso pitch are assumed and every limb mass is an "
-    "estimate (conventions §8)";
+    "estimate (the scenario table marks each)";
 
 FigureBody fig04(const FigureEntry& e, const FigureInputs& in) {
   const Study& st = studyOf(in);
@@ -840,27 +840,31 @@ FigureBody feasibilityMapFigure(const FigureEntry& e, const FigureInputs& in) {
   csv += "\n";
   char buf[96];
   for (const SweepPoint& p : r.points) {
-    std::snprintf(buf, sizeof buf, "%.6g,%.6g,%s\n", p.x, p.y, toString(p.cls));
+    std::snprintf(buf, sizeof buf, "%.6g,%.6g,%s,%d\n", p.x, p.y, toString(p.cls), p.static_any_posture ? 1 : 0);
     csv += buf;
   }
   csv += "\n\n";
   for (const auto& [xv, yv] : largestDynamicY(r)) {
-    std::snprintf(buf, sizeof buf, "%.6g,%.6g,largest\n", xv, yv);
+    std::snprintf(buf, sizeof buf, "%.6g,%.6g,largest,nan\n", xv, yv);
     csv += buf;
   }
   csv += "\n\n";
-  std::snprintf(buf, sizeof buf, "%.6g,%.6g,paper\n", base.object.grasp.x(), base.object.mass);
+  std::snprintf(buf, sizeof buf, "%.6g,%.6g,paper,nan\n", base.object.grasp.x(), base.object.mass);
   csv += buf;
   const std::string caption =
+      "The reduced model's map (the model of the design and of verify: the robot lumped into the torso, the box a "
+      "point at the grasp, the pinned impact and the CVODE pendulum). It does not model the arm's reach or the "
+      "limbs' masses: a point can be green where the articulated robot cannot reach the box. "
       "Object mass against object distance (grasp x), exact design, every other value from the scenario. Green: the "
       "paper's central claim, mapped: from the posture the lift starts in, the common CoM is ahead of the toe so a "
       "continuous-force lift tips the robot (Fig. 1(b)), yet the dynamic lift "
       "succeeds (design feasible, impact identities, no hop, (15)-(20) and the ZMP inside the support before the "
       "impact, the pendulum ends over the foot). The black line is the largest mass the dynamic lift handles at each "
-      "distance. sweep.csv also says, per point, whether some other posture (foot fixed, no joint limits; "
-      "model/static_balance.h) could hold the box statically: with HRP-2's lengths a deep crouch often could. "
+      "distance; the cross is the scenario's box. Small marks: points where some other posture of the articulated "
+      "robot (foot fixed, no joint limits) could hold the box statically, as sweep.csv reports: with HRP-2's "
+      "lengths a deep crouch often could. "
       "Exact: the classification of each point by the reduced model. Assumed: I_rob, D, the torso pitch, "
-      "|r_D0D|, mu_foot and the limb geometry (conventions §8).";
+      "|r_D0D|, mu_foot and the limb geometry (the scenario table marks each).";
   return {csv, caption};
 }
 
@@ -1173,7 +1177,8 @@ const std::vector<FigureEntry>& figureRegistry() {
        S::study, false, forwardBoxFigure},
       {"forward_snapshots", "Forward dynamics: snapshots of the lift",
        {"frame", "t", "phase", "part", "x1", "z1", "x2", "z2"}, S::study, false, forwardSnapshotFigure},
-      {"feasibility_map", "Feasibility map: object mass against distance", {"x_c", "m_obj", "class"}, S::study,
+      {"feasibility_map", "Feasibility map of the reduced model: object mass against distance",
+       {"x_c", "m_obj", "class", "static_any_posture"}, S::study,
        false, feasibilityMapFigure},
       {"sweep_heatmap", "dynlift sweep: the grid", sweepColumns(), S::sweep, false, sweepHeatmapFigure},
       {"sweep_line", "dynlift sweep: along one axis", sweepColumns(), S::sweep, false, sweepLineFigure},
