@@ -68,6 +68,7 @@ const std::map<std::string, std::pair<int, int>> kRows = {
     {"fig16_snapshots", {70, 200}},        {"copn_vs_lift_angle", {80, 100}},
     {"pendulum_phase", {600, 3000}},       {"finish_time", {300, 320}},
     {"static_vs_dynamic_zmp", {2000, 6000}}, {"feasibility_map", {1000, 2000}},
+    {"feasibility_map_articulated", {81, 81}},
     {"forward_zmp", {4000, 8000}},         {"forward_foot_contact", {2000, 3000}},
     {"forward_box", {2000, 3000}},         {"forward_snapshots", {100, 120}}};
 
@@ -306,6 +307,31 @@ TEST(FigureData, MatchesTheProgramsNumbers) {
     EXPECT_NE(cap.find("swings back by " + g3(100 * (hi - lo)) + " cm"), std::string::npos) << cap;
     EXPECT_GT(on_toe, 0.1);
     EXPECT_NE(cap.find("to t = " + g3(on_toe) + " s"), std::string::npos) << cap;
+  }
+
+  // The articulated map: every point has one of its classes, and the arm's reach (0.62 m from
+  // the shoulder, which the grasp at x_c = 0.6 m already exceeds in the impact posture) bounds it
+  // where the reduced model's map does not.
+  {
+    std::stringstream q(by["feasibility_map_articulated"]->csv);
+    std::getline(q, line);
+    const std::set<std::string> classes = {"lifts", "held_short", "hops", "fails", "out_of_reach", "no_design"};
+    int grid = 0, reachable = 0, scenario = 0;
+    while (std::getline(q, line)) {
+      const auto c = splitCsv(line);
+      if (c[2] == "scenario") {
+        ++scenario;
+        EXPECT_DOUBLE_EQ(std::stod(c[0]), s.object.grasp.x());
+        continue;
+      }
+      ++grid;
+      EXPECT_TRUE(classes.count(c[2])) << line;
+      if (std::stod(c[0]) >= 0.6) EXPECT_EQ(c[2], "out_of_reach") << line;
+      reachable += c[2] != "out_of_reach";
+    }
+    EXPECT_EQ(scenario, 1);
+    EXPECT_EQ(grid, 80);
+    EXPECT_GT(reachable, 10);
   }
 
   // Fig. 16: no two frames alike (segment by segment), and the last is the final static state.

@@ -868,6 +868,60 @@ FigureBody feasibilityMapFigure(const FigureEntry& e, const FigureInputs& in) {
   return {csv, caption};
 }
 
+// The articulated model's map: each grid point runs the whole lift (inverse dynamics on the
+// articulated model, Simbody's impact, the CVODE pendulum) and is classed by what happens.
+// The grid is coarser than the reduced model's: a point costs a whole simulation.
+constexpr int kArticulatedMapNx = 10, kArticulatedMapNy = 8;
+constexpr double kArticulatedMapDt = 0.01;  // s: the coarse end of simulate's range; the ZMP and (15)-(20) are
+                                           // checked at every sample, the impact is exact at any dt
+
+FigureBody articulatedMapFigure(const FigureEntry& e, const FigureInputs& in) {
+  const Scenario& base = studyOf(in).scenario;
+  // The same axes as the reduced model's map (runFeasibilityMap), so the two compare point for point.
+  const double x_lo = base.robot.toe + base.object.com_from_edge + 0.05, x_hi = 0.9, m_lo = 0.5, m_hi = 30;
+  const double hx = (x_hi - x_lo) / (kArticulatedMapNx - 1) / 2, hm = (m_hi - m_lo) / (kArticulatedMapNy - 1) / 2;
+  Csv csv(e.columns);
+  std::map<std::string, int> count;
+  for (int j = 0; j < kArticulatedMapNy; ++j)
+    for (int i = 0; i < kArticulatedMapNx; ++i) {
+      const double x_c = x_lo + 2 * hx * i, m_obj = m_lo + 2 * hm * j;
+      Scenario s = base;
+      setScenarioValue(s, "object.grasp.x", x_c);
+      setScenarioValue(s, "object.mass", m_obj);
+      std::string cls;
+      try {
+        const WholeMotion w = simulateWholeMotion(s, DesignMode::exact, kArticulatedMapDt);
+        const LiftVerdict v = calcLiftVerdict(w);
+        // The floor can only push: an impulse of the floor on the robot that points down is a hop.
+        const bool hop = w.impact_reached && w.impact.foot_impulse.y() < 0;
+        cls = !v.success ? "fails" : hop ? "hops" : w.outcome == LiftOutcome::held_short_of_upright ? "held_short"
+                                                                                                 : "lifts";
+      } catch (const InputError& err) {
+        cls = std::string(err.what()).find("out of reach") != std::string::npos ? "out_of_reach" : "no_design";
+      }
+      ++count[cls];
+      csv.row({x_c, m_obj, cls, hx, hm});
+    }
+  csv.row({base.object.grasp.x(), base.object.mass, "scenario", 0.0, 0.0});
+  auto n = [&count](const char* c) { return std::to_string(count[c]); };
+  FigureBody f{csv.text(), ""};
+  f.caption =
+      "The articulated model's map, beside the reduced model's: object mass against object distance (grasp x), "
+      "exact design, on a " + std::to_string(kArticulatedMapNx) + " x " + std::to_string(kArticulatedMapNy) +
+      " grid of the same axes. Each point runs the whole lift as simulate does (the arm's reach and the limbs' "
+      "masses included, samples " + num(1000 * kArticulatedMapDt, "%.0f") + " ms apart) and is classed by what "
+      "happens: lifts (" + n("lifts") + " points: reaches upright or is braked behind it, the ZMP inside the "
+      "support and (15)-(20) met at every sample, the impact's floor impulse pushes); held short (" + n("held_short") +
+      ": the same, but the body turns back short of upright and is held there, the box below its designed "
+      "height); hops (" + n("hops") + ": the motion is otherwise sound but the impact asks the floor to pull the "
+      "foot down); fails (" + n("fails") + ": falls back, leaves the floor, the ZMP leaves the support or no hand "
+      "force meets (15)-(20)); out of reach (" + n("out_of_reach") + ": some pose of the motion needs the hand "
+      "beyond the arm's reach)" + (count["no_design"] ? "; no design (" + n("no_design") + ")" : std::string()) +
+      ". Where the reduced model's map is green the articulated robot may still be out of reach or hop. "
+      "Depends on everything assumed (" + kAssumedAll + ").";
+  return f;
+}
+
 FigureBody sweepHeatmapFigure(const FigureEntry&, const FigureInputs& in) {
   const SweepResult& r = sweepOf(in);
   std::string caption = "Each point of the grid runs the closed-form design, Simbody's pinned impact, the CVODE pendulum and (15)-(20) "
@@ -1180,6 +1234,8 @@ const std::vector<FigureEntry>& figureRegistry() {
       {"feasibility_map", "Feasibility map of the reduced model: object mass against distance",
        {"x_c", "m_obj", "class", "static_any_posture"}, S::study,
        false, feasibilityMapFigure},
+      {"feasibility_map_articulated", "Feasibility map of the articulated model: object mass against distance",
+       {"x_c", "m_obj", "class", "half_dx", "half_dm"}, S::study, false, articulatedMapFigure},
       {"sweep_heatmap", "dynlift sweep: the grid", sweepColumns(), S::sweep, false, sweepHeatmapFigure},
       {"sweep_line", "dynlift sweep: along one axis", sweepColumns(), S::sweep, false, sweepLineFigure},
   };
