@@ -14,6 +14,7 @@
 
 #include "model/cam_curve.h"
 #include "model/constraints.h"
+#include "model/support_sharing.h"
 #include "tests/image_checks.h"
 #include "tests/run_command.h"
 #include "verify/report/figures.h"
@@ -64,9 +65,10 @@ const std::map<std::string, std::pair<int, int>> kRows = {
     {"fig10_lifting_height", {150, 400}},  {"fig11_impact_geometry", {15, 40}},
     {"fig12_torso_path", {70, 120}},       {"fig13_cam_curve", {401, 401}},
     {"fig14_hand_force", {400, 2000}},     {"fig15_zmp", {1000, 5000}},
-    {"fig16_snapshots", {100, 200}},       {"copn_vs_lift_angle", {80, 100}},
+    {"fig16_snapshots", {70, 200}},        {"copn_vs_lift_angle", {80, 100}},
     {"pendulum_phase", {600, 3000}},       {"finish_time", {300, 320}},
     {"static_vs_dynamic_zmp", {2000, 6000}}, {"feasibility_map", {1000, 2000}},
+    {"feasibility_map_articulated", {81, 81}},
     {"forward_zmp", {4000, 8000}},         {"forward_foot_contact", {2000, 3000}},
     {"forward_box", {2000, 3000}},         {"forward_snapshots", {100, 120}}};
 
@@ -202,7 +204,10 @@ TEST(FigureData, MatchesTheProgramsNumbers) {
   for (const FigureData& f : figs) {
     by[f.name] = &f;
     EXPECT_GT(f.caption.size(), 200u) << f.name;
-    // Every caption says what rests on assumed values (conventions §8).
+    // Captions cite only what the report holds: no source file, no section of another document.
+    for (const char* cite : {"conventions §", "model/", "solver/", "verify/", ".h)", ".h,", ".h ", ".cc"})
+      EXPECT_EQ(f.caption.find(cite), std::string::npos) << f.name << " cites " << cite << ": " << f.caption;
+    // Every caption says what rests on assumed values.
     if (f.name != "fig13_cam_curve") {
       EXPECT_TRUE(f.caption.find("ssum") != std::string::npos || f.caption.find("stimate") != std::string::npos)
           << f.name << ": " << f.caption;
@@ -215,7 +220,8 @@ TEST(FigureData, MatchesTheProgramsNumbers) {
   std::stringstream r(by["fig14_hand_force"]->csv);
   std::string line;
   std::getline(r, line);
-  int vertices = 0, curve = 0;
+  int vertices = 0;
+  std::vector<Vec2> max_margin, min_force;
   while (std::getline(r, line)) {
     const auto c = splitCsv(line);
     const Vec2 f(std::stod(c[2]), std::stod(c[3]));
@@ -224,12 +230,42 @@ TEST(FigureData, MatchesTheProgramsNumbers) {
       const ConstraintMargins m = calcConstraintMargins(s, f, 0, Vec2(0, -500));
       EXPECT_GE(std::min({m.m15, m.m16, m.m17, m.m18}), -1e-7) << line;  // 15 printed digits
     }
-    curve += c[0] == "curve";
+    if (c[0] == "max_margin") max_margin.push_back(f);
+    if (c[0] == "min_force") min_force.push_back(f);
   }
   EXPECT_GE(vertices, 4);
-  int pre = 0;
-  for (const MotionSample& m : st.motion().samples) pre += m.phase == MotionPhase::preliminary;
-  EXPECT_EQ(curve, pre);
+  std::vector<const MotionSample*> pre;
+  for (const MotionSample& m : st.motion().samples)
+    if (m.phase == MotionPhase::preliminary) pre.push_back(&m);
+  ASSERT_EQ(max_margin.size(), pre.size());
+  ASSERT_EQ(min_force.size(), pre.size());
+  // Fig. 14's max-margin curve is inside the region of (15)-(20) and the foot's CoP at every
+  // sample, by the model's own margin functions: the hand force f_h of the CSV, the foot's
+  // force on the floor -(F_rob + f_h) and its CoP (M_rob + C x f_h)/R_z, each margin over its
+  // natural size. The minimum-force curve rides a boundary, so the same measure finds it at 0:
+  // the check tells the two apart.
+  const Vec2 C = st.motion().design.C;
+  const double W = s.object.mass * s.world.gravity, Wall = (s.robot.mass + s.object.mass) * s.world.gravity;
+  const double Wd = W * s.object.base_length, L = s.robot.toe - s.robot.heel;
+  auto smallestMargin = [&](const MotionSample& m, const Vec2& f_h) {
+    const RobotLoad load = calcRobotLoad(m, C);
+    const Vec2 R = load.F_rob + f_h;
+    const ConstraintMargins c = calcConstraintMargins(s, f_h, 0, -R);
+    const double cop = (load.M_rob + (C.x() * f_h.y() - C.y() * f_h.x())) / R.y();
+    return std::min({c.m15 / W, c.m16 / Wd, c.m17 / Wd, c.m18 / W, c.m19 / Wall, c.m20 / Wall,
+                     (cop - s.robot.heel) * R.y() / (Wall * L), (s.robot.toe - cop) * R.y() / (Wall * L)});
+  };
+  int interior = 0;
+  double min_force_smallest = 1e300;
+  for (std::size_t i = 0; i < pre.size(); ++i) {
+    min_force_smallest = std::min(min_force_smallest, smallestMargin(*pre[i], min_force[i]));
+    // Where the region has an interior: some hand force, the policy's own included, meets every constraint.
+    if (calcMaxMarginSupport(calcSupportHalfPlanes(s, calcRobotLoad(*pre[i], C), C)).t <= 0) continue;
+    ++interior;
+    EXPECT_GT(smallestMargin(*pre[i], max_margin[i]), 1e-6) << "t = " << pre[i]->t;
+  }
+  EXPECT_EQ(interior, static_cast<int>(pre.size())) << "the default scenario's region has an interior throughout";
+  EXPECT_LT(min_force_smallest, 1e-9) << "the minimum-force split no longer touches a boundary";
 
   // Fig. 15 is the motion's ZMP, sample by sample.
   const Table z = [&] {
@@ -243,6 +279,90 @@ TEST(FigureData, MatchesTheProgramsNumbers) {
   for (std::size_t i = 0; i < z.rows.size(); i += 97)
     EXPECT_NEAR(z.num(i, "zmp_x"), st.motion().samples[i].zmp_x, 1e-9 * (1 + std::abs(st.motion().samples[i].zmp_x)));
   EXPECT_DOUBLE_EQ(z.num(0, "t_impact"), st.verification().design.finish_time / 2);
+
+  // Fig. 15's caption names the hold's ZMP step, the swing before the impact and the stretch on
+  // the toe, measured here on the samples.
+  {
+    const std::vector<MotionSample>& ms = st.motion().samples;
+    const double t_imp = st.motion().design.finish_time / 2, toe = st.motion().toe;
+    auto g3 = [](double v) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.3g", v);
+      return std::string(b);
+    };
+    const std::string& cap = by["fig15_zmp"]->caption;
+    double lo = 1e300, hi = -1e300, on_toe = -1;
+    bool still_on_toe = true;
+    for (std::size_t i = 0; i < ms.size(); ++i) {
+      if (ms[i].phase == MotionPhase::preliminary && t_imp - ms[i].t <= 0.02 + 1e-9) {  // the last 20 ms
+        lo = std::min(lo, ms[i].zmp_x);
+        hi = std::max(hi, ms[i].zmp_x);
+      }
+      still_on_toe = still_on_toe && std::abs(ms[i].foot_cop_x - toe) < 1e-12;  // m: clamped there, to round-off
+      if (still_on_toe) on_toe = ms[i].t;
+      if (i > 0 && ms[i].phase == MotionPhase::hold && ms[i - 1].phase == MotionPhase::pendulum)
+        EXPECT_NE(cap.find("steps by " + g3(100 * (ms[i].zmp_x - ms[i - 1].zmp_x)) + " cm"), std::string::npos) << cap;
+    }
+    EXPECT_GT(hi - lo, 0.05) << "the swing before the impact is gone: rewrite the caption";
+    EXPECT_NE(cap.find("swings back by " + g3(100 * (hi - lo)) + " cm"), std::string::npos) << cap;
+    EXPECT_GT(on_toe, 0.1);
+    EXPECT_NE(cap.find("to t = " + g3(on_toe) + " s"), std::string::npos) << cap;
+  }
+
+  // The articulated map: every point has one of its classes, and the arm's reach (0.62 m from
+  // the shoulder, which the grasp at x_c = 0.6 m already exceeds in the impact posture) bounds it
+  // where the reduced model's map does not.
+  {
+    std::stringstream q(by["feasibility_map_articulated"]->csv);
+    std::getline(q, line);
+    const std::set<std::string> classes = {"lifts", "held_short", "hops", "fails", "out_of_reach", "no_design"};
+    int grid = 0, reachable = 0, scenario = 0;
+    while (std::getline(q, line)) {
+      const auto c = splitCsv(line);
+      if (c[2] == "scenario") {
+        ++scenario;
+        EXPECT_DOUBLE_EQ(std::stod(c[0]), s.object.grasp.x());
+        continue;
+      }
+      ++grid;
+      EXPECT_TRUE(classes.count(c[2])) << line;
+      if (std::stod(c[0]) >= 0.6) EXPECT_EQ(c[2], "out_of_reach") << line;
+      reachable += c[2] != "out_of_reach";
+    }
+    EXPECT_EQ(scenario, 1);
+    EXPECT_EQ(grid, 80);
+    EXPECT_GT(reachable, 10);
+  }
+
+  // Fig. 16: no two frames alike (segment by segment), and the last is the final static state.
+  {
+    std::stringstream q(by["fig16_snapshots"]->csv);
+    std::getline(q, line);
+    std::map<int, std::vector<double>> frames;
+    std::map<int, double> frame_t;
+    while (std::getline(q, line)) {
+      const auto c = splitCsv(line);
+      const int k = std::stoi(c[0]);
+      frame_t[k] = std::stod(c[1]);
+      for (int i = 4; i < 8; ++i) frames[k].push_back(std::stod(c[i]));
+    }
+    ASSERT_GE(frames.size(), 5u);
+    for (auto a = frames.begin(); a != frames.end(); ++a)
+      for (auto b = std::next(a); b != frames.end(); ++b) {
+        ASSERT_EQ(a->second.size(), b->second.size());
+        double diff = 0;
+        for (std::size_t i = 0; i < a->second.size(); ++i) diff = std::max(diff, std::abs(a->second[i] - b->second[i]));
+        EXPECT_GT(diff, 1e-6) << "frames " << a->first << " and " << b->first << " are the same";
+      }
+    const MotionSample& end = st.motion().samples.back();
+    const MotionSample* at_last = &st.motion().samples.front();  // the sample the last frame was drawn from
+    for (const MotionSample& m : st.motion().samples)
+      if (std::abs(m.t - frame_t.rbegin()->second) < std::abs(at_last->t - frame_t.rbegin()->second)) at_last = &m;
+    EXPECT_EQ(at_last->torso, end.torso);
+    EXPECT_EQ(at_last->torso_pitch, end.torso_pitch);
+    for (int i = 0; i < 7; ++i) EXPECT_EQ(at_last->q[i], end.q[i]) << "J" << i + 1;
+    EXPECT_LT(at_last->t, end.t) << "the final state is shown where it begins, not at the end of the hold";
+  }
 
   // The sweep's row at the scenario's own φ and t_f is what `verify` measured.
   std::stringstream c(by["copn_vs_lift_angle"]->csv);

@@ -225,7 +225,7 @@ std::vector<Vec2> handForceRegion(const Scenario& s, const Vec2& lo, const Vec2&
 
 const char* kAssumedAll =
     "I_rob, D, phi, |r_D0D|, t_f, mu_foot and the torso pitch are assumed and every limb mass is an "
-    "estimate (conventions §8)";
+    "estimate (the scenario table marks each)";
 
 FigureBody fig04(const FigureEntry& e, const FigureInputs& in) {
   const Study& st = studyOf(in);
@@ -239,10 +239,11 @@ FigureBody fig04(const FigureEntry& e, const FigureInputs& in) {
   csv.row({"foot", s.robot.heel, 0.0, s.robot.toe, 0.0});
   FigureBody f{csv.text(), ""};
   f.caption =
-      "Grey: hand positions some torso pose reaches with the legs' and the arm's IK (ankle and J7 fixed, knee "
-      "bent forward, elbow flexed). Dark: the static stable reachable area (SsRA), where the robot's own CoM is "
-      "also over the foot [S_h, S_t] = [" + num(s.robot.heel) + ", " + num(s.robot.toe) +
-      "] m. " + std::to_string(a.poses_feasible) + " of " + std::to_string(a.poses) +
+      "Grey, as in the paper's Fig. 4: the static stable reachable area (SsRA), hand positions some torso pose "
+      "reaches with the legs' and the arm's IK (ankle and J7 fixed, knee bent forward, elbow flexed) with the "
+      "robot's own CoM over the foot [S_h, S_t] = [" + num(s.robot.heel) + ", " + num(s.robot.toe) +
+      "] m. Pale: positions the hand reaches only in postures whose CoM is outside the foot, where a static robot "
+      "tips; the paper leaves them blank. " + std::to_string(a.poses_feasible) + " of " + std::to_string(a.poses) +
       " sampled torso poses (D on a 2 cm x 3 cm grid, forward lean -15..90 deg in 5 deg steps) have the hip in "
       "the legs' reach; the same postures decide whether some posture could hold the box statically. Cells are " + num(100 * a.h) + " cm, so the edges are good to about a cell. The robot is "
       "drawn in its initial posture (t = 0) for scale. The paper's Fig. 4 is a sketch; this one is computed. "
@@ -294,11 +295,18 @@ FigureBody fig05(const FigureEntry& e, const FigureInputs& in) {
       " without load (Fig. 4): the load shrinks the area and pulls it towards the ankle, as the paper says. "
       "Thick line at z = z_c = " + num(z_c) +
       " m: hand positions with the box resting on the floor, where the whole CoM only has to be within the "
-      "support [S_h, S_b] (S_b moves with the box). P_s = C is the start (on the line" +
-      (ps_in ? ", and inside the lifted area: some posture, without joint limits, could hold the box at C; the "
-               "premise of Fig. 1(b) is a property of the posture the design starts from, see the static attempt"
-             : ", outside the lifted area: the premise of Fig. 1(b)") +
-      "), P_e = C_s the end of the pendulum phase; the dashed arc is the hand's path about B. Exact: the box's "
+      "support [S_h, S_b] (S_b moves with the box). Hatched area and line are the paper's two kinds of SsRA. "
+      "P_s = C is the start, on the line; P_e = C_s the end of the pendulum phase; the dashed arc is the hand's "
+      "path about B. " +
+      (ps_in ? "This differs from the paper's premise. The paper puts P_s outside the hatched area, so that no "
+               "posture could lift the box from there by steady force; here P_s lies inside it: with HRP-2's link "
+               "lengths and the estimated limb masses, some posture (a deeper crouch, no joint limits modelled) "
+               "could hold the box lifted at C. The premise of Fig. 1(b), that a steady-force lift tips the robot, "
+               "holds for the posture the design starts from (the static attempt tests exactly that), not for "
+               "every posture that puts the hand at C. "
+             : "As the paper assumes, P_s lies outside the hatched area: no posture could hold the box lifted at C, "
+               "which is the premise of Fig. 1(b). ") +
+      "Exact: the box's "
       "mass and grasp (paper), the link lengths (HRP-2 specifications). Depends on estimates: the limb masses, "
       "the torso's joint offsets; P_e depends on the assumed D through phi_A.";
   return f;
@@ -449,49 +457,101 @@ FigureBody fig13(const FigureEntry& e, const FigureInputs&) {
   return f;
 }
 
+// Direction arrows along a polyline: at evenly spaced arc lengths, the chord to a point a short
+// way further on, so that gnuplot's arrowhead sits on the curve and points along it.
+void addDirectionArrows(Csv& csv, const char* series, const std::vector<std::pair<double, Vec2>>& pts, int n) {
+  if (pts.size() < 2) return;
+  std::vector<double> s(pts.size(), 0.0);
+  for (std::size_t i = 1; i < pts.size(); ++i) s[i] = s[i - 1] + (pts[i].second - pts[i - 1].second).norm();
+  const double L = s.back();
+  if (!(L > 0)) return;
+  std::size_t i = 0;
+  for (int k = 1; k <= n; ++k) {
+    const double at = L * k / (n + 1);
+    while (i + 1 < pts.size() && s[i + 1] < at) ++i;
+    std::size_t j = i + 1;
+    while (j + 1 < pts.size() && s[j] - s[i] < 0.02 * L) ++j;
+    const Vec2 p = pts[i].second, q = pts[j].second;
+    csv.row({series, pts[i].first, p.x(), p.y(), q.x() - p.x(), q.y() - p.y()});
+  }
+}
+
 FigureBody fig14(const FigureEntry& e, const FigureInputs& in) {
   const Study& st = studyOf(in);
   const Scenario& s = st.scenario;
   const WholeMotion& w = st.motion();
+  const Vec2 C = w.design.C;
   Csv csv(e.columns);
   const double W = s.object.mass * s.world.gravity;
-  double fx_lo = -0.5 * W, fx_hi = 0.5 * W, fz_lo = -1.5 * W;
+  // The max-margin split at every sample: the Chebyshev centre of that instant's region of
+  // (15)-(20) and the foot's CoP, in the margins' natural scales.
+  std::vector<std::pair<double, Vec2>> min_force, max_margin;
+  int infeasible = 0, no_interior = 0;
+  double t_zero = kNaN, worst_t = std::numeric_limits<double>::infinity(), worst_at = kNaN;
   for (const MotionSample& m : w.samples) {
     if (m.phase != MotionPhase::preliminary) continue;
-    fx_lo = std::min(fx_lo, m.f_hand.x());
-    fx_hi = std::max(fx_hi, m.f_hand.x());
-    fz_lo = std::min(fz_lo, m.f_hand.y());
+    min_force.push_back({m.t, m.f_hand});
+    const MaxMarginSupport sp = calcMaxMarginSupport(calcSupportHalfPlanes(s, calcRobotLoad(m, C), C));
+    max_margin.push_back({m.t, sp.f_hand});
+    infeasible += !m.support_feasible;
+    no_interior += !(sp.t > 0);
+    if (sp.t < worst_t) worst_t = sp.t, worst_at = m.t;
+    if (std::isnan(t_zero) && m.f_hand.norm() == 0) t_zero = m.t;
+    if (m.f_hand.norm() != 0) t_zero = kNaN;
   }
+  double fx_lo = -0.5 * W, fx_hi = 0.5 * W, fz_lo = -1.5 * W;
+  for (const auto* c : {&min_force, &max_margin})
+    for (const auto& [t, f] : *c) {
+      fx_lo = std::min(fx_lo, f.x());
+      fx_hi = std::max(fx_hi, f.x());
+      fz_lo = std::min(fz_lo, f.y());
+    }
   const double pad = 0.4 * W;
   std::vector<Vec2> poly =
       handForceRegion(s, Vec2(fx_lo - 2 * pad, fz_lo - pad), Vec2(fx_hi + 2 * pad, 1.3 * W));
   for (std::size_t i = 0; i <= poly.size() && !poly.empty(); ++i)
-    csv.row({"region", kNaN, poly[i % poly.size()].x(), poly[i % poly.size()].y()});
-  const MotionSample* first = nullptr;
-  const MotionSample* last = nullptr;
-  int infeasible = 0;
-  for (const MotionSample& m : w.samples) {
-    if (m.phase != MotionPhase::preliminary) continue;
-    csv.row({"curve", m.t, m.f_hand.x(), m.f_hand.y()});
-    if (!first) first = &m;
-    last = &m;
-    infeasible += !m.support_feasible;
-  }
-  if (first) csv.row({"start", first->t, first->f_hand.x(), first->f_hand.y()});
-  if (last) csv.row({"impact", last->t, last->f_hand.x(), last->f_hand.y()});
+    csv.row({"region", kNaN, poly[i % poly.size()].x(), poly[i % poly.size()].y(), kNaN, kNaN});
+  for (const auto& [t, f] : max_margin) csv.row({"max_margin", t, f.x(), f.y(), kNaN, kNaN});
+  for (const auto& [t, f] : min_force) csv.row({"min_force", t, f.x(), f.y(), kNaN, kNaN});
+  addDirectionArrows(csv, "max_margin_arrow", max_margin, 4);
+  addDirectionArrows(csv, "min_force_arrow", min_force, 3);
+  for (const auto* c : {&max_margin, &min_force})
+    if (!c->empty()) {
+      const char* which = c == &max_margin ? "max_margin" : "min_force";
+      csv.row({std::string("start_") + which, c->front().first, c->front().second.x(), c->front().second.y(), kNaN, kNaN});
+      csv.row({std::string("impact_") + which, c->back().first, c->back().second.x(), c->back().second.y(), kNaN, kNaN});
+    }
   FigureBody f{csv.text(), ""};
+  const std::size_t n = max_margin.size();
   f.caption =
       "Shaded: the hand forces (f_hx, f_hz) on the box that satisfy (15)-(18): no slip (both ways, |f_hx| < mu_obj "
       "(m_obj g - f_hz)), no tipping about either edge, box stays on the floor, with z_h = " +
       num(s.object.handle.y()) + " m, x_obj = " + num(s.object.com_from_edge) + " m, d_obj = " +
       num(s.object.base_length) + " m, mu_obj = " + num(s.object.mu) +
-      " (the paper's values); the region is open downwards (pushing down adds friction) and is cut at the "
-      "plot's edge. Curve: the hand force of the preliminary motion (" + toString(st.mode) +
-      " design) from t = 0 (circle) to the impact (square), from inverse dynamics on the articulated model with "
-      "the smallest hand force that keeps the foot's own CoP in the foot (model/support_sharing.h). " +
-      (infeasible ? std::to_string(infeasible) + " samples have no feasible hand force. " : "It stays inside. ") +
-      "Exact: the region (paper's box). Depends on everything assumed (" + kAssumedAll +
-      ") and on the sharing policy, which the paper does not state.";
+      " (the paper's values) and no hand torque, tau_h = 0 (a point grasp: (16) and (17) are the moments of f_h "
+      "alone about the box's edges). The region is open downwards (pushing down adds friction) and is cut at the "
+      "plot's edge. The prescribed motion (" + toString(st.mode) + " design, inverse dynamics on the articulated "
+      "model) fixes the floor reaction on foot and box together, not how it splits: the hand force is free, and "
+      "the paper does not say which it takes. Thick: the max-margin split, the paper's curve: at each instant the "
+      "hand force that maximises the smallest margin of (15)-(20) and of the foot's own CoP within [S_h, S_t], each "
+      "margin divided by its natural size (m_obj g for forces on the box, m_obj g d_obj for its moments, the total "
+      "weight for the foot): the point deepest inside that instant's region in those sizes (its Chebyshev centre). "
+      "The force grows as the torso accelerates and falls back as it nears the impact, so each curve runs out "
+      "and back along nearly the same line. " +
+      (no_interior ? std::to_string(no_interior) + " of " + std::to_string(n) +
+                         " samples have a region with no interior (the smallest margin can at best be " +
+                         num(worst_t, "%.3g") + ", at t = " + num(worst_at, "%.3g") + " s). "
+                   : "Its smallest margin is positive at every one of the " + std::to_string(n) +
+                         " samples (at least " + num(worst_t, "%.3g") + " of its natural size, at t = " +
+                         num(worst_at, "%.3g") + " s): the curve lies inside the region, as the paper draws it. ") +
+      "Thin: the minimum-force split, the smallest |f_h| that meets the same constraints; it rides the boundary "
+      "of (17) (no tipping forward), where that constraint is tight" +
+      (std::isnan(t_zero) ? std::string(".") : ", and is exactly zero from t = " + num(t_zero, "%.3g") +
+                                                      " s to the impact (the foot alone can carry the load).") +
+      (infeasible ? " " + std::to_string(infeasible) + " samples have no feasible minimum-force split." : "") +
+      " Circles: t = 0, the start of each curve; squares: the impact (t = t_f/2); arrows: the direction of time. "
+      "Exact: the region (paper's box). Depends on everything assumed (" + kAssumedAll + ") and on the sharing "
+      "policy.";
   return f;
 }
 
@@ -502,6 +562,41 @@ FigureBody fig15(const FigureEntry& e, const FigureInputs& in) {
   const double t_imp = w.design.finish_time / 2;
   for (const MotionSample& m : w.samples)
     csv.row({m.t, toString(m.phase), m.zmp_x, m.foot_cop_x, w.heel, w.toe, w.support_front, t_imp});
+  // The features the plot shows and the eye might miss, measured on the samples.
+  constexpr double kSwingWindow = 0.02;  // s: the last stretch before the impact, where the ZMP turns fastest
+  double swing_lo = std::numeric_limits<double>::infinity(), swing_hi = -swing_lo;
+  double toe_until = kNaN, hold_step = kNaN, hold_at = kNaN;
+  bool on_toe = true;
+  const double on_toe_tol = 1e-12 * (w.toe - w.heel);  // the CoP is clamped at the toe, to round-off
+  for (std::size_t i = 0; i < w.samples.size(); ++i) {
+    const MotionSample& m = w.samples[i];
+    if (m.phase == MotionPhase::preliminary && m.t >= t_imp - kSwingWindow - 1e-9) {  // the window's first sample included
+      swing_lo = std::min(swing_lo, m.zmp_x);
+      swing_hi = std::max(swing_hi, m.zmp_x);
+    }
+    if (on_toe && m.phase == MotionPhase::preliminary) {
+      if (std::abs(m.foot_cop_x - w.toe) <= on_toe_tol) toe_until = m.t;
+      else on_toe = false;
+    }
+    if (i > 0 && m.phase == MotionPhase::hold && w.samples[i - 1].phase != MotionPhase::hold && std::isnan(hold_at)) {
+      hold_step = m.zmp_x - w.samples[i - 1].zmp_x;
+      hold_at = m.t;
+    }
+  }
+  std::string features;
+  if (!std::isnan(toe_until))
+    features += " The minimum-force split keeps the hand force as small as the foot allows, so the foot's own CoP "
+                "sits exactly on the toe (x = S_t) from t = 0 to t = " + num(toe_until, "%.3g") +
+                " s: the foot is on the verge of tipping forward there, and the box carries the rest.";
+  if (swing_hi >= swing_lo)
+    features += " In the last " + num(1000 * kSwingWindow, "%.0f") + " ms before the impact the ZMP swings back by " +
+                num(100 * (swing_hi - swing_lo), "%.3g") + " cm (from " + num(swing_hi, "%.3g") + " m to " +
+                num(swing_lo, "%.3g") + " m).";
+  if (!std::isnan(hold_step))
+    features += " At the start of the hold (t = " + num(hold_at, "%.3g") + " s) the ZMP steps by " +
+                num(100 * hold_step, "%.3g") + " cm: while the body turns about B the ZMP stays near B, and once it is "
+                "held the ZMP is the whole CoM's ground projection; the held posture switches on at once, not by a "
+                "smooth hand-over.";
   FigureBody f{csv.text(), ""};
   f.caption =
       "x of the whole-system ZMP (centre of pressure of foot and box together) over time, " +
@@ -509,8 +604,8 @@ FigureBody fig15(const FigureEntry& e, const FigureInputs& in) {
       " m (box's far edge), S_t = " + num(w.toe) + " m (toe) and S_h = " + num(w.heel) +
       " m (heel), and the impact at t_f/2 = " + num(t_imp) + " s (dashed). Thin: the foot's own CoP. Before the "
       "impact the ZMP must stay within [S_h, S_b], after it within [S_h, S_t]; it jumps by " +
-      num(w.zmp_after_impact - w.zmp_before_impact, "%.3g") + " m at the impact. Outcome: " + toString(w.outcome) +
-      ". Depends on everything assumed (" + kAssumedAll + ").";
+      num(w.zmp_after_impact - w.zmp_before_impact, "%.3g") + " m at the impact." + features + " Outcome: " +
+      toString(w.outcome) + ". Depends on everything assumed (" + kAssumedAll + ").";
   return f;
 }
 
@@ -522,9 +617,23 @@ FigureBody fig16(const FigureEntry& e, const FigureInputs& in) {
   Csv csv(e.columns);
   const double t_imp = d.finish_time / 2, t_end = w.samples.back().t;
   const double lean_imp = calcTorsoState(d, t_imp).lean;
+  // The state stops changing at t_settle, the first sample from which every later one is the
+  // last one's (the hold): frames spread over the motion up to it, then the final static state.
+  const MotionSample& last = w.samples.back();
+  auto sameState = [&last](const MotionSample& m) {
+    constexpr double kSame = 1e-12;  // m or rad: a held pose repeats its numbers
+    bool same = (m.torso - last.torso).norm() <= kSame && std::abs(m.torso_pitch - last.torso_pitch) <= kSame &&
+                (m.object - last.object).norm() <= kSame;
+    for (int i = 0; i < 7; ++i) same = same && std::abs(m.q[i] - last.q[i]) <= kSame;
+    return same;
+  };
+  std::size_t settle = w.samples.size() - 1;
+  while (settle > 0 && sameState(w.samples[settle - 1])) --settle;
+  const double t_settle = std::max(w.samples[settle].t, t_imp);
   std::vector<double> times = {0, t_imp / 3, 2 * t_imp / 3, t_imp};
-  for (int i = 1; i <= 4; ++i) times.push_back(t_imp + (t_end - t_imp) * i / 4);
+  for (int i = 1; i <= 3; ++i) times.push_back(t_imp + (t_settle - t_imp) * i / 3);
   int frame = 0;
+  std::vector<std::vector<Segment>> drawn;
   for (double t : times) {
     const MotionSample* best = &w.samples.front();
     for (const MotionSample& m : w.samples)
@@ -533,18 +642,27 @@ FigureBody fig16(const FigureEntry& e, const FigureInputs& in) {
     if (!solvePose(s, best->torso, best->torso_pitch, best->object, k))
       throw InputError("figures: the posture at t = " + num(best->t) + " s is out of reach");
     const bool lifted = best->phase != MotionPhase::preliminary;
-    auto add = [&](const Segment& g) {
+    std::vector<Segment> segs = stickFigure(s, k);
+    for (const Segment& g : boxOutline(s, best->object, lifted ? lean_imp - best->torso_pitch : 0)) segs.push_back(g);
+    // A frame that repeats one already drawn (a short motion's nearest samples coincide) shows nothing new.
+    const bool repeat = std::any_of(drawn.begin(), drawn.end(), [&](const std::vector<Segment>& o) {
+      for (std::size_t i = 0; i < o.size(); ++i)
+        if ((o[i].a - segs[i].a).norm() > 1e-9 || (o[i].b - segs[i].b).norm() > 1e-9) return false;
+      return true;
+    });
+    if (repeat) continue;
+    for (const Segment& g : segs)
       csv.row({frame, best->t, toString(best->phase), g.part, g.a.x(), g.a.y(), g.b.x(), g.b.y()});
-    };
-    for (const Segment& g : stickFigure(s, k)) add(g);
-    for (const Segment& g : boxOutline(s, best->object, lifted ? lean_imp - best->torso_pitch : 0)) add(g);
+    drawn.push_back(std::move(segs));
     ++frame;
   }
   FigureBody f{csv.text(), ""};
   f.caption =
       "The articulated robot and the box at " + std::to_string(frame) + " instants of the " + toString(st.mode) +
-      " design: the preliminary motion (t < t_f/2 = " + num(t_imp) + " s, box on the floor), the impact, the "
-      "pendulum phase and the hold (until " + num(t_end) + " s). Joint positions are recomputed by the IK from "
+      " design: three of the preliminary motion (t < t_f/2 = " + num(t_imp) + " s, box on the floor), the impact, "
+      "then the pendulum phase up to t = " + num(t_settle, "%.3g") + " s, when the state stops changing; the last "
+      "frame is that final static state, held unchanged until the end of the simulation (" + num(t_end, "%.3g") +
+      " s). No two frames are alike. Joint positions are recomputed by the IK from "
       "each sample's torso pose and hand point. Outcome: " + toString(w.outcome) + ". The box is drawn " +
       num(2 * s.object.handle.y()) + " m tall, a uniform box with its CoM at the grasp (the paper gives no "
       "height). Depends on everything assumed (" + kAssumedAll + ").";
@@ -722,28 +840,86 @@ FigureBody feasibilityMapFigure(const FigureEntry& e, const FigureInputs& in) {
   csv += "\n";
   char buf[96];
   for (const SweepPoint& p : r.points) {
-    std::snprintf(buf, sizeof buf, "%.6g,%.6g,%s\n", p.x, p.y, toString(p.cls));
+    std::snprintf(buf, sizeof buf, "%.6g,%.6g,%s,%d\n", p.x, p.y, toString(p.cls), p.static_any_posture ? 1 : 0);
     csv += buf;
   }
   csv += "\n\n";
   for (const auto& [xv, yv] : largestDynamicY(r)) {
-    std::snprintf(buf, sizeof buf, "%.6g,%.6g,largest\n", xv, yv);
+    std::snprintf(buf, sizeof buf, "%.6g,%.6g,largest,nan\n", xv, yv);
     csv += buf;
   }
   csv += "\n\n";
-  std::snprintf(buf, sizeof buf, "%.6g,%.6g,paper\n", base.object.grasp.x(), base.object.mass);
+  std::snprintf(buf, sizeof buf, "%.6g,%.6g,paper,nan\n", base.object.grasp.x(), base.object.mass);
   csv += buf;
   const std::string caption =
+      "The reduced model's map (the model of the design and of verify: the robot lumped into the torso, the box a "
+      "point at the grasp, the pinned impact and the CVODE pendulum). It does not model the arm's reach or the "
+      "limbs' masses: a point can be green where the articulated robot cannot reach the box. "
       "Object mass against object distance (grasp x), exact design, every other value from the scenario. Green: the "
       "paper's central claim, mapped: from the posture the lift starts in, the common CoM is ahead of the toe so a "
       "continuous-force lift tips the robot (Fig. 1(b)), yet the dynamic lift "
       "succeeds (design feasible, impact identities, no hop, (15)-(20) and the ZMP inside the support before the "
       "impact, the pendulum ends over the foot). The black line is the largest mass the dynamic lift handles at each "
-      "distance. sweep.csv also says, per point, whether some other posture (foot fixed, no joint limits; "
-      "model/static_balance.h) could hold the box statically: with HRP-2's lengths a deep crouch often could. "
+      "distance; the cross is the scenario's box. Small marks: points where some other posture of the articulated "
+      "robot (foot fixed, no joint limits) could hold the box statically, as sweep.csv reports: with HRP-2's "
+      "lengths a deep crouch often could. "
       "Exact: the classification of each point by the reduced model. Assumed: I_rob, D, the torso pitch, "
-      "|r_D0D|, mu_foot and the limb geometry (conventions §8).";
+      "|r_D0D|, mu_foot and the limb geometry (the scenario table marks each).";
   return {csv, caption};
+}
+
+// The articulated model's map: each grid point runs the whole lift (inverse dynamics on the
+// articulated model, Simbody's impact, the CVODE pendulum) and is classed by what happens.
+// The grid is coarser than the reduced model's: a point costs a whole simulation.
+constexpr int kArticulatedMapNx = 10, kArticulatedMapNy = 8;
+constexpr double kArticulatedMapDt = 0.01;  // s: the coarse end of simulate's range; the ZMP and (15)-(20) are
+                                           // checked at every sample, the impact is exact at any dt
+
+FigureBody articulatedMapFigure(const FigureEntry& e, const FigureInputs& in) {
+  const Scenario& base = studyOf(in).scenario;
+  // The same axes as the reduced model's map (runFeasibilityMap), so the two compare point for point.
+  const double x_lo = base.robot.toe + base.object.com_from_edge + 0.05, x_hi = 0.9, m_lo = 0.5, m_hi = 30;
+  const double hx = (x_hi - x_lo) / (kArticulatedMapNx - 1) / 2, hm = (m_hi - m_lo) / (kArticulatedMapNy - 1) / 2;
+  Csv csv(e.columns);
+  std::map<std::string, int> count;
+  for (int j = 0; j < kArticulatedMapNy; ++j)
+    for (int i = 0; i < kArticulatedMapNx; ++i) {
+      const double x_c = x_lo + 2 * hx * i, m_obj = m_lo + 2 * hm * j;
+      Scenario s = base;
+      setScenarioValue(s, "object.grasp.x", x_c);
+      setScenarioValue(s, "object.mass", m_obj);
+      std::string cls;
+      try {
+        const WholeMotion w = simulateWholeMotion(s, DesignMode::exact, kArticulatedMapDt);
+        const LiftVerdict v = calcLiftVerdict(w);
+        // The floor can only push: an impulse of the floor on the robot that points down is a hop.
+        const bool hop = w.impact_reached && w.impact.foot_impulse.y() < 0;
+        cls = !v.success ? "fails" : hop ? "hops" : w.outcome == LiftOutcome::held_short_of_upright ? "held_short"
+                                                                                                 : "lifts";
+      } catch (const InputError& err) {
+        cls = std::string(err.what()).find("out of reach") != std::string::npos ? "out_of_reach" : "no_design";
+      }
+      ++count[cls];
+      csv.row({x_c, m_obj, cls, hx, hm});
+    }
+  csv.row({base.object.grasp.x(), base.object.mass, "scenario", 0.0, 0.0});
+  auto n = [&count](const char* c) { return std::to_string(count[c]); };
+  FigureBody f{csv.text(), ""};
+  f.caption =
+      "The articulated model's map, beside the reduced model's: object mass against object distance (grasp x), "
+      "exact design, on a " + std::to_string(kArticulatedMapNx) + " x " + std::to_string(kArticulatedMapNy) +
+      " grid of the same axes. Each point runs the whole lift as simulate does (the arm's reach and the limbs' "
+      "masses included, samples " + num(1000 * kArticulatedMapDt, "%.0f") + " ms apart) and is classed by what "
+      "happens: lifts (" + n("lifts") + " points: reaches upright or is braked behind it, the ZMP inside the "
+      "support and (15)-(20) met at every sample, the impact's floor impulse pushes); held short (" + n("held_short") +
+      ": the same, but the body turns back short of upright and is held there, the box below its designed "
+      "height); hops (" + n("hops") + ": the motion is otherwise sound but the impact asks the floor to pull the "
+      "foot down); fails (" + n("fails") + ": falls back, leaves the floor, the ZMP leaves the support or no hand "
+      "force meets (15)-(20)); out of reach (" + n("out_of_reach") + ": some pose of the motion needs the hand "
+      "beyond the arm's reach)" + (count["no_design"] ? "; no design (" + n("no_design") + ")" : std::string()) +
+      ". Where the reduced model's map is green the articulated robot may still be out of reach or hop. "
+      "Depends on everything assumed (" + kAssumedAll + ").";
+  return f;
 }
 
 FigureBody sweepHeatmapFigure(const FigureEntry&, const FigureInputs& in) {
@@ -1030,7 +1206,7 @@ const std::vector<FigureEntry>& figureRegistry() {
       {"fig13_cam_curve", "Fig. 13: the cam curve (modified constant velocity)", {"T", "S_c", "V_c", "A_c"},
        S::study, true, fig13},
       {"fig14_hand_force", "Fig. 14: hand force on the box during the preliminary motion",
-       {"series", "t", "f_hx", "f_hz"}, S::study, true, fig14},
+       {"series", "t", "f_hx", "f_hz", "df_hx", "df_hz"}, S::study, true, fig14},
       {"fig15_zmp", "Fig. 15: the whole-system ZMP through the lift",
        {"t", "phase", "zmp_x", "foot_cop_x", "S_h", "S_t", "S_b", "t_impact"}, S::study, true, fig15},
       {"fig16_snapshots", "Fig. 16: snapshots through the lift",
@@ -1055,8 +1231,11 @@ const std::vector<FigureEntry>& figureRegistry() {
        S::study, false, forwardBoxFigure},
       {"forward_snapshots", "Forward dynamics: snapshots of the lift",
        {"frame", "t", "phase", "part", "x1", "z1", "x2", "z2"}, S::study, false, forwardSnapshotFigure},
-      {"feasibility_map", "Feasibility map: object mass against distance", {"x_c", "m_obj", "class"}, S::study,
+      {"feasibility_map", "Feasibility map of the reduced model: object mass against distance",
+       {"x_c", "m_obj", "class", "static_any_posture"}, S::study,
        false, feasibilityMapFigure},
+      {"feasibility_map_articulated", "Feasibility map of the articulated model: object mass against distance",
+       {"x_c", "m_obj", "class", "half_dx", "half_dm"}, S::study, false, articulatedMapFigure},
       {"sweep_heatmap", "dynlift sweep: the grid", sweepColumns(), S::sweep, false, sweepHeatmapFigure},
       {"sweep_line", "dynlift sweep: along one axis", sweepColumns(), S::sweep, false, sweepLineFigure},
   };
