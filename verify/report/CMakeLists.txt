@@ -21,7 +21,9 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/figure_scripts.cc.in "${_scripts_cc}")
 configure_file(${CMAKE_CURRENT_BINARY_DIR}/figure_scripts.cc.in ${CMAKE_CURRENT_BINARY_DIR}/figure_scripts.cc COPYONLY)
 
 add_library(dynlift_report STATIC
+  exercises.cc
   figures.cc
+  glossary.cc
   gnuplot_runner.cc
   report.cc
   sweep_figures.cc

@@ -1,5 +1,7 @@
 #include "verify/report/report.h"
 
+#include "verify/report/exercises.h"
+#include "verify/report/glossary.h"
 #include "verify/report/sweep_figures.h"
 #include "verify/studies/sweep.h"
 
@@ -11,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -155,22 +158,28 @@ std::string inlineMd(const std::string& s) {
   return o;
 }
 
+// Every text goes through note(), which records the subscripted symbols it uses so that a test
+// can hold them against the glossary.
 class Doc {
  public:
   void heading(int level, const std::string& id, const std::string& text) {
+    note(text);
     html_ += "<h" + std::to_string(level) + " id=\"" + id + "\">" + inlineHtml(text) + "</h" +
              std::to_string(level) + ">\n";
     md_ += "\n" + std::string(level, '#') + " " + inlineMd(text) + "\n\n";
   }
   void p(const std::string& text, const char* cls = nullptr) {
+    note(text);
     html_ += std::string("<p") + (cls ? std::string(" class=\"") + cls + "\"" : "") + ">" + inlineHtml(text) + "</p>\n";
     md_ += inlineMd(text) + "\n\n";
   }
   void formula(const std::string& text) {
+    note(text);
     html_ += "<div class=\"formula\">" + inlineHtml(text) + "</div>\n";
     md_ += "    " + plain(text) + "\n\n";
   }
   void list(const std::vector<std::string>& items) {
+    for (const std::string& i : items) note(i);
     html_ += "<ul>\n";
     for (const std::string& i : items) {
       html_ += "<li>" + inlineHtml(i) + "</li>\n";
@@ -181,6 +190,9 @@ class Doc {
   }
   void table(const std::vector<std::string>& head, const std::vector<std::vector<std::string>>& rows,
              const char* cls = nullptr) {
+    for (const std::string& h : head) note(h);
+    for (const auto& r : rows)
+      for (const std::string& c : r) note(c);
     html_ += std::string("<table") + (cls ? std::string(" class=\"") + cls + "\"" : "") + "><thead><tr>";
     for (const std::string& h : head) html_ += "<th>" + inlineHtml(h) + "</th>";
     html_ += "</tr></thead><tbody>\n";
@@ -205,22 +217,51 @@ class Doc {
   }
   void figure(const std::string& id, const std::string& title, const std::string& caption, const std::string& svg,
               const std::string& md_path, const std::string& files) {
+    note(title);
+    note(caption);
     html_ += "<figure id=\"" + id + "\"><img alt=\"" + htmlEscape(title) + "\" src=\"data:image/svg+xml;base64," +
              base64(svg) + "\"><figcaption><b>" + inlineHtml(title) + ".</b> " + inlineHtml(caption) +
              " <span class=\"files\">Files: " + htmlEscape(files) + "</span></figcaption></figure>\n";
     md_ += "![" + inlineMd(title) + "](" + md_path + ")\n\n*" + inlineMd(title) + ".* " + inlineMd(caption) +
            " Files: " + inlineMd(files) + "\n\n";
   }
+  // A block that folds away in HTML (<details>); in Markdown its content stays, under a bold line.
+  void beginDetails(const std::string& summary) {
+    note(summary);
+    html_ += "<details><summary>" + inlineHtml(summary) + "</summary>\n";
+    md_ += "**" + inlineMd(summary) + "**\n\n";
+  }
+  void endDetails() { html_ += "</details>\n"; }
+  // A boxed block: a title and a list.
+  void box(const std::string& id, const std::string& title, const std::vector<std::string>& items) {
+    note(title);
+    html_ += "<aside class=\"keyideas\" id=\"" + id + "\"><h2>" + inlineHtml(title) + "</h2>\n";
+    md_ += "\n> **" + inlineMd(title) + "**\n>\n";
+    for (const std::string& i : items) {
+      note(i);
+      html_ += "<p>" + inlineHtml(i) + "</p>\n";
+      md_ += "> " + inlineMd(i) + "\n>\n";
+    }
+    html_ += "</aside>\n";
+    md_ += "\n";
+  }
   void rawHtml(const std::string& h) { html_ += h; }
   const std::string& html() const { return html_; }
   const std::string& md() const { return md_; }
+  const std::set<std::string>& symbols() const { return symbols_; }
 
  private:
+  void note(const std::string& text) {
+    for (const std::string& sym : collectSymbols(text)) symbols_.insert(sym);
+  }
   std::string html_, md_;
+  std::set<std::string> symbols_;
 };
 
 // ---------------------------------------------------------------------------------------------
 // Verdicts
+
+const DesignMode kModeList[] = {DesignMode::paper, DesignMode::printed, DesignMode::exact};
 
 const Check* findCheck(const Verification& v, const std::string& id) {
   for (const Check& c : v.checks)
@@ -228,14 +269,62 @@ const Check* findCheck(const Verification& v, const std::string& id) {
   return nullptr;
 }
 
-std::string verdict(const Check& c) {
-  if (c.kind == CheckKind::approximation)
-    return "approximation: off by " + num(c.residual, "%.2g") + " (relative)";
-  return std::string(c.pass ? "identity holds" : "FAIL") + ": residual " + num(c.residual, "%.1e") + " (tol. " +
-         num(c.tolerance, "%.0e") + ")";
+// The scale a check's residual is relative to: |closed form| unless the quantity is meant to
+// vanish, when the check names its own scale (recovered from residual = |sim − cf| / scale).
+std::string residualBase(const Check& c) {
+  const double diff = std::abs(c.simulated - c.closed_form);
+  if (c.residual > 0 && diff > 0) {
+    const double scale = diff / c.residual;
+    if (std::abs(scale - std::abs(c.closed_form)) <= 1e-9 * std::max(scale, 1e-300))
+      return "of |closed form| = " + num(std::abs(c.closed_form), "%.4g");
+    return "of the scale " + num(scale, "%.4g");
+  }
+  return c.closed_form != 0 ? "of |closed form| = " + num(std::abs(c.closed_form), "%.4g") : "absolute";
 }
 
-const DesignMode kModeList[] = {DesignMode::paper, DesignMode::printed, DesignMode::exact};
+std::string verdict(const Check& c) {
+  if (c.kind == CheckKind::approximation)
+    return "approximation: off by " + num(c.residual, "%.2g") + " " + residualBase(c);
+  return std::string(c.pass ? "identity holds" : "FAIL") + ": residual " + num(c.residual, "%.1e") + " " +
+         residualBase(c) + " (tol. " + num(c.tolerance, "%.0e") + ")";
+}
+
+// One line per equation for the learner: identities and their largest residual, approximations
+// and their size, over every feasible mode.
+std::string checkSummary(const Study& st, const std::vector<std::string>& ids) {
+  int identities = 0, approximations = 0, failed = 0;
+  double worst_identity = 0, worst_approx = 0;
+  std::string approx_base;
+  for (DesignMode m : kModeList) {
+    const auto& run = st.run(m);
+    if (!run.verification) continue;
+    for (const std::string& id : ids) {
+      const Check* c = findCheck(*run.verification, id);
+      if (!c) continue;
+      if (c->kind == CheckKind::identity) {
+        ++identities;
+        failed += !c->pass;
+        worst_identity = std::max(worst_identity, c->residual);
+      } else {
+        ++approximations;
+        if (c->residual >= worst_approx) {
+          worst_approx = c->residual;
+          approx_base = residualBase(*c) + " (mode " + toString(m) + ")";
+        }
+      }
+    }
+  }
+  std::string out;
+  if (identities)
+    out += failed ? std::to_string(failed) + " of " + std::to_string(identities) + " identity checks FAIL"
+                  : std::to_string(identities) + " identity checks hold, the largest relative residual " +
+                        num(worst_identity, "%.1e");
+  if (approximations)
+    out += (out.empty() ? "" : "; ") + std::to_string(approximations) + " approximation" +
+           (approximations > 1 ? "s" : "") + ", at most " + num(worst_approx, "%.2g") + " " + approx_base;
+  return out.empty() ? "no check" : out;
+}
+
 
 // One row per check id: the quantity, then each mode's verdict.
 std::vector<std::vector<std::string>> checkRows(const Study& st, const std::vector<std::string>& ids) {
@@ -289,6 +378,60 @@ struct Equation {
   std::vector<Quantity> quantities;
   std::vector<std::string> checks;
 };
+
+// The derivation of an equation, step by step (empty when the equation is a definition).
+std::vector<std::string> derivation(const std::string& number) {
+  if (number == "1")
+    return {"Step 1. After the impact the whole body turns about B as one rigid body with inertia I_{allB}: its "
+            "kinetic energy is L_{B}^{2} / (2 I_{allB}).",
+            "Step 2. Turning from θ_{A} = φ_{A} to upright raises A from |r_{AB}| cos φ_{A} to |r_{AB}|: the "
+            "potential energy grows by m_{all} g |r_{AB}| (1 − cos φ_{A}).",
+            "Step 3. The separatrix (the one motion that arrives at upright with zero speed) spends all kinetic "
+            "energy on that rise: L_{B}^{2} / (2 I_{allB}) = m_{all} g |r_{AB}| (1 − cos φ_{A}).",
+            "Step 4. Solve for L_{B}: eq. (1). The parallel-axis theorem gives I_{allB} = I_{all} + m_{all} |r_{AB}|^{2}."};
+  if (number == "3")
+    return {"Step 1. Take moments about A, the CoM of robot and box at the impact. Before: the box rests, so "
+            "L_{A}(pre) = I_{rob} *ω_{rob} + r_{AD} × m_{rob} v_{rob}.",
+            "Step 2. The torso moves along l_{3} ∥ l_{1}: v_{rob} = *v_{robz} (cos φ, sin φ). A is the CoM, so "
+            "m_{rob} r_{AD} = −m_{obj} r_{AC}, and r_{AC} × (cos φ, sin φ) = (C − A) · *x = r_{ACx}: "
+            "r_{AD} × m_{rob} v_{rob} = −m_{obj} r_{ACx} *v_{robz}.",
+            "Step 3. After the plastic impact the body moves as one: L_{A}(post) = I_{all} *ω_{all} (about its own "
+            "CoM translation adds nothing).",
+            "Step 4. No external impulse (free grasp): L_{A}(pre) = L_{A}(post) gives I_{rob} *ω_{rob} − m_{obj} "
+            "r_{ACx} *v_{robz} = I_{all} *ω_{all}, which is eq. (3)."};
+  if (number == "6")
+    return {"Step 1. F lies on l_{2} and on the line BE ⟂ l_{1}, so |r_{BF}| is the distance from B to l_{2}.",
+            "Step 2. l_{1} and l_{2} are parallel, through C and through A; the gap between them is the component "
+            "of C − A across l_{1}: r_{ACx} = (C − A) · *x.",
+            "Step 3. B, F and E are on one line: |r_{BF}| = |r_{BE}| − |r_{FE}| with |r_{FE}| = r_{ACx}. The paper "
+            "prints |r_{AC}|, the same only when AC ⟂ l_{1}."};
+  if (number == "7")
+    return {"Step 1. After the impact A moves with velocity *v_{allz} along l_{1} (and, unless φ = φ*, some across "
+            "it) while the body turns at *ω_{all}.",
+            "Step 2. Moment about B of the translation along l_{1}: its lever arm is the distance from B to the line "
+            "through A along l_{1}, which is l_{2}: |r_{BF}| m_{all} *v_{allz}.",
+            "Step 3. Add the spin about the CoM, I_{all} *ω_{all}, and drop the velocity across l_{1} (simplification "
+            "3): eq. (7)."};
+  if (number == "8")
+    return {"Step 1. Eq. (4): *v_{allz} = |r_{BF}| *ω_{all}.",
+            "Step 2. Put it into (7): L_{B} = |r_{BF}|^{2} m_{all} *ω_{all} + I_{all} *ω_{all}.",
+            "Step 3. Solve: *ω_{all} = L_{B} / (|r_{BF}|^{2} m_{all} + I_{all}). At φ*, |r_{BF}| = |r_{AB}| and the "
+            "denominator is I_{allB}."};
+  if (number == "9")
+    return {"The modified constant velocity cam curve, T = t/t_{f} ∈ [0, 1], with A_{m} = 16π^{2}/(5π+4), "
+            "V_{m} = 8π/(5π+4):",
+            "0 ≤ T ≤ 1/16:  S_{c} = (A_{m}/8π)(T − sin(8πT)/8π),  V_{c} = (A_{m}/8π)(1 − cos 8πT),  A_{c} = A_{m} sin 8πT",
+            "1/16 ≤ T ≤ 1/4, u = T − 1/16:  S_{c} = (A_{m}/8π)(1/16 − 1/8π) + (A_{m}/8π) u + (9A_{m}/64π^{2})(1 − "
+            "cos(8πu/3)),  V_{c} = A_{m}/8π + (3A_{m}/8π) sin(8πu/3),  A_{c} = A_{m} cos(8πu/3)",
+            "1/4 ≤ T ≤ 3/4:  S_{c} = V_{m} T − (3π − 4)/(2(5π + 4)),  V_{c} = V_{m},  A_{c} = 0",
+            "3/4 < T ≤ 1:  S_{c}(T) = 1 − S_{c}(1 − T),  V_{c}(T) = V_{c}(1 − T),  A_{c}(T) = −A_{c}(1 − T)"};
+  if (number == "13")
+    return {"The paper writes the pre-impact torso velocity in Σ* (along and across l_{1}) and turns it into Σ with "
+            "V_{rob} = Rot(φ) *V_{rob}, *V_{rob} = [*v_{robx}, *v_{robz}, *ω_{rob}] = [0, *v_{robz}, *ω_{rob}]:",
+            "Rot(φ) = [ sin φ   cos φ   0 ;  −cos φ   sin φ   0 ;  0   0   1 ]   (columns *x, *z and the rotation "
+            "axis), so (v_{x}, v_{z}) = *v_{robz} (cos φ, sin φ) and ω = *ω_{rob}."};
+  return {};
+}
 
 std::vector<Equation> equations() {
   using V = const Verification&;
@@ -429,18 +572,18 @@ std::vector<Input> inputs() {
   using S = const Scenario&;
   return {
       {"world.gravity", "g", "m/s^{2}", "standard gravity (the paper gives none)", [](S s) { return num(s.world.gravity); }},
-      {"robot.mass", "m_{rob}", "kg", "paper §V (HRP-2)", [](S s) { return num(s.robot.mass); }},
+      {"robot.mass", "m_{rob}", "kg", "paper, Sec. V (HRP-2)", [](S s) { return num(s.robot.mass); }},
       {"robot.inertia", "I_{rob}", "kg m^{2}", "assumed (the paper gives none)", [](S s) { return num(s.robot.inertia); }},
       {"robot.heel, robot.toe", "S_{h}, S_{t}", "m", "public HRP-2 specifications (foot 0.2172 m)",
        [](S s) { return num(s.robot.heel) + ", " + num(s.robot.toe); }},
       {"robot.mu_foot", "μ_{foot}", "1", "assumed (the paper gives none)", [](S s) { return num(s.robot.mu_foot); }},
-      {"object.mass", "m_{obj}", "kg", "paper §IV, §V", [](S s) { return num(s.object.mass); }},
-      {"object.inertia", "I_{obj}", "kg m^{2}", "paper's point-mass assumption (§II-A)", [](S s) { return num(s.object.inertia); }},
-      {"object.grasp", "C = (x_{c}, z_{c})", "m", "paper §IV", [](S s) { return vec(s.object.grasp); }},
-      {"object.base_length", "d_{obj}", "m", "paper §IV", [](S s) { return num(s.object.base_length); }},
-      {"object.com_from_edge", "x_{obj}", "m", "paper §IV", [](S s) { return num(s.object.com_from_edge); }},
-      {"object.handle", "(x_{h}, z_{h})", "m", "paper §IV", [](S s) { return vec(s.object.handle); }},
-      {"object.mu", "μ_{obj}", "1", "paper §IV", [](S s) { return num(s.object.mu); }},
+      {"object.mass", "m_{obj}", "kg", "paper, Sec. IV and V", [](S s) { return num(s.object.mass); }},
+      {"object.inertia", "I_{obj}", "kg m^{2}", "paper's point-mass assumption (Sec. II-A)", [](S s) { return num(s.object.inertia); }},
+      {"object.grasp", "C = (x_{c}, z_{c})", "m", "paper, Sec. IV", [](S s) { return vec(s.object.grasp); }},
+      {"object.base_length", "d_{obj}", "m", "paper, Sec. IV", [](S s) { return num(s.object.base_length); }},
+      {"object.com_from_edge", "x_{obj}", "m", "paper, Sec. IV", [](S s) { return num(s.object.com_from_edge); }},
+      {"object.handle", "(x_{h}, z_{h})", "m", "z_{h}: paper, Sec. IV; x_{h}: assumed (the paper gives only z_{h})", [](S s) { return vec(s.object.handle); }},
+      {"object.mu", "μ_{obj}", "1", "paper, Sec. IV", [](S s) { return num(s.object.mu); }},
       {"impact.torso_com", "D", "m", "assumed (the paper gives none)", [](S s) { return vec(s.impact.torso_com); }},
       {"impact.torso_pitch_deg", "torso lean at impact", "deg", "assumed", [](S s) { return num(s.impact.torso_pitch_deg); }},
       {"impact.lift_angle_deg", "φ", "deg", "assumed (the paper gives none)", [](S s) { return num(s.impact.lift_angle_deg); }},
@@ -456,7 +599,9 @@ std::vector<Input> inputs() {
          return num(s.legs.foot_mass) + ", " + num(s.legs.shank_mass) + ", " + num(s.legs.thigh_mass) + ", " +
                 num(s.arms.upper_arm_mass) + ", " + num(s.arms.forearm_mass);
        }},
-      {"torso.inertia", "torso inertia (articulated model)", "kg m^{2}", "estimate", [](S s) { return num(s.torso.inertia); }},
+      {"torso.inertia", "torso inertia (articulated model)", "kg m^{2}",
+       "estimate; smaller than I_{rob} because I_{rob} is the whole robot lumped at D (reduced model), while the "
+       "articulated model's limbs carry their own inertia", [](S s) { return num(s.torso.inertia); }},
   };
 }
 
@@ -520,6 +665,30 @@ void writeModelSection(Doc& doc) {
         "masses) by inverse dynamics, with the ZMP and the margins of (15)–(20) at every millisecond.");
 }
 
+// Eq. (8) is the free body's angular velocity; with the foot held (the pendulum the robot
+// performs) the floor's impulse at B keeps L_B(pre) and the body turns about B.
+void writePinnedOmega(Doc& doc, const Study& st) {
+  std::vector<std::vector<std::string>> rows;
+  for (DesignMode m : kModeList) {
+    const auto& r = st.run(m);
+    if (!r.verification) {
+      rows.push_back({toString(m), "infeasible", "", "", ""});
+      continue;
+    }
+    const Verification& v = *r.verification;
+    rows.push_back({toString(m), num(v.design.omega_all_post), num(v.free_impact.omega), num(v.pinned_impact.omega),
+                    num(v.pinned_impact.L_B_pre / v.design.I_allB)});
+  }
+  doc.p("**The foot held.** Eq. (8) is measured on the free impact (nothing holds the foot). The robot's foot "
+        "stays on the floor: the floor's impulse J_{B} acts at B, has no moment about B, so L_{B}(pre) is kept and "
+        "the body turns about B: ω_{pin} = L_{B}(pre) / I_{allB}. That is the pendulum the robot performs (the "
+        "pendulum phase starts from ω_{pin}). The two agree only when |r_{BF}| = |r_{AB}|, at φ*; elsewhere "
+        "the design's *ω_{all} is not the robot's:");
+  doc.table({"mode", "design *ω_{all}, eq. (8) [rad/s]", "free impact ω (Simbody) [rad/s]",
+             "foot held ω_{pin} (Simbody) [rad/s]", "L_{B}(pre) / I_{allB} [rad/s]"},
+            rows);
+}
+
 void writeEquationSection(Doc& doc, const Study& st) {
   doc.heading(2, "equations", "3. The design, equation by equation");
   doc.p("For each equation: what it says, its symbols, the formula, this scenario's numbers in the three modes, and "
@@ -531,8 +700,21 @@ void writeEquationSection(Doc& doc, const Study& st) {
     doc.formula(e.formula + "      (" + e.number + ")");
     if (!e.explanation.empty()) doc.p(e.explanation);
     if (!e.symbols.empty()) doc.list(e.symbols);
+    const std::vector<std::string> steps = derivation(e.number);
+    if (!steps.empty()) {
+      doc.p(e.number == "9" ? "**The cam curve, written out** (Fig. 13 is drawn from exactly these):"
+            : e.number == "13" ? "**Rot(φ).**"
+                               : "**Derivation.**");
+      for (const std::string& step : steps) doc.formula(step);
+    }
     if (!e.quantities.empty()) doc.table({"quantity", "paper", "printed", "exact", "unit"}, quantityRows(st, e.quantities));
-    if (!e.checks.empty()) doc.table({"verification", "paper", "printed", "exact"}, checkRows(st, e.checks), "checks");
+    if (e.number == "8") writePinnedOmega(doc, st);
+    if (!e.checks.empty()) {
+      doc.p("**Checked:** " + checkSummary(st, e.checks) + ".");
+      doc.beginDetails("The verification of eq. (" + e.number + "), mode by mode");
+      doc.table({"verification", "paper", "printed", "exact"}, checkRows(st, e.checks), "checks");
+      doc.endDetails();
+    }
   }
   int identities = 0, failed = 0;
   for (DesignMode m : kModeList) {
@@ -622,8 +804,11 @@ std::string failureReason(const WholeMotion& w) {
 void writeSimulateSection(Doc& doc, const Study& st) {
   doc.heading(2, "simulate", "6. Constraints (15)–(20) and the whole lift");
   doc.p("While the box is on the floor the hand force f_{h} must not make it slip, tip or leave the floor; the foot "
-        "must neither slip nor lift off (conventions: f_{h} is the hand's force on the box, f_{foot} the foot's "
-        "force on the floor, so f_{foot,z} < 0 in contact):");
+        "must neither slip nor lift off. Signs: f_{h} is the hand's force on the box and f_{foot} the foot's "
+        "force on the floor, so f_{footz} < 0 in contact; the impulse J_{B} of §3–§5 is the other way round, the "
+        "floor's on the robot, so there J_{Bz} < 0 means the floor would have to pull. τ_{h} is the hand's torque "
+        "on the box and τ_{edg1}, τ_{edg2} the torques on the box about its near and far floor edges; dynlift's "
+        "hand applies no torque, so **τ_{h} = 0** in (16), (17) and in every figure of the hand force (Fig. 14):");
   doc.formula("(15) |f_{hx}| < μ_{obj} (m_{obj} g − f_{hz})     (16) τ_{edg1} = τ_{h} − m_{obj} g x_{obj} + f_{hz} x_{h} − f_{hx} z_{h} < 0");
   doc.formula("(17) τ_{edg2} = τ_{h} + m_{obj} g (d_{obj} − x_{obj}) − f_{hz} (d_{obj} − x_{h}) − f_{hx} z_{h} > 0     (18) m_{obj} g − f_{hz} > 0");
   doc.formula("(19) |f_{footx}| < −μ_{foot} f_{footz}     (20) f_{footz} < 0");
@@ -734,7 +919,7 @@ void writeClaimsSection(Doc& doc, const Study& st) {
   if (!plan_jumps.empty())
     doc.p("For comparison, the prescribed plan's own ZMP jump at the impact (§6, the box's support vanishing at once): " +
           plan_jumps + ".");
-  doc.p("Thresholds (solver/forward/forward_result.h and forward_claims.h): slip and hop 1 mm, box slide and corner "
+  doc.p("Thresholds: slip and hop 1 mm, box slide and corner "
         "lift 1 mm before the impact, tumble 5° of foot pitch or the CoM off the foot at the end; the ZMP is \"in the "
         "support\" when the foot's centre of pressure keeps 1 mm from heel and toe and no box corner carries load "
         "after the lock (a ZMP measured from contact forces is inside their hull by construction, so it fails where "
@@ -742,6 +927,54 @@ void writeClaimsSection(Doc& doc, const Study& st) {
         "ms of the lock. Contact (Hunt–Crossley, modulus " + num(st.scenario.contact.stiffness, "%.3g") +
         " Pa) and control gains are *assumed* (the paper gives none). Rigid contact (Simbody's time stepper) is run "
         "where it is validated; the columns above are every contact model the study ran.");
+}
+
+// The command-line arguments that select the report's scenario (every exercise command starts
+// with them).
+std::string scenarioArgs(const RunDescription& run) {
+  std::string a;
+  if (run.scenario_origin.rfind("built-in", 0) != 0) a += "--scenario " + run.scenario_origin;
+  for (const std::string& o : run.overrides) a += (a.empty() ? "" : " ") + std::string("--set ") + o;
+  return a;
+}
+
+void writeExercisesSection(Doc& doc, const Study& st, const RunDescription& run) {
+  doc.heading(2, "exercises", "10. Exercises");
+  doc.p("Each exercise is worked on this report's scenario; every number of a solution is computed by dynlift "
+        "when the report is written. The command after each solution runs the same case on dynlift itself.");
+  std::vector<Exercise> exercises;
+  try {
+    exercises = calcExercises(st.scenario, scenarioArgs(run));
+  } catch (const std::exception& e) {
+    doc.p(std::string("No exercises for this scenario: ") + e.what());
+    return;
+  }
+  int k = 0;
+  for (const Exercise& x : exercises) {
+    ++k;
+    doc.heading(3, "exercise" + std::to_string(k), "Exercise " + std::to_string(k) + ": " + x.title);
+    doc.p(x.question);
+    doc.beginDetails("Solution");
+    for (const std::string& step : x.steps) doc.formula(step);
+    doc.p("**Answer: " + x.answer_text + " " + x.unit + ".** Try it: `" + x.command + "` (" + x.comment + ").");
+    doc.endDetails();
+  }
+}
+
+void writeGlossarySection(Doc& doc) {
+  doc.heading(2, "glossary", "11. Glossary");
+  doc.p("Every symbol of this report, in its notation and the paper's. A star * marks a quantity in Σ*, the frame "
+        "along and across the lifting line; \"pre\" and \"post\" mark values just before and after the impact, "
+        "marks the printed paper lost in eqs. (2) and (3). The paper calls the toe S_{f}, S_{t} and S_{i} in three "
+        "places and the hand's start C_{e}; this report writes S_{t} and C throughout. Keys are scenario keys "
+        "(`--set KEY=VALUE`) or the JSON keys of `dynlift design --json` and `dynlift verify --json`.");
+  std::vector<std::vector<std::string>> rows;
+  for (const GlossaryEntry& g : glossary()) {
+    std::string sym = g.symbol;
+    for (const std::string& a : g.aliases) sym += ", " + a;
+    rows.push_back({sym, g.paper, g.meaning, g.unit, g.key.empty() ? "–" : "`" + g.key + "`"});
+  }
+  doc.table({"symbol", "paper", "meaning", "unit", "key"}, rows, "glossary");
 }
 
 const char* kCss = R"css(
@@ -762,6 +995,21 @@ figcaption{font-size:.9em;margin-top:.5em}
 .lead{font-size:1.05em;background:#eef5fb;padding:.7em 1em;border-radius:4px}
 code{font-family:"DejaVu Sans Mono",monospace;font-size:.92em}
 nav ol{columns:2}
+aside.keyideas{background:#f4f8ee;border:1px solid #b9d39a;border-radius:4px;padding:.4em 1.1em;margin:1em 0}
+aside.keyideas h2{margin-top:.3em;border:none}
+details{margin:.4em 0 1em}
+details>summary{cursor:pointer;color:#1f3b73}
+table.glossary td:first-child{white-space:nowrap}
+@page{margin:18mm 16mm}
+@media print{
+  body{max-width:100%;margin:0;padding:0;font-size:10pt}
+  nav{display:none}
+  figure,table,.formula,aside{break-inside:avoid;page-break-inside:avoid}
+  figure img{max-width:100%;max-height:230mm}
+  h2,h3{break-after:avoid;page-break-after:avoid}
+  details>summary{list-style:none}
+  .formula{white-space:pre-wrap;overflow:visible}
+}
 )css";
 
 std::string filesOf(const std::string& name) {
@@ -813,6 +1061,29 @@ ReportDocuments formatReport(const Study& st, const std::vector<FigureData>& fig
     line.back() = '.';
     glance.push_back(line);
   }
+  doc.box("keyideas", "Key ideas",
+          {"**Support and ZMP.** The zero-moment point (ZMP) is the point on the floor about which gravity and "
+           "inertia of the whole system have no horizontal moment: where the floor's resultant force acts. A robot "
+           "stands only while the ZMP is inside its support: the foot [S_{h}, S_{t}] (heel to toe), or, while "
+           "the hand still rests on the box on the floor, the foot and the box together [S_{h}, S_{b}]. The centre "
+           "of pressure (CoP) of one contact is the same point for that contact alone.",
+           "**Momentum transfer.** The box's CoM is ahead of the toes, so a steady pull would move the ZMP past "
+           "the toe. Instead the torso builds momentum while the box still gives support, grasps the box "
+           "impulsively (a plastic impact), and robot and box then turn together about the foot centre B.",
+           "**The CoPn.** The centre of percussion (CoPn) is the body point whose velocity the impact does not "
+           "change: the impulse's translation and rotation cancel there. The paper puts it at B so that the foot "
+           "feels no impulse: no slip, no hop.",
+           "**The energy threshold, eq. (1).** After the impact the body is an inverted pendulum about B. It "
+           "reaches upright only if its kinetic energy L_{B}^{2}/(2 I_{allB}) pays for raising the CoM A by "
+           "|r_{AB}|(1 − cos φ_{A}). Exactly that much is the **separatrix**: the one motion that creeps to upright "
+           "and stops there; more crosses upright, less falls back."});
+  doc.p("Read before the summary: L_{B} is the angular momentum about B that eq. (1) asks for; L_{B}(pre) is "
+        "what the torso's pre-impact motion actually carries about B (measured on Simbody), so the pendulum reaches "
+        "upright when L_{B}(pre) ≥ L_{B}. |v_{B}| is the speed of the body point at B just after a free impact "
+        "(nothing holds the foot) and |J_{B}| the impulse the floor must give the robot at B when the foot is held "
+        "(a pinned impact); both vanish when the CoPn is at B. A foot impulse whose vertical part J_{Bz} is "
+        "negative means the floor would have to pull the foot down: the foot hops. Every symbol is in the "
+        "glossary (§11).");
   doc.heading(2, "glance", "At a glance");
   doc.list(glance);
   for (std::size_t i = 0; i < figures.size(); ++i)
@@ -825,7 +1096,8 @@ ReportDocuments formatReport(const Study& st, const std::vector<FigureData>& fig
               "href=\"#simplifications\">The three simplifications</a></li><li><a href=\"#exact\">The exact "
               "design</a></li><li><a href=\"#simulate\">Constraints and the whole lift</a></li><li><a "
               "href=\"#claims\">The paper's claims, tested</a></li><li><a "
-              "href=\"#figures\">Figures</a></li><li><a href=\"#files\">Files</a></li></ol></nav>\n");
+              "href=\"#figures\">Figures</a></li><li><a href=\"#files\">Files</a></li><li><a "
+              "href=\"#exercises\">Exercises</a></li><li><a href=\"#glossary\">Glossary</a></li></ol></nav>\n");
 
   writeModelSection(doc);
   writeScenarioSection(doc, st, run);
@@ -854,8 +1126,12 @@ ReportDocuments formatReport(const Study& st, const std::vector<FigureData>& fig
             "simulate/forward/CONTACT/{paper,printed,exact}/forward.csv and forward_summary.json: `dynlift simulate "
             "--forward --contact CONTACT --mode M`",
             "figures/NAME.{csv,gp,svg,png}: `dynlift figures`"});
+  writeExercisesSection(doc, st, run);
+  writeGlossarySection(doc);
   doc.rawHtml("</body></html>\n");
-  return {doc.html(), "<!-- Generated by dynlift report. -->\n" + doc.md()};
+  const std::set<std::string>& symbols = doc.symbols();
+  return {doc.html(), "<!-- Generated by dynlift report. -->\n" + doc.md(),
+          std::vector<std::string>(symbols.begin(), symbols.end())};
 }
 
 // ---------------------------------------------------------------------------------------------

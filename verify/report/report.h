@@ -38,6 +38,9 @@ constexpr const char* kReportMarker = ".dynlift-report";
 struct ReportDocuments {
   std::string html;  ///< report.html, self-contained
   std::string md;    ///< report.md
+  /// Every subscripted symbol the text uses (collectSymbols() of each text the report writes,
+  /// figure captions included), sorted.
+  std::vector<std::string> symbols;
 };
 /// The two documents, from a study and its drawn figures.
 /// @param study the study.
