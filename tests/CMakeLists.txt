@@ -60,3 +60,7 @@ dynlift_test(forward_dynamics_test dynlift_forward dynlift_output)
 add_dependencies(forward_dynamics_test dynlift)
 # The paper's claims on hand-made forward runs, and the drawn forward poses.
 dynlift_test(forward_claims_test dynlift_forward)
+# The report as a chapter: its glossary holds every symbol it writes, it cites only its own
+# sections, its residual tables fold, and its exercises are dynlift's computations.
+dynlift_test(textbook_test dynlift_report)
+add_dependencies(textbook_test dynlift)

@@ -274,6 +274,33 @@ void ReportCommand::RendersInChromiumWithoutFetchingAnything() {
     }
   }
   EXPECT_EQ(page_requests, 0);
+
+  // The chapter prints: Chromium's print to PDF succeeds and yields more than one page. The
+  // residual tables and the solutions fold (<details> with a <summary> each).
+  const std::string html = readFile(*dir_ + "/report.html");
+  int details = 0, summaries = 0;
+  for (std::size_t p = html.find("<details>"); p != std::string::npos; p = html.find("<details>", p + 1)) ++details;
+  for (std::size_t p = html.find("<details><summary>"); p != std::string::npos; p = html.find("<details><summary>", p + 1))
+    ++summaries;
+  EXPECT_GE(details, 14);
+  EXPECT_EQ(summaries, details);
+  const std::string pdf = work + "/report.pdf";
+  const std::string print =
+      "timeout 180 " + chromium +
+      " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking"
+      " --disable-component-update --disable-sync --disable-default-apps --disable-extensions"
+      " --host-resolver-rules='MAP * ~NOTFOUND' --user-data-dir=" + work + "/profile2 --no-pdf-header-footer"
+      " --print-to-pdf=" + pdf + " file://" + *dir_ + "/report.html >" + work + "/print.log 2>&1";
+  const int pstatus = std::system(print.c_str());
+  ASSERT_TRUE(WIFEXITED(pstatus) && WEXITSTATUS(pstatus) == 0) << print << "\n" << readFile(work + "/print.log");
+  const std::string bytes = readFile(pdf);
+  ASSERT_EQ(bytes.rfind("%PDF-", 0), 0u) << "not a PDF";
+  int pages = 0;
+  for (std::size_t p = bytes.find("/Type /Page"); p != std::string::npos; p = bytes.find("/Type /Page", p + 1))
+    pages += bytes.compare(p, 12, "/Type /Pages") != 0;
+  EXPECT_GT(pages, 1) << "the printed report has " << pages << " page(s)";
+  RecordProperty("pdf_pages", std::to_string(pages));
+  std::cout << "the printed report has " << pages << " pages\n";
   std::error_code ec;
   fs::remove_all(work, ec);
 }

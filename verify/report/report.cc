@@ -528,7 +528,7 @@ std::vector<Equation> equations() {
                {{"D_{0}", "m", [](V v) { return vec(v.design.D0); }}, {"D", "m", [](V v) { return vec(v.design.D); }}},
                {"eq12.path_length"}});
   e.push_back({"10", "torso velocities", "v(t) = (α/t_{f}) V_{c}(t/t_{f}),   ω(t) = (β/t_{f}) V_{c}(t/t_{f})",
-               "The derivatives of (9).", {"V_{c} = dS_{c}/dT"}, {}, {"eq13.v_robz", "eq14.omega_rob"}});
+               "The derivatives of (9).", {"V_{c} = d S_{c} / d T"}, {}, {"eq13.v_robz", "eq14.omega_rob"}});
   e.push_back({"11", "the impact at half the finish time",
                "v(t_{f}/2) = *v_{robz},   ω(t_{f}/2) = *ω_{rob}",
                "The impact happens at T = 1/2, mid constant-velocity section (zero acceleration).",
@@ -655,7 +655,7 @@ void writeModelSection(Doc& doc) {
             "Three design modes: **paper** reads eq. (6) as |r_{BF}| = |r_{BE}| − r_{ACx} (the gap between l_{1} and "
             "l_{2}); **printed** keeps |r_{BE}| − |r_{AC}| letter for letter; **exact** makes φ and t_{f} outputs "
             "(φ* = atan2(A_{z}, A_{x}) + 90°, t_{f} from linear momentum), so the foot neither moves nor is pushed.",
-            "Constraints (15) and (19) are checked on both sides (|f_{x}| below the friction bound).",
+            "Constraints (15) and (19) are checked on both sides (|f_{hx}|, |f_{footx}| below their friction bounds).",
             "Gravity g = 9.80665 m/s^{2} unless the scenario says otherwise (the paper gives none)."});
   doc.p("Two models measure the design. **verify** uses the paper's reduced model on Simbody: the torso (all of "
         "m_{rob}) hits the resting box, and the grasp welds them; a free impact gives the foot velocity, a "
