@@ -528,15 +528,15 @@ std::vector<Equation> equations() {
                {{"D_{0}", "m", [](V v) { return vec(v.design.D0); }}, {"D", "m", [](V v) { return vec(v.design.D); }}},
                {"eq12.path_length"}});
   e.push_back({"10", "torso velocities", "v(t) = (α/t_{f}) V_{c}(t/t_{f}),   ω(t) = (β/t_{f}) V_{c}(t/t_{f})",
-               "The derivatives of (9).", {"V_{c} = d S_{c} / d T"}, {}, {"eq13.v_robz", "eq14.omega_rob"}});
+               "The derivatives of (9); checked at (13) and (14).", {"V_{c} = d S_{c} / d T"}, {}, {}});
   e.push_back({"11", "the impact at half the finish time",
                "v(t_{f}/2) = *v_{robz},   ω(t_{f}/2) = *ω_{rob}",
-               "The impact happens at T = 1/2, mid constant-velocity section (zero acceleration).",
+               "The impact happens at T = 1/2, mid constant-velocity section (zero acceleration); checked at (13) and (14).",
                {"S_{c}(1/2) = 1/2, V_{c}(1/2) = V_{m} = 8π/(5π+4)"},
                {{"S_{c}(1/2)", "1", d([](const Design& x) { return x.S_c_half; })},
                 {"V_{c}(1/2)", "1", d([](const Design& x) { return x.V_c_half; })},
                 {"t_{f}", "s", d([](const Design& x) { return x.finish_time; })}},
-               {"eq13.v_robz", "eq14.omega_rob"}});
+               {}});
   e.push_back({"12", "the path's scale", "α = |r_{D0D}| / S_{c}(1/2)", "",
                {"|r_{D0D}|: distance from D_{0} to D"},
                {{"|r_{D0D}|", "m", d([](const Design& x) { return x.path_length; })},
@@ -780,6 +780,31 @@ void writeExactSection(Doc& doc, const Study& st) {
         "*ω_{all}(post) = L_{B}/I_{allB}, *v_{robz}(pre) = m_{all} |AB| *ω_{all} / m_{rob} from linear momentum, "
         "*ω_{rob}(pre) from (3), and t_{f} from (13): t_{f} = " + num(d.finish_time) + " s.");
   doc.formula("φ* = atan2(A_{z}, A_{x}) + 90°,   *ω_{all} = L_{B} / I_{allB},   *v_{robz} = m_{all} |r_{AB}| *ω_{all} / m_{rob},   t_{f} = |r_{D0D}| V_{c}(1/2) / (S_{c}(1/2) *v_{robz})");
+  doc.p("**Derivation of φ*.**");
+  for (const char* step :
+       {"Step 1. The foot feels no impulse when the body point at B keeps zero velocity through a free impact: the "
+        "post-impact motion is then a pure rotation about B, and every point's velocity is perpendicular to its "
+        "line to B. In particular A's velocity is perpendicular to BA.",
+        "Step 2. The impulse on robot and box comes from the torso moving along l_{1} (the box is at rest and the "
+        "torso's motion across l_{1} is zero), so A's post-impact velocity is along l_{1}: l_{1} ⟂ BA.",
+        "Step 3. BA points at atan2(A_{z}, A_{x}) from +x; turning it by a right angle towards the robot gives "
+        "φ* = atan2(A_{z}, A_{x}) + 90°. Then l_{2} (through A, parallel to l_{1}) is ⟂ BA at A, so the "
+        "distance from B to l_{2} is |r_{BF}| = |r_{AB}|, and eq. (8) becomes *ω_{all} = L_{B} / I_{allB}."})
+    doc.formula(step);
+  doc.p("**Derivation of t_{f}* (the finish time linear momentum fixes).**");
+  for (const char* step :
+       {"Step 1. Along l_{1} no external impulse acts on robot + box (the foot is at the CoPn): linear momentum "
+        "along l_{1} is conserved, m_{rob} *v_{robz}(pre) = m_{all} *v_{allz}(post).",
+        "Step 2. Eq. (4): *v_{allz} = |r_{BF}| *ω_{all}, so *v_{robz}(pre) = m_{all} |r_{BF}| *ω_{all} / m_{rob}.",
+        "Step 3. Eq. (13) gives *v_{robz} from t_{f}; solving it for t_{f}: t_{f}* = |r_{D0D}| V_{c}(1/2) / "
+        "(S_{c}(1/2) *v_{robz}). The paper's t_{f} is free; any other value makes the impact deliver "
+        "L_{B}(pre) ≠ L_{B} (simplification 2)."})
+    doc.formula(step);
+  doc.p("Here t_{f}* = " + num(d.finish_time_consistent) + " s, equal to the exact design's t_{f} = " +
+        num(d.finish_time) + " s; in mode paper t_{f}* = " +
+        num(st.run(DesignMode::paper).verification ? st.run(DesignMode::paper).verification->design.finish_time_consistent
+                                                   : std::nan("")) +
+        " s against the scenario's t_{f} = " + num(st.scenario.preliminary.finish_time) + " s.");
   doc.table({"quantity", "value", "unit"},
             {{"φ*", num(d.lift_angle_deg), "deg"},
              {"t_{f}", num(d.finish_time), "s"},
