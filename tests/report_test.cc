@@ -284,23 +284,36 @@ void ReportCommand::RendersInChromiumWithoutFetchingAnything() {
     ++summaries;
   EXPECT_GE(details, 14);
   EXPECT_EQ(summaries, details);
-  const std::string pdf = work + "/report.pdf";
-  const std::string print =
-      "timeout 180 " + chromium +
-      " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking"
-      " --disable-component-update --disable-sync --disable-default-apps --disable-extensions"
-      " --host-resolver-rules='MAP * ~NOTFOUND' --user-data-dir=" + work + "/profile2 --no-pdf-header-footer"
-      " --print-to-pdf=" + pdf + " file://" + *dir_ + "/report.html >" + work + "/print.log 2>&1";
-  const int pstatus = std::system(print.c_str());
-  ASSERT_TRUE(WIFEXITED(pstatus) && WEXITSTATUS(pstatus) == 0) << print << "\n" << readFile(work + "/print.log");
-  const std::string bytes = readFile(pdf);
-  ASSERT_EQ(bytes.rfind("%PDF-", 0), 0u) << "not a PDF";
-  int pages = 0;
-  for (std::size_t p = bytes.find("/Type /Page"); p != std::string::npos; p = bytes.find("/Type /Page", p + 1))
-    pages += bytes.compare(p, 12, "/Type /Pages") != 0;
+  // Prints a page to PDF with Chromium; returns its page count (0 when printing failed).
+  const auto printPages = [&](const std::string& page, const std::string& tag) {
+    const std::string pdf = work + "/" + tag + ".pdf";
+    const std::string print =
+        "timeout 180 " + chromium +
+        " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking"
+        " --disable-component-update --disable-sync --disable-default-apps --disable-extensions"
+        " --host-resolver-rules='MAP * ~NOTFOUND' --user-data-dir=" + work + "/profile-" + tag +
+        " --no-pdf-header-footer --print-to-pdf=" + pdf + " file://" + page + " >" + work + "/" + tag + ".log 2>&1";
+    const int pstatus = std::system(print.c_str());
+    EXPECT_TRUE(WIFEXITED(pstatus) && WEXITSTATUS(pstatus) == 0) << print << "\n" << readFile(work + "/" + tag + ".log");
+    const std::string bytes = readFile(pdf);
+    EXPECT_EQ(bytes.rfind("%PDF-", 0), 0u) << tag << ": not a PDF";
+    int pages = 0;
+    for (std::size_t p = bytes.find("/Type /Page"); p != std::string::npos; p = bytes.find("/Type /Page", p + 1))
+      pages += bytes.compare(p, 12, "/Type /Pages") != 0;
+    return pages;
+  };
+  const int pages = printPages(*dir_ + "/report.html", "folded");
   EXPECT_GT(pages, 1) << "the printed report has " << pages << " page(s)";
   RecordProperty("pdf_pages", std::to_string(pages));
   std::cout << "the printed report has " << pages << " pages\n";
+  // Unfolded (every <details> open), the same page is longer: the blocks do fold.
+  std::string open = html;
+  for (std::size_t p = open.find("<details>"); p != std::string::npos; p = open.find("<details>", p + 1))
+    open.replace(p, 9, "<details open>");
+  std::ofstream(work + "/unfolded.html") << open;
+  const int open_pages = printPages(work + "/unfolded.html", "unfolded");
+  EXPECT_GT(open_pages, pages) << "unfolding the <details> blocks adds no page";
+  std::cout << "unfolded it has " << open_pages << " pages\n";
   std::error_code ec;
   fs::remove_all(work, ec);
 }

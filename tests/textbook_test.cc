@@ -85,11 +85,12 @@ std::vector<int> citations(const std::string& text) {
   return out;
 }
 
-// Source-file paths and citations of documents the report does not contain.
+// Source-file paths, citations of documents the report does not contain, and the paper's
+// sections written with the report's own section sign (they are "Sec. IV").
 std::vector<std::string> foreignReferences(const std::string& text) {
   std::vector<std::string> out;
   for (const char* s : {"conventions §", "conventions.md", "model/", "solver/", "verify/verification", ".h)", ".h ",
-                        ".cc"})
+                        ".cc", "§I", "§V", "§X"})
     if (text.find(s) != std::string::npos) out.push_back(s);
   return out;
 }
@@ -188,7 +189,7 @@ TEST(Textbook, ResidualTablesFoldAwayBehindOneLinePerEquation) {
   EXPECT_GE(summaries, 12);
   // Relative errors name their base.
   EXPECT_EQ(html.find("(relative)"), std::string::npos);
-  EXPECT_NE(html.find("of |closed form| ="), std::string::npos);
+  EXPECT_NE(html.find("relative to |closed form| ="), std::string::npos);
   // Markdown keeps the tables.
   EXPECT_NE(b.docs.md.find("| verification | paper | printed | exact |"), std::string::npos);
 }
@@ -242,6 +243,21 @@ TEST(Exercises, AnswersAreTheLibrarysAndPrinted) {
   const std::string section = b.docs.md.substr(b.docs.md.find("## 10. Exercises"));
   for (const Exercise& x : ex) {
     SCOPED_TRACE(x.title);
+    if (x.title == "The heaviest box that reaches upright") {
+      // A root: L_B(pre) = L_B there, above it the impact falls short, below it it does not.
+      auto gap = [&](double m) {
+        Scenario t = b.scenario;
+        setScenarioValue(t, "object.mass", m);
+        const Design e = calcDesign(t, DesignMode::paper);
+        return e.L_B_pre - e.L_B;
+      };
+      EXPECT_NEAR(gap(x.answer), 0, 1e-12 * calcDesign(b.scenario, DesignMode::paper).L_B);
+      EXPECT_GT(gap(x.answer * (1 - 1e-6)), 0);
+      EXPECT_LT(gap(x.answer * (1 + 1e-6)), 0);
+      EXPECT_EQ(x.answer_text, formatExerciseNumber(x.answer));
+      EXPECT_NE(section.find("**Answer: " + x.answer_text + " " + x.unit + ".**"), std::string::npos);
+      continue;
+    }
     ASSERT_TRUE(expected.count(x.title));
     EXPECT_NEAR(x.answer, expected.at(x.title), 1e-9 * std::abs(expected.at(x.title)));
     EXPECT_EQ(x.answer_text, formatExerciseNumber(expected.at(x.title)));
@@ -264,6 +280,10 @@ TEST(Exercises, CommandsRun) {
     const testing::CommandResult r = testing::runDynliftTimed(x.command.substr(8), 300, "", work);
     EXPECT_EQ(r.exit_code, 0) << r.err;
     EXPECT_FALSE(r.out.empty());
+    // A second method: just below the closed form's heaviest box, Simbody's impact and CVODE's
+    // pendulum reach upright.
+    if (x.title == "The heaviest box that reaches upright")
+      EXPECT_NE(r.out.find("pendulum: crosses_upright"), std::string::npos) << r.out.substr(0, 400);
   }
   // The overrides an exercise names are the ones its command passes.
   for (const Exercise& x : calcExercises(b.scenario, ""))

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "model/cam_curve.h"
 #include "model/closed_form.h"
@@ -53,8 +54,8 @@ std::vector<Exercise> calcExercises(const Scenario& s, const std::string& base) 
                    {"sin φ = " + n(sp) + ", cos φ = " + n(cp) + "; C = (" + n(e.C.x()) + ", " + n(e.C.y()) +
                         ") m, A = (" + n(e.A.x()) + ", " + n(e.A.y()) + ") m (A does not depend on φ).",
                     "Eq. (5): |r_{BE}| = |x_{c} sin φ − z_{c} cos φ| = " + n(e.r_BE) + " m.",
-                    "r_{ACx} = (C − A) · *x with *x = (sin φ, −cos φ): " + n(AC.x()) + " · " + n(sp) + " − " +
-                        n(AC.y()) + " · " + n(cp) + " = " + n(e.r_ACx) + " m.",
+                    "r_{ACx} = (C − A) · *x with *x = (sin φ, −cos φ): (" + n(AC.x()) + ")(" + n(sp) + ") − (" +
+                        n(AC.y()) + ")(" + n(cp) + ") = " + n(e.r_ACx) + " m.",
                     "Eq. (6), mode paper: |r_{BF}| = |r_{BE}| − r_{ACx} = " + n(e.r_BE) + " − " + n(e.r_ACx) + " = " +
                         n(e.r_BF) + " m."},
                    e.r_BF, "m", n(e.r_BF), {key}, command("design", base, "--set " + key),
@@ -97,10 +98,12 @@ std::vector<Exercise> calcExercises(const Scenario& s, const std::string& base) 
     const bool shorter = e.finish_time_consistent < d.finish_time_consistent;
     out.push_back({"A heavier box",
                    "Add 1 kg to the box (m_{obj} = " + n(m) + " kg). How do L_{B} and t_{f}* change, and why?",
-                   {"A moves towards C and m_{all} grows: |r_{AB}| = " + n(e.r_AB) + " m (was " + n(d.r_AB) +
-                        "), φ_{A} = " + n(radToDeg(e.phi_A)) + "° (was " + n(radToDeg(d.phi_A)) + "°).",
-                    "Eq. (1): L_{B} = " + n(e.L_B) + " kg m^{2}/s (was " + n(d.L_B) + "): more mass must be raised "
-                    "further.",
+                   {"The box's extra mass moves A towards C and m_{all} grows: |r_{AB}| = " + n(e.r_AB) + " m (was " +
+                        n(d.r_AB) + "), φ_{A} = " + n(radToDeg(e.phi_A)) + "° (was " + n(radToDeg(d.phi_A)) +
+                        "°), so A must rise by |r_{AB}| (1 − cos φ_{A}) = " +
+                        n(e.r_AB * calcOneMinusCosPhiA(e.A, e.r_AB)) + " m (was " +
+                        n(d.r_AB * calcOneMinusCosPhiA(d.A, d.r_AB)) + ").",
+                    "Eq. (1): L_{B} = " + n(e.L_B) + " kg m^{2}/s (was " + n(d.L_B) + ").",
                     "Eq. (8): *ω_{all} = " + n(e.omega_all_post) + " rad/s; the torso, whose mass is unchanged, must "
                     "carry the box's share of the momentum: *v_{robz} = m_{all} |r_{BF}| *ω_{all} / m_{rob} = " +
                         n(e.m_all * e.r_BF * e.omega_all_post / e.m_rob) + " m/s.",
@@ -137,6 +140,45 @@ std::vector<Exercise> calcExercises(const Scenario& s, const std::string& base) 
                     "As a rotation about B, E = L_{B}^{2} / (2 I_{allB}) = " + n(d.L_B) + "^{2} / (2 · " + n(d.I_allB) +
                         ") = " + n(d.L_B * d.L_B / (2 * d.I_allB)) + " J: that is eq. (1)."},
                    E, "J", n(E), {}, command("design", base, ""), "L_B and I_allB"});
+  }
+  {  // The largest box that still reaches upright: L_B(pre) = L_B, by bisection on the closed form.
+    const auto f = [&](double m) {
+      const Design e = calcDesign(withValue(s, "object.mass", m), DesignMode::paper);
+      return e.L_B_pre - e.L_B;
+    };
+    double lo = 0, hi = 0;
+    bool bracketed = false;
+    try {
+      for (int k = 1; k < 16 && !bracketed; ++k) {
+        lo = s.object.mass * 0.25 * k;
+        hi = s.object.mass * 0.25 * (k + 1);
+        bracketed = f(lo) > 0 && f(hi) < 0;
+      }
+    } catch (const InputError&) {
+      bracketed = false;  // the geometry turned infeasible before the sign changed
+    }
+    if (bracketed) {
+      // Bisection to the last bit: f is continuous and changes sign once in [lo, hi].
+      for (int i = 0; i < 200 && hi - lo > 4 * std::numeric_limits<double>::epsilon() * hi; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (f(mid) > 0 ? lo : hi) = mid;
+      }
+      const Design e = calcDesign(withValue(s, "object.mass", lo), DesignMode::paper);
+      const double below = std::floor(lo * 100) / 100;
+      out.push_back({"The heaviest box that reaches upright",
+                     "Keep t_{f} = " + n(d.finish_time) + " s and mode paper. What is the largest box mass for which "
+                     "the impact still delivers the angular momentum of eq. (1), L_{B}(pre) ≥ L_{B}?",
+                     {"L_{B} (eq. (1)) grows with m_{obj}; L_{B}(pre) = I_{rob} *ω_{rob} + m_{rob} D × v_{rob}, what the "
+                      "torso carries about B, grows more slowly, because t_{f} fixes *v_{robz}.",
+                      "At m_{obj} = " + n(s.object.mass) + " kg: L_{B}(pre) − L_{B} = " + n(d.L_B_pre - d.L_B) +
+                          " kg m^{2}/s.",
+                      "Bisection on m_{obj} between " + n(s.object.mass * 0.25) + " and " + n(hi) +
+                          " kg for L_{B}(pre) = L_{B}: m_{obj} = " + n(lo) + " kg, where L_{B} = " + n(e.L_B) +
+                          " kg m^{2}/s."},
+                     lo, "kg", n(lo), {"object.mass=" + n(below)},
+                     command("verify", base, "--set object.mass=" + n(below)),
+                     "the pendulum's outcome just below that mass"});
+    }
   }
   {  // The whole lift with a heavier box.
     const double m = s.object.mass + 1;

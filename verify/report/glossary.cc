@@ -9,9 +9,9 @@ const std::vector<GlossaryEntry>& glossary() {
       // Points and frames.
       {"B", {}, "B", "centre of the foot on the floor: the origin of Σ and the pivot of the pendulum phase", "m", ""},
       {"A", {}, "A", "whole-system CoM (robot + box) at the impact, (m_{rob} D + m_{obj} C)/m_{all}", "m", "A"},
-      {"C", {"x_{c}", "z_{c}"}, "C_{e} (Fig. 10), C; (x_{c}, z_{c})",
+      {"C", {"x_{c}", "z_{c}", "C_{e}"}, "C_{e} (Fig. 10), C; (x_{c}, z_{c})",
        "box CoM = grasp point at the impact; the paper calls the same point C_{e} in Fig. 10", "m", "object.grasp"},
-      {"C_{s}", {"C_{e}"}, "C_{s}",
+      {"C_{s}", {}, "C_{s}",
        "hand position at the end of the pendulum phase, C turned about B by φ_{A} (C_{e} is the paper's name of C there)",
        "m", "C_s"},
       {"D", {}, "D", "torso CoM at the impact (the reduced model lumps the robot there)", "m", "impact.torso_com"},
@@ -23,8 +23,8 @@ const std::vector<GlossaryEntry>& glossary() {
        "", ""},
       {"S_{h}", {}, "S_{h}", "heel: x of the foot's rear edge in Σ", "m", "robot.heel"},
       {"S_{t}", {"S_{f}", "S_{i}"}, "S_{t}, S_{f}, S_{i}",
-       "toe: x of the foot's front edge in Σ; the paper writes S_{f} (§III-A text), S_{t} (§IV text) and S_{i} "
-       "(Fig. 15 text) for this point",
+       "toe: x of the foot's front edge in Σ; the paper writes S_{f} (Sec. III-A), S_{t} (Sec. IV) and S_{i} "
+       "(the text on Fig. 15) for this point",
        "m", "robot.toe"},
       {"S_{b}", {}, "S_{b}", "far edge of the box: the front of the support while the box is on the floor", "m", ""},
       {"S_{c}", {"V_{c}", "A_{c}"}, "S_{c}",

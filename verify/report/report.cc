@@ -276,10 +276,10 @@ std::string residualBase(const Check& c) {
   if (c.residual > 0 && diff > 0) {
     const double scale = diff / c.residual;
     if (std::abs(scale - std::abs(c.closed_form)) <= 1e-9 * std::max(scale, 1e-300))
-      return "of |closed form| = " + num(std::abs(c.closed_form), "%.4g");
-    return "of the scale " + num(scale, "%.4g");
+      return "relative to |closed form| = " + num(std::abs(c.closed_form), "%.4g");
+    return "relative to the scale " + num(scale, "%.4g");
   }
-  return c.closed_form != 0 ? "of |closed form| = " + num(std::abs(c.closed_form), "%.4g") : "absolute";
+  return c.closed_form != 0 ? "relative to |closed form| = " + num(std::abs(c.closed_form), "%.4g") : "(absolute)";
 }
 
 std::string verdict(const Check& c) {
@@ -317,7 +317,8 @@ std::string checkSummary(const Study& st, const std::vector<std::string>& ids) {
   std::string out;
   if (identities)
     out += failed ? std::to_string(failed) + " of " + std::to_string(identities) + " identity checks FAIL"
-                  : std::to_string(identities) + " identity checks hold, the largest relative residual " +
+                  : std::to_string(identities) + (identities == 1 ? " identity check holds" : " identity checks hold") +
+                        ", the largest relative residual " +
                         num(worst_identity, "%.1e");
   if (approximations)
     out += (out.empty() ? "" : "; ") + std::to_string(approximations) + " approximation" +
