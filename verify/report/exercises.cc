@@ -158,6 +158,7 @@ std::vector<Exercise> calcExercises(const Scenario& s, const std::string& base) 
       bracketed = false;  // the geometry turned infeasible before the sign changed
     }
     if (bracketed) {
+      const double lo0 = lo, hi0 = hi;
       // Bisection to the last bit: f is continuous and changes sign once in [lo, hi].
       for (int i = 0; i < 200 && hi - lo > 4 * std::numeric_limits<double>::epsilon() * hi; ++i) {
         const double mid = 0.5 * (lo + hi);
@@ -172,7 +173,7 @@ std::vector<Exercise> calcExercises(const Scenario& s, const std::string& base) 
                       "torso carries about B, grows more slowly, because t_{f} fixes *v_{robz}.",
                       "At m_{obj} = " + n(s.object.mass) + " kg: L_{B}(pre) − L_{B} = " + n(d.L_B_pre - d.L_B) +
                           " kg m^{2}/s.",
-                      "Bisection on m_{obj} between " + n(s.object.mass * 0.25) + " and " + n(hi) +
+                      "Bisection on m_{obj} between " + n(lo0) + " and " + n(hi0) +
                           " kg for L_{B}(pre) = L_{B}: m_{obj} = " + n(lo) + " kg, where L_{B} = " + n(e.L_B) +
                           " kg m^{2}/s."},
                      lo, "kg", n(lo), {"object.mass=" + n(below)},
