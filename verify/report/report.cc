@@ -277,6 +277,7 @@ std::string residualBase(const Check& c) {
     const double scale = diff / c.residual;
     if (std::abs(scale - std::abs(c.closed_form)) <= 1e-9 * std::max(scale, 1e-300))
       return "relative to |closed form| = " + num(std::abs(c.closed_form), "%.4g");
+    if (std::abs(scale - 1) <= 1e-12) return "(absolute)";
     return "relative to the scale " + num(scale, "%.4g");
   }
   return c.closed_form != 0 ? "relative to |closed form| = " + num(std::abs(c.closed_form), "%.4g") : "(absolute)";
@@ -318,7 +319,7 @@ std::string checkSummary(const Study& st, const std::vector<std::string>& ids) {
   if (identities)
     out += failed ? std::to_string(failed) + " of " + std::to_string(identities) + " identity checks FAIL"
                   : std::to_string(identities) + (identities == 1 ? " identity check holds" : " identity checks hold") +
-                        ", the largest relative residual " +
+                        ", the largest residual " +
                         num(worst_identity, "%.1e");
   if (approximations)
     out += (out.empty() ? "" : "; ") + std::to_string(approximations) + " approximation" +
