@@ -435,7 +435,7 @@ FigureBody fig12(const FigureEntry& e, const FigureInputs& in) {
       " deg (|r_D0D| = " + num(d.path_length) + " m, eq. (12)), on the cam curve of eq. (9); the torso turns by "
       "beta/2 = " + num(radToDeg(d.beta / 2)) + " deg on the way. Light: the initial posture (t = 0); dark: the "
       "impact posture (t = t_f/2 = " + num(t_imp) + " s, arm stretch " + num(st.motion().impact.arm_stretch, "%.3f") +
-      "). Legs and arm follow from the torso by IK with the ankle and the wrist fixed (paper §III-C). Depends on "
+      "). Legs and arm follow from the torso by IK with the ankle and the wrist fixed (paper, Sec. III-C). Depends on "
       "the assumed D, phi, |r_D0D|, torso pitch and I_rob (through beta), and the estimated joint offsets; the "
       "link lengths are HRP-2's.";
   return f;
