@@ -250,7 +250,7 @@ TEST(FigureData, MatchesTheProgramsNumbers) {
   auto smallestMargin = [&](const MotionSample& m, const Vec2& f_h) {
     const RobotLoad load = calcRobotLoad(m, C);
     const Vec2 R = load.F_rob + f_h;
-    const ConstraintMargins c = calcConstraintMargins(s, f_h, 0, -R);
+    const ConstraintMargins c = calcConstraintMargins(s, f_h, 0, R);  // the floor's force on the robot
     const double cop = (load.M_rob + (C.x() * f_h.y() - C.y() * f_h.x())) / R.y();
     return std::min({c.m15 / W, c.m16 / Wd, c.m17 / Wd, c.m18 / W, c.m19 / Wall, c.m20 / Wall,
                      (cop - s.robot.heel) * R.y() / (Wall * L), (s.robot.toe - cop) * R.y() / (Wall * L)});
@@ -300,8 +300,9 @@ TEST(FigureData, MatchesTheProgramsNumbers) {
       }
       still_on_toe = still_on_toe && std::abs(ms[i].foot_cop_x - toe) < 1e-12;  // m: clamped there, to round-off
       if (still_on_toe) on_toe = ms[i].t;
-      if (i > 0 && ms[i].phase == MotionPhase::hold && ms[i - 1].phase == MotionPhase::pendulum)
+      if (i > 0 && ms[i].phase == MotionPhase::hold && ms[i - 1].phase == MotionPhase::pendulum) {
         EXPECT_NE(cap.find("steps by " + g3(100 * (ms[i].zmp_x - ms[i - 1].zmp_x)) + " cm"), std::string::npos) << cap;
+      }
     }
     EXPECT_GT(hi - lo, 0.05) << "the swing before the impact is gone: rewrite the caption";
     EXPECT_NE(cap.find("swings back by " + g3(100 * (hi - lo)) + " cm"), std::string::npos) << cap;
@@ -326,7 +327,9 @@ TEST(FigureData, MatchesTheProgramsNumbers) {
       }
       ++grid;
       EXPECT_TRUE(classes.count(c[2])) << line;
-      if (std::stod(c[0]) >= 0.6) EXPECT_EQ(c[2], "out_of_reach") << line;
+      if (std::stod(c[0]) >= 0.6) {
+        EXPECT_EQ(c[2], "out_of_reach") << line;
+      }
       reachable += c[2] != "out_of_reach";
     }
     EXPECT_EQ(scenario, 1);

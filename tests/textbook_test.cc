@@ -282,8 +282,9 @@ TEST(Exercises, CommandsRun) {
     EXPECT_FALSE(r.out.empty());
     // A second method: just below the closed form's heaviest box, Simbody's impact and CVODE's
     // pendulum reach upright.
-    if (x.title == "The heaviest box that reaches upright")
+    if (x.title == "The heaviest box that reaches upright") {
       EXPECT_NE(r.out.find("pendulum: crosses_upright"), std::string::npos) << r.out.substr(0, 400);
+    }
   }
   // The overrides an exercise names are the ones its command passes.
   for (const Exercise& x : calcExercises(b.scenario, ""))
