@@ -15,4 +15,11 @@ if [ "${1:-}" = "--sanitize" ]; then
 fi
 cmake -S . -B "$build" "${flags[@]}" >/dev/null
 cmake --build "$build" -j"$(nproc)"
-ctest --test-dir "$build" --output-on-failure -j"$(nproc)"
+# The rigid whole lifts (20 µs stepper steps, ~25 s of one core each in Release) run in the
+# Release suite only: under the sanitizers they would add ~10 min, and the rigid contact and
+# impact code they use is exercised there by the short rigid tests.
+exclude=()
+if [ "${1:-}" = "--sanitize" ]; then
+  exclude=(-E '^(ForwardRigidLift\.|ForwardCli\.RigidContact|ForwardRigidFalsifier\.(SlipperyFloorSlips|AFreeFootBeyondTheStepBoundStopsTheRun))')
+fi
+ctest --test-dir "$build" --output-on-failure -j"$(nproc)" "${exclude[@]}"
