@@ -188,6 +188,20 @@ void ReportCommand::ReadsLikeAWorkedExample() {
     EXPECT_NE(html.find("id=\"fig-" + name + "\""), std::string::npos) << name;
     EXPECT_NE(md.find("figures/" + name + ".svg"), std::string::npos) << name;
   }
+  // The verdict box says, per mode, the articulated lift's verdict that simulate's summary.json
+  // gives, and the reduced model's that a one-point sweep gives.
+  const std::string box = md.substr(md.find("Does it lift?"), md.find("Key ideas") - md.find("Does it lift?"));
+  for (const char* mode : {"paper", "printed", "exact"}) {
+    SCOPED_TRACE(mode);
+    const auto j = nlohmann::json::parse(readFile(*dir_ + "/simulate/" + mode + "/summary.json"));
+    const std::string line = box.substr(box.find(std::string("**") + mode + "**"));
+    const std::string art = line.substr(line.find("articulated inverse dynamics: "));
+    std::string cls = j["verdict"]["class"].get<std::string>(), escaped;
+    for (char c : cls) escaped += c == '_' ? std::string("\\_") : std::string(1, c);
+    EXPECT_EQ(art.find("articulated inverse dynamics: " + escaped), 0u) << art.substr(0, 120);
+  }
+  EXPECT_NE(box.find("**exact**: reduced model: succeeds"), std::string::npos) << box;
+  EXPECT_NE(box.find("**paper**: reduced model: hops"), std::string::npos) << box;
   // The claims, measured in forward dynamics: every claim is a row, and the outcome row says what
   // each run's forward_summary.json says.
   EXPECT_NE(html.find("id=\"claims\""), std::string::npos);

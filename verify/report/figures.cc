@@ -1133,7 +1133,7 @@ Study runStudy(const Scenario& scenario, DesignMode mode,
   st.scenario = scenario;
   st.mode = mode;
   for (DesignMode m : {DesignMode::paper, DesignMode::printed, DesignMode::exact}) {
-    Study::ModeRun r{m, std::nullopt, "", std::nullopt, ""};
+    Study::ModeRun r{m, std::nullopt, "", std::nullopt, "", std::nullopt};
     try {
       r.verification = calcVerification(scenario, m);
     } catch (const InputError& e) {
@@ -1143,6 +1143,11 @@ Study runStudy(const Scenario& scenario, DesignMode mode,
     st.modes.push_back(std::move(r));
   }
   say("design and verify (paper, printed, exact)");
+  for (Study::ModeRun& r : st.modes) {
+    const double m = scenario.object.mass;
+    r.reduced = runSweep(scenario, r.mode, {"object.mass", m, m, 1}, std::nullopt, 1).points.front();
+  }
+  say("the reduced model's verdicts (paper, printed, exact)");
   for (Study::ModeRun& r : st.modes) {
     if (!r.verification) continue;
     try {

@@ -43,6 +43,9 @@ struct Study {
     std::string error;                         ///< why, when it is
     std::optional<WholeMotion> motion;         ///< simulateWholeMotion; empty when infeasible
     std::string motion_error;                  ///< why, when it is
+    /// The reduced model's verdict (pinned impact, CVODE pendulum, (15)–(20) along the reduced
+    /// preliminary motion): a one-point sweep at the scenario's own values.
+    std::optional<SweepPoint> reduced;
   };
   /// One design mode in forward dynamics with one contact model (simulateForward).
   struct ForwardRun {

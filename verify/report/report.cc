@@ -1046,6 +1046,53 @@ std::string filesOf(const std::string& name) {
 
 }  // namespace
 
+// The "Does it lift?" box: per mode, each model's verdict apart, in the one criterion's words.
+std::vector<std::string> verdictBox(const Study& st) {
+  std::vector<std::string> items = {
+      "A lift **succeeds** when the box reaches its designed height, the floor never has to pull on the foot "
+      "(no hop), the ZMP stays in the support and (15)–(20) hold throughout (one criterion for `simulate`, "
+      "`sweep`, `optimize` and this report). Anything less is named: hops, falls_back, zmp_outside, "
+      "unsupported, held_short (stops short of upright), partial (upright, box below its height). Forward "
+      "dynamics, where nothing is prescribed, reports what happened (§7): there a required pull at the impact "
+      "shows as a foot that leaves the floor for some milliseconds, counted as a hop only above 1 mm."};
+  auto shortReasons = [](const std::vector<std::string>& reasons) {
+    std::string out;
+    for (std::size_t i = 0; i < reasons.size() && i < 2; ++i) out += (i ? "; " : "") + reasons[i];
+    return out.empty() ? std::string() : " (" + out + ")";
+  };
+  for (DesignMode m : kModeList) {
+    const Study::ModeRun& r = st.run(m);
+    std::string line = std::string("**") + toString(m) + "**: reduced model: ";
+    if (r.reduced)
+      line += std::string(toString(r.reduced->verdict)) + (r.reduced->reason.empty() ? "" : " (" + r.reduced->reason.substr(0, r.reduced->reason.find(';')) + ")");
+    else
+      line += "not run";
+    line += "; articulated inverse dynamics: ";
+    if (r.motion) {
+      const LiftVerdict v = calcLiftVerdict(*r.motion);
+      line += std::string(toString(v.verdict)) + ", box raised " + num(100 * v.box_rise, "%.3g") + " of " +
+              num(100 * v.design_rise, "%.3g") + " cm" + shortReasons(v.reasons);
+    } else {
+      line += "no motion (" + (r.motion_error.empty() ? r.error : r.motion_error) + ")";
+    }
+    for (ContactModel c : forwardContactModels()) {
+      const Study::ForwardRun& f = st.forwardRun(m, c);
+      line += std::string("; forward dynamics (") + toString(c) + "): ";
+      if (!f.result) {
+        line += "no run";
+        continue;
+      }
+      std::string o;
+      for (const std::string& k : f.result->outcomes) o += (o.empty() ? "" : ", ") + k;
+      line += (o.empty() ? std::string("no class") : o) + ", foot lift " + num(1e3 * f.result->foot_lift_max, "%.3g") +
+              " mm (airborne " + num(1e3 * f.result->foot_airborne_time, "%.3g") + " ms), slip " +
+              num(1e3 * f.result->foot_slip_max, "%.3g") + " mm";
+    }
+    items.push_back(line + ".");
+  }
+  return items;
+}
+
 ReportDocuments formatReport(const Study& st, const std::vector<FigureData>& figures,
                              const std::vector<std::string>& svgs, const RunDescription& run) {
   Doc doc;
@@ -1089,6 +1136,7 @@ ReportDocuments formatReport(const Study& st, const std::vector<FigureData>& fig
     line.back() = '.';
     glance.push_back(line);
   }
+  doc.box("verdict", "Does it lift? One verdict per model", verdictBox(st));
   doc.box("keyideas", "Key ideas",
           {"**Support and ZMP.** The zero-moment point (ZMP) is the point on the floor about which gravity and "
            "inertia of the whole system have no horizontal moment: where the floor's resultant force acts. A robot "
