@@ -26,7 +26,7 @@ ForwardResult stillRun() {
   for (int k = 0; k <= 100; ++k) {
     ForwardSample m{};
     m.t = 0.01 * k;
-    m.phase = m.t < r.t_impact ? "preliminary" : "after_impact";
+    m.phase = m.t < r.t_impact ? ForwardPhase::preliminary : ForwardPhase::after_impact;
     m.foot = {0, 0, 0};
     const bool down = m.t < r.t_impact;
     m.contact[kHeel].normal = m.contact[kToe].normal = 300;

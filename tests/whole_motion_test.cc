@@ -156,8 +156,8 @@ TEST(Kinematics, IkReproducesTheTorsoPoseAndGraspInSimbody) {
       EXPECT_LE((model.findBoxCoM(st) - d.C).norm(), 1e-12);
       // Simbody's accelerations of the prescribed u̇ are the IK's.
       const auto acc = model.calcBodyAccelerations(st, model.calcUDot(st, k, Vec2(0, 0), 0));
-      EXPECT_LE((acc[2].com_acc - ts.acceleration).norm(), 1e-9 * (1 + ts.acceleration.norm()));
-      EXPECT_NEAR(acc[2].alpha, ts.alpha_dot, 1e-9 * (1 + std::abs(ts.alpha_dot)));
+      EXPECT_LE((acc[2].acceleration - ts.acceleration).norm(), 1e-9 * (1 + ts.acceleration.norm()));
+      EXPECT_NEAR(acc[2].omega_dot, ts.alpha_dot, 1e-9 * (1 + std::abs(ts.alpha_dot)));
     }
   }
 }

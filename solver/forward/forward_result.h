@@ -13,10 +13,18 @@
 
 namespace dynlift {
 
+/// The phase of a forward sample: before or after the arm lock at t_f/2.
+enum class ForwardPhase {
+  preliminary,  ///< the box on the floor, the arms free
+  after_impact  ///< the arms locked (the lock's own instant included)
+};
+/// @param p a phase. @return its name in forward.csv: "preliminary" or "after_impact".
+const char* toString(ForwardPhase p);
+
 /// One sample of the forward run, taken every dt from t = 0 and at the impact time.
 struct ForwardSample {
-  double t;           ///< time, 0 at the start of the plan [s]
-  const char* phase;  ///< "preliminary" | "after_impact"
+  double t;            ///< time, 0 at the start of the plan [s]
+  ForwardPhase phase;  ///< before or after the arm lock
   std::array<double, 6> q;                ///< J1, J2, J3, J5, J6, grasp (Pin coordinates) [rad]
   std::array<double, 6> u;                ///< their rates [rad/s]
   std::array<double, kNumActuated> tau;   ///< J1, J2, J3, J5, J6 [N m]

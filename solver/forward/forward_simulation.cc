@@ -67,6 +67,8 @@ double pressureCentre(const std::array<ContactForce2, kNumContacts>& f, const st
 
 }  // namespace
 
+const char* toString(ForwardPhase p) { return p == ForwardPhase::after_impact ? "after_impact" : "preliminary"; }
+
 std::vector<std::string> classifyForward(const ForwardResult& r) {
   using T = OutcomeThresholds;
   std::vector<std::string> out;
@@ -162,7 +164,7 @@ ForwardResult simulateForward(const Scenario& s_in, DesignMode mode, const Forwa
     });
   auto current = [&]() -> SimTK::State& { return rigid ? stepper->updState() : integ->updAdvancedState(); };
 
-  auto record = [&](const SimTK::State& st, const char* phase, const std::array<ContactForce2, kNumContacts>& f) {
+  auto record = [&](const SimTK::State& st, ForwardPhase phase, const std::array<ContactForce2, kNumContacts>& f) {
     sys.realize(st, SimTK::Stage::Velocity);
     ForwardSample m;
     m.t = st.getTime();
@@ -227,7 +229,7 @@ ForwardResult simulateForward(const Scenario& s_in, DesignMode mode, const Forwa
     }
     t = tn;
     if (t < -1e-12) continue;
-    record(current(), locked ? "after_impact" : "preliminary", f);
+    record(current(), locked ? ForwardPhase::after_impact : ForwardPhase::preliminary, f);
     const ForwardSample& m = r.samples.back();
     // On the floor the contacts carry the foot; off it, a step beyond the bound makes the
     // once-per-step torque diverge, and what followed would be the stepper's, not the robot's.

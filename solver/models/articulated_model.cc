@@ -109,11 +109,11 @@ SimTK::Vector ArticulatedModel::calcUDot(const SimTK::State& s, const Articulate
   return udot;
 }
 
-std::vector<ArticulatedModel::BodyAcceleration> ArticulatedModel::calcBodyAccelerations(
-    const SimTK::State& s, const SimTK::Vector& udot) const {
+std::vector<BodyMotion> ArticulatedModel::calcBodyAccelerations(const SimTK::State& s,
+                                                                const SimTK::Vector& udot) const {
   SimTK::Vector_<SimTK::SpatialVec> A_GB;
   matter_.calcBodyAccelerationFromUDot(s, udot, A_GB);
-  std::vector<BodyAcceleration> out;
+  std::vector<BodyMotion> out;
   for (const SimTK::MobilizedBody* b : {static_cast<const SimTK::MobilizedBody*>(&shank_),
                                         static_cast<const SimTK::MobilizedBody*>(&thigh_),
                                         static_cast<const SimTK::MobilizedBody*>(&torso_),

@@ -18,6 +18,7 @@
 
 #include "model/articulated_kinematics.h"
 #include "model/scenario.h"
+#include "model/zmp.h"
 
 namespace dynlift {
 
@@ -63,19 +64,11 @@ class ArticulatedModel {
                          double box_alpha) const;
 
   /// Each body's CoM acceleration and angular acceleration for the given u̇, from Simbody's
-  /// calcBodyAccelerationFromUDot.
-  struct BodyAcceleration {
-    double m;      ///< mass [kg]
-    double I;      ///< inertia about the CoM [kg m²]
-    Vec2 com;      ///< CoM in Σ [m]
-    Vec2 com_acc;  ///< CoM acceleration [m/s²]
-    double alpha;  ///< angular acceleration, counter-clockwise [rad/s²]
-  };
+  /// calcBodyAccelerationFromUDot, as the ZMP of model/zmp.h reads them.
   /// @param s a realized state.
   /// @param udot the generalized accelerations.
-  /// @return each body's accelerations; order: shank, thigh, torso, upper arm, forearm, box.
-  std::vector<BodyAcceleration> calcBodyAccelerations(const SimTK::State& s,
-                                                      const SimTK::Vector& udot) const;
+  /// @return each body's motion; order: shank, thigh, torso, upper arm, forearm, box.
+  std::vector<BodyMotion> calcBodyAccelerations(const SimTK::State& s, const SimTK::Vector& udot) const;
 
   // Points and angles read back from Simbody (forward kinematics), each from a realized state.
   /// @param s a state realized through Stage::Position. @return the torso CoM D [m].

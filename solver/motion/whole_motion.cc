@@ -68,14 +68,14 @@ Loads calcLoads(const Scenario& s, const ArticulatedModel& model, SimTK::State& 
   L.all.push_back({s.legs.foot_mass, 0, Vec2(0, s.legs.ankle_height / 2), Vec2(0, 0), 0});
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     const auto& b = bodies[i];
-    L.all.push_back({b.m, b.I, b.com, b.com_acc, b.alpha});
-    const Vec2 F = b.m * (b.com_acc + Vec2(0, g));
+    L.all.push_back(b);
+    const Vec2 F = b.m * (b.acceleration + Vec2(0, g));
     if (i + 1 == bodies.size()) {
       L.box_F = F;
       continue;
     }
     L.robot.F_rob += F;
-    L.robot.M_rob += b.I * b.alpha + b.m * cross(b.com, b.com_acc) + b.m * g * b.com.x();
+    L.robot.M_rob += b.I * b.omega_dot + b.m * cross(b.position, b.acceleration) + b.m * g * b.position.x();
   }
   return L;
 }

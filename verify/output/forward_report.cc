@@ -31,7 +31,7 @@ std::string formatForwardCsv(const ForwardResult& r) {
   for (const char* c : kContact) o << ",N_" << c << ",F_" << c;
   o << ",zmp_x,foot_zmp_x,tracking_error\n";
   for (const ForwardSample& m : r.samples) {
-    o << num(m.t) << "," << m.phase;
+    o << num(m.t) << "," << toString(m.phase);
     for (int j = 0; j < 6; ++j) o << "," << num(m.q[j]) << "," << num(m.u[j]);
     for (double x : m.tau) o << "," << num(x);
     for (double x : m.foot) o << "," << num(x);

@@ -1061,7 +1061,7 @@ FigureBody forwardSnapshotFigure(const FigureEntry& e, const FigureInputs& in) {
     const ForwardPose& p = poses[i];
     const int frame = static_cast<int>(i);
     auto add = [&](const char* part, const Vec2& a, const Vec2& b) {
-      csv.row({frame, m.t, m.phase, part, a.x(), a.y(), b.x(), b.y()});
+      csv.row({frame, m.t, toString(m.phase), part, a.x(), a.y(), b.x(), b.y()});
     };
     add("sole", p.heel, p.toe);
     add("foot", p.heel, p.ankle);
