@@ -188,6 +188,7 @@ void ReportCommand::ReadsLikeAWorkedExample() {
     EXPECT_NE(html.find("id=\"fig-" + name + "\""), std::string::npos) << name;
     EXPECT_NE(md.find("figures/" + name + ".svg"), std::string::npos) << name;
   }
+  EXPECT_NE(md.find("`dynlift keys` lists every scenario key"), std::string::npos) << "the scenario section links the keys";
   // The verdict box says, per mode, the articulated lift's verdict that simulate's summary.json
   // gives, and the reduced model's that a one-point sweep gives.
   const std::string box = md.substr(md.find("Does it lift?"), md.find("Key ideas") - md.find("Does it lift?"));

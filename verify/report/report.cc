@@ -632,6 +632,9 @@ void writeScenarioSection(Doc& doc, const Study& st, const RunDescription& run) 
                     v == v0 ? std::string(in.source) : std::string("set by this run (default ") + v0 + ")", in.key});
   }
   doc.table({"symbol", "value", "unit", "source", "scenario key"}, rows);
+  doc.p("Any key can be changed for one run with `--set KEY=VALUE`. `dynlift keys` lists every scenario key with its "
+        "unit, range, default and rule (the robot's links, the forward model's [contact] and [control] included), "
+        "from the same schema the validator uses.");
 }
 
 void writeModelSection(Doc& doc) {
