@@ -1,13 +1,22 @@
 include(GoogleTest)
 
 # One GoogleTest binary per suite; ctest runs each test case separately.
-function(dynlift_test name)
+function(dynlift_test_binary name)
   add_executable(${name} ${name}.cc)
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     DYNLIFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     DYNLIFT_BINARY="$<TARGET_FILE:dynlift>")
+endfunction()
+function(dynlift_test name)
+  dynlift_test_binary(${name} ${ARGN})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+# A suite whose cases share one expensive fixture built once per process (a whole study):
+# ctest runs the binary once, and GoogleTest still names every failing case.
+function(dynlift_test_one_process name)
+  dynlift_test_binary(${name} ${ARGN})
+  add_test(NAME ${name} COMMAND ${name})
 endfunction()
 
 dynlift_test(cam_curve_test dynlift_model)
@@ -64,5 +73,5 @@ add_dependencies(forward_dynamics_test dynlift)
 dynlift_test(forward_claims_test dynlift_forward)
 # The report as a chapter: its glossary holds every symbol it writes, it cites only its own
 # sections, its residual tables fold, and its exercises are dynlift's computations.
-dynlift_test(textbook_test dynlift_report)
+dynlift_test_one_process(textbook_test dynlift_report)
 add_dependencies(textbook_test dynlift)
