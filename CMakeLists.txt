@@ -45,6 +45,8 @@ if(NOT DYNLIFT_FUZZ)
   find_package(nlohmann_json 3 REQUIRED)
   find_package(CLI11 REQUIRED)
   find_package(TBB REQUIRED)
+  # Open MPI (Debian libopenmpi-dev): distributed sweeps and studies under mpirun / srun.
+  find_package(MPI REQUIRED COMPONENTS C)
   # NLopt ships two configs (nlopt, nlopt_cxx) naming different targets; both set NLOPT_LIBRARIES.
   find_package(NLopt REQUIRED CONFIG)
 endif()

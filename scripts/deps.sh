@@ -8,7 +8,7 @@ DYNLIFT_PACKAGES=(
   libsimbody-dev libsundials-dev libeigen3-dev
   libgtest-dev libbenchmark-dev
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
-  libnlopt-cxx-dev libtbb-dev
+  libnlopt-cxx-dev libtbb-dev libopenmpi-dev openmpi-bin
   gnuplot-nox libpng-dev libexpat1-dev
 )
 # gnuplot-nox draws the figures of `dynlift figures` / `report`; libpng and expat let the tests

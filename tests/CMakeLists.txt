@@ -66,3 +66,5 @@ dynlift_test(forward_claims_test dynlift_forward)
 # sections, its residual tables fold, and its exercises are dynlift's computations.
 dynlift_test(textbook_test dynlift_report)
 add_dependencies(textbook_test dynlift)
+# The work-distribution layer (TBB threads in one process; MPI runs are in mpi_test).
+dynlift_test(distribute_test dynlift_distribute)
