@@ -25,6 +25,8 @@
 #include "verify/output/design_report.h"
 #include "verify/output/forward_report.h"
 #include "verify/cli/exit_code.h"
+#include "verify/distribute/mpi_session.h"
+#include "verify/distribute/work_distribution.h"
 #include "verify/report/figures.h"
 #include "verify/io/staging_folder.h"
 #include "verify/output/json_output.h"
@@ -234,7 +236,8 @@ int runSweepCommand(const CommonOptions& o, const SweepOptions& so) {
   if (!so.y.empty()) y = dynlift::parseSweepAxis(so.y, s);
   if (y && y->key == x.key) throw dynlift::InputError("--y " + so.y + ": the same key as --x");
   dynlift::checkSweepGrid(x, y);
-  dynlift::StagingFolder::checkTarget(so.out_dir, dynlift::StagingFolder::Commit::merge);
+  // Only rank 0 looks at the output folder; a refusal there ends every rank.
+  dynlift::checkOnRoot([&] { dynlift::StagingFolder::checkTarget(so.out_dir, dynlift::StagingFolder::Commit::merge); });
   const bool tty = isatty(2);
   const auto progress = [tty](std::size_t done, std::size_t total) {
     if (!tty) return;
@@ -246,6 +249,7 @@ int runSweepCommand(const CommonOptions& o, const SweepOptions& so) {
   const dynlift::SweepModel model =
       so.model == "articulated" ? dynlift::SweepModel::articulated : dynlift::SweepModel::reduced;
   const dynlift::SweepResult r = dynlift::runSweep(s, mode, x, y, so.threads, progress, model);
+  if (!r.writer) return 0;  // an MPI rank other than 0: rank 0 writes everything
   std::size_t counts[3] = {0, 0, 0};
   for (const dynlift::SweepPoint& p : r.points) ++counts[static_cast<int>(p.cls)];
   nlohmann::json j = {{"points", r.points.size()},
@@ -272,9 +276,9 @@ int runSweepCommand(const CommonOptions& o, const SweepOptions& so) {
   if (o.json)
     std::cout << summary;
   else
-    std::printf("dynlift sweep: %zu points in %.3f s on %d threads (%.1f us/point): %zu dynamic lift, %zu static lift, %zu infeasible\nwrote %s/sweep.csv, sweep_summary.json\n",
-                r.points.size(), r.seconds, r.threads, 1e6 * r.seconds / r.points.size(), counts[0], counts[1],
-                counts[2], so.out_dir.c_str());
+    std::printf("dynlift sweep: %zu points in %.3f s on %s%d threads (%.1f us/point): %zu dynamic lift, %zu static lift, %zu infeasible\nwrote %s/sweep.csv, sweep_summary.json\n",
+                r.points.size(), r.seconds, r.ranks > 1 ? (std::to_string(r.ranks) + " MPI ranks x ").c_str() : "",
+                r.threads, 1e6 * r.seconds / r.points.size(), counts[0], counts[1], counts[2], so.out_dir.c_str());
   return 0;
 }
 
@@ -310,12 +314,9 @@ int runOptimize(const CommonOptions& o, const OptimizeCliOptions& oo) {
                    });
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  // A file-size limit (RLIMIT_FSIZE) then fails the write with EFBIG, reported as exit 3 with
-  // everything staged removed, instead of killing the process mid-write.
-  std::signal(SIGXFSZ, SIG_IGN);
+// The command line on this process; under MPI only rank 0 prints (help, errors, results).
+int runCommand(int argc, char** argv) {
+  const bool root = dynlift::isRootRank();
   CLI::App app{"dynlift: verification of Arisumi et al., Dynamic Lifting Motion of Humanoid Robots (ICRA 2007)"};
   app.require_subcommand(1);
   CommonOptions design_opts;
@@ -381,15 +382,21 @@ int main(int argc, char** argv) {
     try {
       app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
-      return app.exit(e);
+      return root ? app.exit(e) : 0;
     } catch (const CLI::CallForAllHelp& e) {
-      return app.exit(e);
+      return root ? app.exit(e) : 0;
     } catch (const CLI::ParseError& e) {
-      std::cerr << dynlift::errorLine(std::string(e.what()) + " (see dynlift --help)");
+      if (root) std::cerr << dynlift::errorLine(std::string(e.what()) + " (see dynlift --help)");
       return dynlift::kExitBadInput;
     }
     if (min_box_height_flag->count() > 0) opt.search.min_box_height = min_box_height;
 
+    // Under mpirun, sweep and optimize share their work among the ranks; every other command
+    // runs on rank 0 alone while the other ranks wait for its exit status.
+    if (!sweep->parsed() && !optimize->parsed()) {
+      dynlift::runOnRootAlone();
+      if (!root) return 0;
+    }
     if (keys->parsed()) return runKeys(keys_json);
     if (design->parsed()) return runDesign(design_opts);
     if (verify->parsed()) return runVerify(verify_opts);
@@ -402,8 +409,31 @@ int main(int argc, char** argv) {
     std::string line;
     const int code = dynlift::exitCodeFor(std::current_exception(), line);
     std::cout.flush();
-    std::cerr << line << std::flush;
+    if (root) std::cerr << line << std::flush;
     return code;
   }
   return dynlift::kExitBadInput;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // A file-size limit (RLIMIT_FSIZE) then fails the write with EFBIG, reported as exit 3 with
+  // everything staged removed, instead of killing the process mid-write.
+  std::signal(SIGXFSZ, SIG_IGN);
+  // MPI is initialised only under an MPI launcher (mpirun, srun); a plain run never touches it.
+  std::optional<dynlift::MpiSession> mpi;
+  try {
+    mpi.emplace(&argc, &argv);
+  } catch (const std::exception& e) {
+    std::cerr << dynlift::errorLine(std::string("MPI: ") + e.what()) << std::flush;
+    return dynlift::kExitToolOrSystem;
+  }
+  // A work item that fails on any rank is classified there, as this process would classify it.
+  dynlift::setFailureClassifier(dynlift::exitCodeFor);
+  int code = runCommand(argc, argv);
+  std::string line;
+  code = mpi->finish(code, line);  // every rank ends with the same status
+  std::cerr << line << std::flush;
+  return code;
 }

@@ -7,6 +7,7 @@
 /// |---|---|---|
 /// | 2 | bad input | dynlift::InputError |
 /// | 3 | an external tool or the file system failed | dynlift::ToolError, std::filesystem::filesystem_error, std::bad_alloc ("out of memory") |
+/// | any | another MPI rank's failure | dynlift::DistributedFailure: that rank's status and line |
 /// | 4 | a numerical method failed on validated input | dynlift::NumericalError, SimTK::Exception::Base, any other std::exception, anything else |
 ///
 /// Exit 0 (success) and 1 (a verification identity failed) are results, not exceptions.
@@ -21,6 +22,7 @@
 
 #include "model/input_error.h"
 #include "verify/cli/error_line.h"
+#include "verify/distribute/work_distribution.h"
 #include "verify/io/tool_error.h"
 
 namespace dynlift {
@@ -40,6 +42,10 @@ constexpr int kExitNumerical = 4;
 inline int exitCodeFor(std::exception_ptr error, std::string& line) {
   try {
     std::rethrow_exception(error);
+  } catch (const DistributedFailure& e) {
+    // Another rank's failure (or this one's, seen by every rank): classified where it happened.
+    line = e.line();
+    return e.exitCode();
   } catch (const InputError& e) {
     line = errorLine(e.what());
     return kExitBadInput;

@@ -15,6 +15,7 @@ bool g_active = false;
 int g_rank = 0;
 int g_size = 1;
 int g_node_size = 1;
+bool g_root_alone = false;
 
 // Rank 0's own failure outranks the others' in the exit agreement: it printed the line.
 constexpr int kRootFailureBias = 1000;
@@ -81,5 +82,8 @@ int worldRank() { return g_rank; }
 int worldSize() { return g_size; }
 int nodeSize() { return g_node_size; }
 bool isRootRank() { return g_rank == 0; }
+void runOnRootAlone() { g_root_alone = true; }
+bool distributing() { return g_active && g_size > 1 && !g_root_alone; }
+int distributedRanks() { return distributing() ? g_size : 1; }
 
 }  // namespace dynlift

@@ -64,4 +64,14 @@ int nodeSize();
 /// @return true on rank 0, the rank that writes files and stdout (always true without MPI).
 bool isRootRank();
 
+/// For a command that does not distribute its work: from now on rank 0 works alone
+/// (runDistributed() and checkOnRoot() use its threads only) and the other ranks are to do
+/// nothing but finish(). Without MPI: no effect.
+void runOnRootAlone();
+/// @return true when runDistributed() spreads work over ranks: MPI active, more than one
+///         rank, and not runOnRootAlone().
+bool distributing();
+/// @return the ranks runDistributed() spreads work over (1 unless distributing()).
+int distributedRanks();
+
 }  // namespace dynlift

@@ -12,6 +12,7 @@
 
 #include <mpi.h>
 #include <tbb/blocked_range.h>
+#include <tbb/info.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -312,8 +313,12 @@ bool runWorker(const WorkFunction& work, int threads) {
 
 int workThreads(const WorkOptions& options) {
   if (options.threads > 0) return options.threads;
+  // The node's cores shared among its ranks, and no more than this process may run on: a
+  // launcher that binds each rank to its cores (mpirun binds to a core by default) limits TBB's
+  // own default_concurrency() to them.
   const unsigned cores = std::thread::hardware_concurrency();
-  return std::max(1, static_cast<int>(cores > 0 ? cores : 1) / std::max(1, nodeSize()));
+  const int share = std::max(1, static_cast<int>(cores > 0 ? cores : 1) / std::max(1, nodeSize()));
+  return std::max(1, std::min(share, tbb::info::default_concurrency()));
 }
 
 void setFailureClassifier(FailureClassifier c) { classifier() = c ? std::move(c) : FailureClassifier(defaultClassify); }
@@ -321,12 +326,12 @@ void setFailureClassifier(FailureClassifier c) { classifier() = c ? std::move(c)
 bool runDistributed(const std::vector<std::size_t>& todo, const WorkFunction& work, const ResultFunction& on_result,
                     const WorkOptions& options) {
   const int threads = workThreads(options);
-  if (!mpiActive() || worldSize() == 1) return runThreads(todo, work, on_result, threads);
+  if (!distributing()) return runThreads(todo, work, on_result, threads);
   return worldRank() == 0 ? runRoot(todo, work, on_result, threads) : runWorker(work, threads);
 }
 
 void checkOnRoot(const std::function<void()>& check) {
-  if (!mpiActive() || worldSize() == 1) return check();
+  if (!distributing()) return check();
   std::string msg;
   std::optional<Failure> failure;
   if (worldRank() == 0) {

@@ -37,7 +37,8 @@ namespace dynlift {
 /// How runDistributed() uses the machine.
 struct WorkOptions {
   /// TBB threads per rank; 0 = the cores of this node shared among its ranks
-  /// (hardware_concurrency / ranks on the node, at least 1).
+  /// (hardware_concurrency / ranks on the node, at least 1), and at most the cores the process
+  /// is bound to (mpirun binds each rank to one core unless told `--bind-to none`).
   int threads = 0;
 };
 

@@ -1,6 +1,5 @@
 #include "verify/studies/sweep.h"
 
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -8,8 +7,6 @@
 #include <memory>
 
 #include <tbb/enumerable_thread_specific.h>
-#include <tbb/global_control.h>
-#include <tbb/parallel_for.h>
 
 #include "model/constraints.h"
 #include "model/static_balance.h"
@@ -20,6 +17,9 @@
 #include "solver/impact/impact.h"
 #include "solver/motion/whole_motion.h"
 #include "solver/cvode/pendulum_cvode.h"
+#include "verify/distribute/byte_codec.h"
+#include "verify/distribute/mpi_session.h"
+#include "verify/distribute/work_distribution.h"
 #include "verify/verification.h"
 
 namespace dynlift {
@@ -273,6 +273,46 @@ void checkSweepGrid(const SweepAxis& x, const std::optional<SweepAxis>& y) {
                      " points (about 0.5 kB and 0.3 ms of one core each)");
 }
 
+namespace {
+
+// A point as bytes, every double bit for bit: a point computed on another rank is the point
+// this process would have computed.
+std::string encodePoint(const SweepPoint& p) {
+  ByteWriter w;
+  w.put(p.x).put(p.y).put(p.cls).put(p.dynamic_ok).put(p.static_ok).put(p.static_any_posture).put(p.verdict);
+  w.putString(p.reason);
+  for (double v : {p.L_B, p.L_B_pre_ratio, p.foot_impulse_x, p.foot_impulse_z, p.min_margin, p.zmp_min, p.zmp_max,
+                   p.static_com_x})
+    w.put(v);
+  w.putString(p.pendulum);
+  w.put(p.final_angle).put(p.lift_angle_deg).put(p.finish_time);
+  return w.take();
+}
+
+SweepPoint decodePoint(const std::string& bytes) {
+  ByteReader r(bytes);
+  SweepPoint p{};
+  p.x = r.get<double>();
+  p.y = r.get<double>();
+  p.cls = r.get<PointClass>();
+  p.dynamic_ok = r.get<bool>();
+  p.static_ok = r.get<bool>();
+  p.static_any_posture = r.get<bool>();
+  p.verdict = r.get<LiftVerdictClass>();
+  p.reason = r.getString();
+  for (double* v : {&p.L_B, &p.L_B_pre_ratio, &p.foot_impulse_x, &p.foot_impulse_z, &p.min_margin, &p.zmp_min,
+                    &p.zmp_max, &p.static_com_x})
+    *v = r.get<double>();
+  p.pendulum = r.getString();
+  p.final_angle = r.get<double>();
+  p.lift_angle_deg = r.get<double>();
+  p.finish_time = r.get<double>();
+  if (!r.atEnd()) throw std::runtime_error("sweep point: trailing bytes");
+  return p;
+}
+
+}  // namespace
+
 SweepResult runSweep(const Scenario& base, DesignMode mode, const SweepAxis& x,
                      const std::optional<SweepAxis>& y, int threads,
                      const std::function<void(std::size_t, std::size_t)>& progress, SweepModel model) {
@@ -280,29 +320,34 @@ SweepResult runSweep(const Scenario& base, DesignMode mode, const SweepAxis& x,
   SweepResult r{x, y, mode, {}, 0, 0, model};
   const int ny = y ? y->n : 1;
   const std::size_t total = static_cast<std::size_t>(x.n) * ny;
-  r.points.resize(total);
-  const int n_threads = threads > 0 ? threads : static_cast<int>(tbb::info::default_concurrency());
-  r.threads = n_threads;
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, n_threads);
+  const WorkOptions options{threads};
+  r.threads = workThreads(options);
+  r.ranks = distributedRanks();
   tbb::enumerable_thread_specific<SweepWorkspace> workspaces;
-  std::atomic<std::size_t> done{0};
+  std::vector<std::size_t> todo(total);
+  for (std::size_t i = 0; i < total; ++i) todo[i] = i;
+  std::vector<SweepPoint> points(total);
+  std::size_t done = 0;
   const auto t0 = std::chrono::steady_clock::now();
-  // The calling thread reports progress between chunks; workers only count.
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, total, 16), [&](const tbb::blocked_range<std::size_t>& range) {
-    SweepWorkspace& ws = workspaces.local();
-    for (std::size_t i = range.begin(); i != range.end(); ++i) {
-      const int ix = static_cast<int>(i % x.n), iy = static_cast<int>(i / x.n);
-      Scenario s = base;
-      setScenarioValue(s, x.key, x.value(ix));
-      if (y) setScenarioValue(s, y->key, y->value(iy));
-      SweepPoint p = evaluateSweepPoint(s, mode, ws, model);
-      p.x = x.value(ix);
-      p.y = y ? y->value(iy) : kNaN;
-      r.points[i] = std::move(p);
-    }
-    const std::size_t now = done += range.size();
-    if (progress) progress(now, total);
-  });
+  const auto work = [&](std::size_t i) {
+    const int ix = static_cast<int>(i % x.n), iy = static_cast<int>(i / x.n);
+    Scenario s = base;
+    setScenarioValue(s, x.key, x.value(ix));
+    if (y) setScenarioValue(s, y->key, y->value(iy));
+    SweepPoint p = evaluateSweepPoint(s, mode, workspaces.local(), model);
+    p.x = x.value(ix);
+    p.y = y ? y->value(iy) : kNaN;
+    return encodePoint(p);
+  };
+  // Results arrive in any order; each lands at its index, so the CSV is the same for any number
+  // of ranks and threads.
+  const auto deliver = [&](std::size_t i, const std::string& bytes) {
+    points[i] = decodePoint(bytes);
+    ++done;
+    if (progress && (done % 16 == 0 || done == total)) progress(done, total);
+  };
+  r.writer = runDistributed(todo, work, deliver, options);
+  if (r.writer) r.points = std::move(points);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

@@ -118,19 +118,24 @@ struct SweepResult {
   DesignMode mode;                 ///< the design mode
   std::vector<SweepPoint> points;  ///< x fastest
   double seconds;                  ///< wall time [s]
-  int threads;                     ///< worker threads used
+  int threads;                     ///< worker threads used (per rank under MPI)
   SweepModel model = SweepModel::reduced;  ///< the model evaluated
+  int ranks = 1;                   ///< MPI ranks that shared the points (1 without MPI)
+  /// True in the process that holds the points and writes the outputs: always without MPI,
+  /// rank 0 under MPI. The other ranks get no points and write nothing.
+  bool writer = true;
 };
 
-/// Runs every grid point in parallel; the result does not depend on the number of threads.
+/// Runs every grid point in parallel (runDistributed(): TBB threads, and MPI ranks under
+/// mpirun); the result does not depend on the number of threads or ranks.
 /// @param base the scenario the axes change.
 /// @param mode the design mode.
 /// @param x the first axis.
 /// @param y the second axis, if any.
-/// @param threads worker threads, 0 = every core.
-/// @param progress called now and then with (done, total) from the calling thread's view.
+/// @param threads worker threads (per rank), 0 = every core (shared among the node's ranks).
+/// @param progress called now and then with (done, total), one call at a time (rank 0 only).
 /// @param model the model evaluated at every point.
-/// @return every point, x fastest.
+/// @return every point, x fastest; on MPI ranks other than 0 no points and `writer` false.
 SweepResult runSweep(const Scenario& base, DesignMode mode, const SweepAxis& x,
                      const std::optional<SweepAxis>& y, int threads = 0,
                      const std::function<void(std::size_t, std::size_t)>& progress = {},
