@@ -68,3 +68,13 @@ dynlift_test(textbook_test dynlift_report)
 add_dependencies(textbook_test dynlift)
 # The work-distribution layer (TBB threads in one process; MPI runs are in mpi_test).
 dynlift_test(distribute_test dynlift_distribute)
+# The binary under mpirun (Open MPI): byte-identical outputs for 1-3 ranks, failures on any rank.
+# Its own label: MPI's runtime is not instrumented, so a sanitizer pass may leave it out.
+add_executable(mpi_test mpi_test.cc)
+target_link_libraries(mpi_test PRIVATE dynlift_distribute MPI::MPI_C nlohmann_json::nlohmann_json GTest::gtest_main)
+target_include_directories(mpi_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(mpi_test PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX
+  DYNLIFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DYNLIFT_BINARY="$<TARGET_FILE:dynlift>"
+  DYNLIFT_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+add_dependencies(mpi_test dynlift)
+gtest_discover_tests(mpi_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS mpi)
