@@ -78,3 +78,6 @@ target_compile_definitions(mpi_test PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX
   DYNLIFT_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 add_dependencies(mpi_test dynlift)
 gtest_discover_tests(mpi_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS mpi)
+# The layer's own overhead under mpirun, run by hand: mpirun -n 2 build/tests/distribute_bench
+add_executable(distribute_bench distribute_bench.cc)
+target_link_libraries(distribute_bench PRIVATE dynlift_distribute)

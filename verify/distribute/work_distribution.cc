@@ -36,9 +36,12 @@ enum class WorkKind : std::uint8_t { chunk, done, failure };
 constexpr std::size_t kMaxChunk = 4096;
 // Guided scheduling: a chunk is the remaining work over this many times the threads of the job.
 constexpr std::size_t kChunksPerThread = 4;
-// Rank 0's main thread polls for requests; idle, it sleeps this long between polls, which
-// bounds both its CPU use and the latency it adds to a round trip.
-constexpr auto kPollSleep = std::chrono::microseconds(20);
+// Rank 0's main thread polls for requests. Idle, it sleeps between polls, from kPollSleepMin
+// doubling up to kPollSleepMax; any message or local result resets it. The longest sleep bounds
+// the latency it adds to a round trip, the doubling its CPU use while the ranks compute (a
+// 20 µs poll alone cost ~15 % of a core).
+constexpr auto kPollSleepMin = std::chrono::microseconds(20);
+constexpr auto kPollSleepMax = std::chrono::microseconds(200);
 
 int defaultClassify(std::exception_ptr e, std::string& line) {
   try {
@@ -155,12 +158,13 @@ bool runThreads(const std::vector<std::size_t>& todo, const WorkFunction& work, 
 // The queue of rank 0: hands out the next chunk of `todo`, guided, until it is empty or stopped.
 class ChunkQueue {
  public:
-  ChunkQueue(const std::vector<std::size_t>& todo, std::size_t job_threads) : todo_(todo), job_threads_(job_threads) {}
+  ChunkQueue(const std::vector<std::size_t>& todo, std::size_t job_threads, std::size_t max_chunk)
+      : todo_(todo), job_threads_(job_threads), max_chunk_(max_chunk > 0 ? max_chunk : kMaxChunk) {}
   std::vector<std::size_t> take() {
     const std::lock_guard<std::mutex> lock(m_);
     if (stopped_ || next_ == todo_.size()) return {};
     const std::size_t left = todo_.size() - next_;
-    const std::size_t n = std::min({left, kMaxChunk, std::max<std::size_t>(1, left / (kChunksPerThread * job_threads_))});
+    const std::size_t n = std::min({left, max_chunk_, std::max<std::size_t>(1, left / (kChunksPerThread * job_threads_))});
     std::vector<std::size_t> chunk(todo_.begin() + next_, todo_.begin() + next_ + n);
     next_ += n;
     return chunk;
@@ -174,14 +178,15 @@ class ChunkQueue {
   std::mutex m_;
   const std::vector<std::size_t>& todo_;
   std::size_t job_threads_;
+  std::size_t max_chunk_;
   std::size_t next_ = 0;
   bool stopped_ = false;
 };
 
 bool runRoot(const std::vector<std::size_t>& todo, const WorkFunction& work, const ResultFunction& on_result,
-             int threads) {
+             int threads, std::size_t max_chunk) {
   const int size = worldSize();
-  ChunkQueue queue(todo, static_cast<std::size_t>(size) * threads);
+  ChunkQueue queue(todo, static_cast<std::size_t>(size) * threads, max_chunk);
   std::optional<Failure> failure;
   std::mutex local_m;
   std::vector<std::pair<std::size_t, std::string>> local_results;
@@ -220,6 +225,7 @@ bool runRoot(const std::vector<std::size_t>& todo, const WorkFunction& work, con
   };
 
   int serving = size - 1;  // ranks that have not yet been told "no more" or a failure
+  auto sleep = kPollSleepMin;
   while (true) {
     bool busy = false;
     std::vector<std::pair<std::size_t, std::string>> mine;
@@ -269,7 +275,12 @@ bool runRoot(const std::vector<std::size_t>& todo, const WorkFunction& work, con
       if (local_results.empty() && !local_failure) break;
       continue;
     }
-    if (!busy) std::this_thread::sleep_for(kPollSleep);
+    if (busy) {
+      sleep = kPollSleepMin;
+    } else {
+      std::this_thread::sleep_for(sleep);
+      sleep = std::min(2 * sleep, kPollSleepMax);
+    }
   }
   local.join();
   if (failure) throw DistributedFailure(failure->code, failure->line, failure->rank);
@@ -327,7 +338,7 @@ bool runDistributed(const std::vector<std::size_t>& todo, const WorkFunction& wo
                     const WorkOptions& options) {
   const int threads = workThreads(options);
   if (!distributing()) return runThreads(todo, work, on_result, threads);
-  return worldRank() == 0 ? runRoot(todo, work, on_result, threads) : runWorker(work, threads);
+  return worldRank() == 0 ? runRoot(todo, work, on_result, threads, options.max_chunk) : runWorker(work, threads);
 }
 
 void checkOnRoot(const std::function<void()>& check) {

@@ -40,6 +40,9 @@ struct WorkOptions {
   /// (hardware_concurrency / ranks on the node, at least 1), and at most the cores the process
   /// is bound to (mpirun binds each rank to one core unless told `--bind-to none`).
   int threads = 0;
+  /// The most items rank 0 hands to another rank at once; 0 = automatic (4096). A study that
+  /// checkpoints bounds by it what a lost rank takes with it: its chunk in flight.
+  std::size_t max_chunk = 0;
 };
 
 /// One work item's evaluation: its index → its result as bytes (see ByteWriter in
