@@ -99,6 +99,47 @@ TEST(Mpi, ThreadsPerRankDoNotChangeTheCsv) {
   fs::remove_all(base);
 }
 
+// Every file of optimize's folder, optimize.json without its wall time.
+std::map<std::string, std::string> optimizeFolder(const std::string& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (!e.is_regular_file()) continue;
+    std::string bytes = testing::readFile(e.path().string());
+    if (e.path().filename() == "optimize.json") {
+      nlohmann::json j = nlohmann::json::parse(bytes);
+      EXPECT_TRUE(j.contains("wall_time"));
+      j.erase("wall_time");
+      bytes = j.dump();
+    }
+    files[fs::relative(e.path(), dir).string()] = bytes;
+  }
+  return files;
+}
+
+// optimize --independent-starts: the starts spread over ranks and threads, the same files.
+TEST(Mpi, OptimizeIndependentStartsAreByteIdenticalForAnyRanksAndThreads) {
+  const std::string args = "optimize --independent-starts --starts 4 --max-evals 60";
+  const std::string base = testing::tempDir("mpi_opt");
+  const testing::CommandResult plain = testing::runDynliftTimed(args + " --threads 1 --out " + base + "/plain", kTimeout);
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  const auto reference = optimizeFolder(base + "/plain");
+  ASSERT_EQ(reference.size(), 6u);  // optimize.json, optimized.toml, {default,optimum}/{motion.csv,summary.json}
+  const testing::CommandResult two = testing::runDynliftTimed(args + " --threads 2 --out " + base + "/t2", kTimeout);
+  ASSERT_EQ(two.exit_code, 0) << two.err;
+  EXPECT_TRUE(optimizeFolder(base + "/t2") == reference) << "2 threads";
+  for (int ranks : {1, 2, 3}) {
+    const std::string out = base + "/n" + std::to_string(ranks);
+    const testing::CommandResult r = runUnder(ranks, args + " --out " + out);
+    ASSERT_EQ(r.exit_code, 0) << ranks << " ranks: " << r.err;
+    EXPECT_EQ(r.err, "");
+    EXPECT_EQ(r.out.find("wrote " + out), r.out.rfind("wrote " + out)) << "printed once: " << r.out;
+    const auto got = optimizeFolder(out);
+    EXPECT_EQ(got.size(), reference.size());
+    for (const auto& [name, bytes] : reference) EXPECT_TRUE(got.count(name) && got.at(name) == bytes) << name << ", " << ranks << " ranks";
+  }
+  fs::remove_all(base);
+}
+
 // A worker rank's failure (the layer's test hook makes every item of that rank throw): every
 // rank ends with the status of that failure, rank 0 prints its one line, nothing is written.
 TEST(Mpi, AFailingWorkerRankEndsEveryRankWithOneLine) {

@@ -297,12 +297,16 @@ int runOptimize(const CommonOptions& o, const OptimizeCliOptions& oo) {
                     {"sample spacing dt", "--dt"},
                     {"search sample spacing dt", "--search-dt"},
                     {"number of starts", "--starts"},
+                    {"threads", "--threads"},
                     {"minimum box height", "--min-box-height"},
                     {"search algorithm", "--algorithm"}},
                    [&] {
                      if (!oo.out_dir.empty())
-                       dynlift::StagingFolder::checkTarget(oo.out_dir, dynlift::StagingFolder::Commit::merge);
+                       dynlift::checkOnRoot([&] {
+                         dynlift::StagingFolder::checkTarget(oo.out_dir, dynlift::StagingFolder::Commit::merge);
+                       });
                      const dynlift::OptimizeResult r = dynlift::optimizePosture(s, oo.search);
+                     if (!r.writer) return 0;  // an MPI rank other than 0: rank 0 writes everything
                      const std::string json = dynlift::checkedJson(dynlift::toJson(r), "optimize");
                      if (!oo.out_dir.empty()) dynlift::writeOptimizeOutputs(r, oo.out_dir);
                      if (o.json)
@@ -369,6 +373,9 @@ int runCommand(int argc, char** argv) {
   optimize->add_option("--out", opt.out_dir, "write optimized.toml, optimize.json and the motions of both designs here");
   optimize->add_option("--max-evals", opt.search.max_evaluations, "simulations the search may run (default 400)");
   optimize->add_option("--starts", opt.search.starts, "local searches from fixed start points (default 3)");
+  optimize->add_flag("--independent-starts", opt.search.independent_starts,
+                     "each start its own search with an equal budget, run in parallel (threads, MPI ranks)");
+  optimize->add_option("--threads", opt.search.threads, "threads for --independent-starts (default 0: every core)");
   optimize->add_option("--search-dt", opt.search.search_dt, "sample spacing during the search [s] (default 0.005)");
   optimize->add_option("--dt", opt.search.final_dt, "sample spacing of the final scoring [s] (default 0.001)");
   optimize->add_option("--algorithm", opt.search.algorithm, "cobyla (default) | sbplx | bobyqa | neldermead | crs2 | direct | isres");
@@ -391,9 +398,9 @@ int runCommand(int argc, char** argv) {
     }
     if (min_box_height_flag->count() > 0) opt.search.min_box_height = min_box_height;
 
-    // Under mpirun, sweep and optimize share their work among the ranks; every other command
+    // Under mpirun, sweep and optimize --independent-starts share their work among the ranks; every other command
     // runs on rank 0 alone while the other ranks wait for its exit status.
-    if (!sweep->parsed() && !optimize->parsed()) {
+    if (!sweep->parsed() && !(optimize->parsed() && opt.search.independent_starts)) {
       dynlift::runOnRootAlone();
       if (!root) return 0;
     }

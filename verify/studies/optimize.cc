@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
 #include <cstdlib>
 #include <limits>
 #include <map>
@@ -17,6 +18,8 @@
 #include "verify/io/staging_folder.h"
 #include "verify/output/simulate_report.h"
 #include "verify/output/verify_report.h"
+#include "verify/distribute/byte_codec.h"
+#include "verify/distribute/work_distribution.h"
 
 namespace dynlift {
 namespace {
@@ -212,6 +215,8 @@ class Search {
 
   bool exhausted() const { return evaluations_ >= o_.max_evaluations; }
   int evaluations() const { return evaluations_; }
+  // Simulations another search ran on this one's behalf (an independent start).
+  void addEvaluations(int n) { evaluations_ += n; }
   /// The best point of the stage that meets the height; when none does, the one closest to it.
   const Point& best() const { return std::isinf(stage_best_) ? highest_ : best_; }
   double stageBest() const { return stage_best_; }
@@ -341,6 +346,43 @@ std::vector<Point> extraStarts(int count) {
   return out;
 }
 
+// The multi-start with independent starts: each start is its own search (its own cache) with
+// an equal share of stage 1, so that its result depends on nothing but its start point, and the
+// starts run in parallel (runDistributed(): threads, and MPI ranks under mpirun). Each start
+// returns its best point and its simulations; `search` then scores those points itself, in the
+// order of the starts, so that stage 2 starts from the same state for any ranks and threads.
+// @return false on MPI ranks other than 0, which hold no results.
+bool runIndependentStarts(Search& search, const Scenario& s, const OptimizeResult& r, const OptimizeOptions& o,
+                          const Point& u0, const std::vector<Point>& starts, int stage1,
+                          const std::map<std::string, nlopt::algorithm>& local) {
+  const int share = std::max(1, (stage1 - search.evaluations()) / static_cast<int>(starts.size()));
+  std::vector<std::size_t> todo(starts.size());
+  for (std::size_t i = 0; i < todo.size(); ++i) todo[i] = i;
+  std::vector<std::pair<Point, int>> found(starts.size());
+  const auto work = [&](std::size_t i) {
+    Search own(s, r.bounds, o, u0, r.required_box_height);
+    if (o.algorithm == "cobyla")
+      runCobyla(own, starts[i], share);
+    else
+      runPenalized(own, local.at(o.algorithm), starts[i], share);
+    ByteWriter w;
+    for (double v : own.best()) w.put(v);
+    w.put<std::int32_t>(own.evaluations());
+    return w.take();
+  };
+  const auto deliver = [&](std::size_t i, const std::string& bytes) {
+    ByteReader in(bytes);
+    for (double& v : found[i].first) v = in.get<double>();
+    found[i].second = in.get<std::int32_t>();
+  };
+  if (!runDistributed(todo, work, deliver, WorkOptions{o.threads})) return false;
+  for (const auto& [best, evaluations] : found) {
+    search.addEvaluations(evaluations);
+    search.at(best.data());
+  }
+  return true;
+}
+
 }  // namespace
 
 PostureBounds defaultPostureBounds(const Scenario& start) {
@@ -454,6 +496,8 @@ OptimizeResult optimizePosture(const Scenario& s, const OptimizeOptions& o) {
   checkSampleSpacing(o.final_dt, 0, "sample spacing dt");
   if (o.starts < 1 || o.starts > 16)
     throw InputError("number of starts = " + std::to_string(o.starts) + ": must be in [1, 16]", "number of starts");
+  if (o.threads < 0 || o.threads > 1024)
+    throw InputError("threads = " + std::to_string(o.threads) + ": must be in [0, 1024] (0: every core)", "threads");
   if (o.min_box_height && !(std::isfinite(*o.min_box_height) && *o.min_box_height >= 0 && *o.min_box_height <= 5))
     throw InputError("minimum box height = " + fmt(*o.min_box_height) +
                          " m: must be a finite height in [0, 5] m (the box ends above the floor, within the workspace)",
@@ -494,9 +538,15 @@ OptimizeResult optimizePosture(const Scenario& s, const OptimizeOptions& o) {
     r.algorithm = "NLopt " + o.algorithm + " (global, half of stage 1), then LN_COBYLA on the epigraph form from its best";
   } else {
     for (const Point& p : extraStarts(o.starts - 1)) starts.push_back(p);
+    if (o.independent_starts) {
+      if (!runIndependentStarts(search, s, r, o, u0, starts, stage1, local)) {
+        r.writer = false;  // an MPI rank other than 0: rank 0 finishes the search
+        return r;
+      }
+    }
     // The budget is split evenly; a start the previous ones already beat still gets its share,
     // in case the landscape has separate basins (which margin binds changes across the box).
-    for (std::size_t i = 0; i < starts.size() && search.evaluations() < stage1; ++i) {
+    for (std::size_t i = 0; i < starts.size() && search.evaluations() < stage1 && !o.independent_starts; ++i) {
       const int share = std::max(1, (stage1 - search.evaluations()) / static_cast<int>(starts.size() - i));
       if (o.algorithm == "cobyla")
         runCobyla(search, starts[i], share);
@@ -506,6 +556,7 @@ OptimizeResult optimizePosture(const Scenario& s, const OptimizeOptions& o) {
     r.algorithm = "NLopt " + std::string(o.algorithm == "cobyla" ? "LN_COBYLA on the epigraph form (max t s.t. t <= m_k)"
                                                                  : o.algorithm + " on the penalised worst margin") +
                   ", " + std::to_string(starts.size()) + " deterministic start(s) (the given design, the box centre, Halton points)";
+    if (o.independent_starts) r.algorithm += ", each an independent search with an equal share of stage 1";
   }
   r.search_worst = search.stageBest();
   // Stage 2, the leximin tie-break, with what is left.

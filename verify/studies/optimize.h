@@ -146,6 +146,12 @@ struct OptimizeOptions {
   double search_dt = 0.005;    ///< sample spacing during the search [s]
   double final_dt = 0.001;     ///< the optimum and the start are re-scored at this spacing [s]
   int starts = 3;              ///< local searches: from the start, then from fixed points of the box
+  /// Each start an independent search with an equal share of stage 1 (no evaluations shared
+  /// between starts), run in parallel: TBB threads, and MPI ranks under mpirun, with the same
+  /// result for any number of either. Off: the starts run one after the other, sharing what
+  /// they simulated and handing the unused budget on.
+  bool independent_starts = false;
+  int threads = 0;             ///< threads for independent starts (per rank), 0 = every core
   /// "cobyla" (default): LN_COBYLA on the epigraph form from every start. For comparison:
   /// "sbplx", "bobyqa", "neldermead" on the bare minimum with a penalty for the height, and
   /// "crs2", "direct", "isres": a global stage (half the budget) then COBYLA from its best.
@@ -178,6 +184,9 @@ struct OptimizeResult {
   double required_box_height = 0;  ///< min_box_height as used [m]
   bool box_height_met = false;     ///< the optimum ends at least that high (at final_dt)
   double wall_time = 0;     ///< [s], search and re-scoring
+  /// False on MPI ranks other than 0 after independent starts: they hold no result and write
+  /// nothing (always true without MPI).
+  bool writer = true;
 };
 
 /// The posture search.
