@@ -26,7 +26,7 @@ fi
 
 # One rank per node. Its TBB threads default to the cores the rank is bound to (its task's
 # --cpus-per-task) shared among the node's ranks, so no --threads is needed.
-if srun --mpi=list 2>/dev/null | grep -q pmix; then
+if srun --mpi=list 2>&1 | grep -q pmix; then
   # Slurm starts the ranks itself (PMIx); dynlift sees PMIX_RANK and initialises MPI.
   exec srun --mpi=pmix --cpu-bind=cores "$DYNLIFT" "$@"
 else

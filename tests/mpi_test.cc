@@ -29,8 +29,12 @@ const std::string kLine = "sweep --x object.mass=1:8:5 --model articulated";
 // Start-up of a few ranks and the work must end well within this (a hang must not pass).
 constexpr double kTimeout = 60;
 
+// In a sanitizer build LeakSanitizer would report Open MPI's own allocations at exit; the plain
+// runs of the same commands keep dynlift's leak checks.
 std::string mpirun(int ranks) {
-  return std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ") + DYNLIFT_MPIEXEC +
+  return std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
+                     "ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0\" ") +
+         DYNLIFT_MPIEXEC +
          " -q --oversubscribe -n " + std::to_string(ranks);
 }
 
