@@ -25,6 +25,8 @@
 #include "verify/output/design_report.h"
 #include "verify/output/forward_report.h"
 #include "verify/cli/exit_code.h"
+#include "verify/distribute/mpi_session.h"
+#include "verify/distribute/work_distribution.h"
 #include "verify/report/figures.h"
 #include "verify/io/staging_folder.h"
 #include "verify/output/json_output.h"
@@ -234,7 +236,8 @@ int runSweepCommand(const CommonOptions& o, const SweepOptions& so) {
   if (!so.y.empty()) y = dynlift::parseSweepAxis(so.y, s);
   if (y && y->key == x.key) throw dynlift::InputError("--y " + so.y + ": the same key as --x");
   dynlift::checkSweepGrid(x, y);
-  dynlift::StagingFolder::checkTarget(so.out_dir, dynlift::StagingFolder::Commit::merge);
+  // Only rank 0 looks at the output folder; a refusal there ends every rank.
+  dynlift::checkOnRoot([&] { dynlift::StagingFolder::checkTarget(so.out_dir, dynlift::StagingFolder::Commit::merge); });
   const bool tty = isatty(2);
   const auto progress = [tty](std::size_t done, std::size_t total) {
     if (!tty) return;
@@ -246,6 +249,7 @@ int runSweepCommand(const CommonOptions& o, const SweepOptions& so) {
   const dynlift::SweepModel model =
       so.model == "articulated" ? dynlift::SweepModel::articulated : dynlift::SweepModel::reduced;
   const dynlift::SweepResult r = dynlift::runSweep(s, mode, x, y, so.threads, progress, model);
+  if (!r.writer) return 0;  // an MPI rank other than 0: rank 0 writes everything
   std::size_t counts[3] = {0, 0, 0};
   for (const dynlift::SweepPoint& p : r.points) ++counts[static_cast<int>(p.cls)];
   nlohmann::json j = {{"points", r.points.size()},
@@ -272,9 +276,9 @@ int runSweepCommand(const CommonOptions& o, const SweepOptions& so) {
   if (o.json)
     std::cout << summary;
   else
-    std::printf("dynlift sweep: %zu points in %.3f s on %d threads (%.1f us/point): %zu dynamic lift, %zu static lift, %zu infeasible\nwrote %s/sweep.csv, sweep_summary.json\n",
-                r.points.size(), r.seconds, r.threads, 1e6 * r.seconds / r.points.size(), counts[0], counts[1],
-                counts[2], so.out_dir.c_str());
+    std::printf("dynlift sweep: %zu points in %.3f s on %s%d threads (%.1f us/point): %zu dynamic lift, %zu static lift, %zu infeasible\nwrote %s/sweep.csv, sweep_summary.json\n",
+                r.points.size(), r.seconds, r.ranks > 1 ? (std::to_string(r.ranks) + " MPI ranks x ").c_str() : "",
+                r.threads, 1e6 * r.seconds / r.points.size(), counts[0], counts[1], counts[2], so.out_dir.c_str());
   return 0;
 }
 
@@ -293,12 +297,16 @@ int runOptimize(const CommonOptions& o, const OptimizeCliOptions& oo) {
                     {"sample spacing dt", "--dt"},
                     {"search sample spacing dt", "--search-dt"},
                     {"number of starts", "--starts"},
+                    {"threads", "--threads"},
                     {"minimum box height", "--min-box-height"},
                     {"search algorithm", "--algorithm"}},
                    [&] {
                      if (!oo.out_dir.empty())
-                       dynlift::StagingFolder::checkTarget(oo.out_dir, dynlift::StagingFolder::Commit::merge);
+                       dynlift::checkOnRoot([&] {
+                         dynlift::StagingFolder::checkTarget(oo.out_dir, dynlift::StagingFolder::Commit::merge);
+                       });
                      const dynlift::OptimizeResult r = dynlift::optimizePosture(s, oo.search);
+                     if (!r.writer) return 0;  // an MPI rank other than 0: rank 0 writes everything
                      const std::string json = dynlift::checkedJson(dynlift::toJson(r), "optimize");
                      if (!oo.out_dir.empty()) dynlift::writeOptimizeOutputs(r, oo.out_dir);
                      if (o.json)
@@ -310,12 +318,9 @@ int runOptimize(const CommonOptions& o, const OptimizeCliOptions& oo) {
                    });
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  // A file-size limit (RLIMIT_FSIZE) then fails the write with EFBIG, reported as exit 3 with
-  // everything staged removed, instead of killing the process mid-write.
-  std::signal(SIGXFSZ, SIG_IGN);
+// The command line on this process; under MPI only rank 0 prints (help, errors, results).
+int runCommand(int argc, char** argv) {
+  const bool root = dynlift::isRootRank();
   CLI::App app{"dynlift: verification of Arisumi et al., Dynamic Lifting Motion of Humanoid Robots (ICRA 2007)"};
   app.require_subcommand(1);
   CommonOptions design_opts;
@@ -368,6 +373,9 @@ int main(int argc, char** argv) {
   optimize->add_option("--out", opt.out_dir, "write optimized.toml, optimize.json and the motions of both designs here");
   optimize->add_option("--max-evals", opt.search.max_evaluations, "simulations the search may run (default 400)");
   optimize->add_option("--starts", opt.search.starts, "local searches from fixed start points (default 3)");
+  optimize->add_flag("--independent-starts", opt.search.independent_starts,
+                     "each start its own search with an equal budget, run in parallel (threads, MPI ranks)");
+  optimize->add_option("--threads", opt.search.threads, "threads for --independent-starts (default 0: every core)");
   optimize->add_option("--search-dt", opt.search.search_dt, "sample spacing during the search [s] (default 0.005)");
   optimize->add_option("--dt", opt.search.final_dt, "sample spacing of the final scoring [s] (default 0.001)");
   optimize->add_option("--algorithm", opt.search.algorithm, "cobyla (default) | sbplx | bobyqa | neldermead | crs2 | direct | isres");
@@ -381,15 +389,21 @@ int main(int argc, char** argv) {
     try {
       app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
-      return app.exit(e);
+      return root ? app.exit(e) : 0;
     } catch (const CLI::CallForAllHelp& e) {
-      return app.exit(e);
+      return root ? app.exit(e) : 0;
     } catch (const CLI::ParseError& e) {
-      std::cerr << dynlift::errorLine(std::string(e.what()) + " (see dynlift --help)");
+      if (root) std::cerr << dynlift::errorLine(std::string(e.what()) + " (see dynlift --help)");
       return dynlift::kExitBadInput;
     }
     if (min_box_height_flag->count() > 0) opt.search.min_box_height = min_box_height;
 
+    // Under mpirun, sweep and optimize --independent-starts share their work among the ranks; every other command
+    // runs on rank 0 alone while the other ranks wait for its exit status.
+    if (!sweep->parsed() && !(optimize->parsed() && opt.search.independent_starts)) {
+      dynlift::runOnRootAlone();
+      if (!root) return 0;
+    }
     if (keys->parsed()) return runKeys(keys_json);
     if (design->parsed()) return runDesign(design_opts);
     if (verify->parsed()) return runVerify(verify_opts);
@@ -402,8 +416,31 @@ int main(int argc, char** argv) {
     std::string line;
     const int code = dynlift::exitCodeFor(std::current_exception(), line);
     std::cout.flush();
-    std::cerr << line << std::flush;
+    if (root) std::cerr << line << std::flush;
     return code;
   }
   return dynlift::kExitBadInput;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // A file-size limit (RLIMIT_FSIZE) then fails the write with EFBIG, reported as exit 3 with
+  // everything staged removed, instead of killing the process mid-write.
+  std::signal(SIGXFSZ, SIG_IGN);
+  // MPI is initialised only under an MPI launcher (mpirun, srun); a plain run never touches it.
+  std::optional<dynlift::MpiSession> mpi;
+  try {
+    mpi.emplace(&argc, &argv);
+  } catch (const std::exception& e) {
+    std::cerr << dynlift::errorLine(std::string("MPI: ") + e.what()) << std::flush;
+    return dynlift::kExitToolOrSystem;
+  }
+  // A work item that fails on any rank is classified there, as this process would classify it.
+  dynlift::setFailureClassifier(dynlift::exitCodeFor);
+  int code = runCommand(argc, argv);
+  std::string line;
+  code = mpi->finish(code, line);  // every rank ends with the same status
+  std::cerr << line << std::flush;
+  return code;
 }
