@@ -15,12 +15,14 @@
 #include <thread>
 #include <vector>
 
+#include <pthread.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 
 #include "model/closed_form.h"
 #include "model/scenario.h"
+#include "model/text_file.h"
 #include "solver/forward/forward_simulation.h"
 #include "verify/output/design_report.h"
 #include "verify/output/forward_report.h"
@@ -35,6 +37,8 @@
 #include "verify/report/sweep_figures.h"
 #include "verify/studies/sweep.h"
 #include "verify/output/verify_report.h"
+#include "verify/serve/http_server.h"
+#include "verify/serve/serve_api.h"
 
 namespace {
 
@@ -310,6 +314,52 @@ int runOptimize(const CommonOptions& o, const OptimizeCliOptions& oo) {
                    });
 }
 
+struct ServeCliOptions {
+  std::string host = "127.0.0.1";
+  int port = 8000;
+};
+
+// `dynlift serve`: prints the URL, serves until SIGINT or SIGTERM, exits 0. Both signals are
+// blocked in every thread (before the first one starts) and taken here by sigwait(), so the
+// shutdown runs as ordinary code, not in a signal handler.
+int runServe(const CommonOptions& o, const ServeCliOptions& so) {
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGINT);
+  sigaddset(&signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  designMode(o);
+  loadScenarioFor(o);  // the command line's own messages for a bad --scenario or --set
+  dynlift::ServeBase base;
+  if (!o.scenario_path.empty()) {
+    base.toml_text = dynlift::readTextFile(o.scenario_path, dynlift::kMaxScenarioBytes, "scenario file");
+    base.origin = o.scenario_path;
+  }
+  base.overrides = o.overrides;
+  base.mode = o.mode;
+  const dynlift::ServeApi api(base);
+  dynlift::ServeOptions options;
+  options.host = so.host;
+  options.port = so.port;
+  dynlift::HttpServer server(api, options);
+  const int port = server.bind();
+  if (!dynlift::isLoopbackHost(so.host))
+    std::cerr << "dynlift: warning: --host " << so.host
+              << " is not a loopback address: anyone who can reach it can use this server\n"
+              << std::flush;
+  const bool v6 = so.host.find(':') != std::string::npos && so.host.front() != '[';
+  std::cout << "http://" << (v6 ? "[" + so.host + "]" : so.host) << ":" << port << "/" << std::endl;
+  std::thread serving([&] {
+    server.run();
+    kill(getpid(), SIGTERM);  // the listener ended by itself: let the main thread return
+  });
+  int signal = 0;
+  sigwait(&signals, &signal);
+  server.stop();
+  serving.join();
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -375,6 +425,17 @@ int main(int argc, char** argv) {
   CLI::Option* min_box_height_flag = optimize->add_option(
       "--min-box-height", min_box_height, "the box must end at least this high [m] (default: as high as the given design lifts it)");
 
+  CommonOptions serve_opts;
+  ServeCliOptions srv;
+  CLI::App* serve = app.add_subcommand("serve", "a local web server: the interactive page and its JSON API (docs/serve.md)");
+  serve->add_option("--scenario", serve_opts.scenario_path, "the base scenario TOML file (default: built-in HRP-2 box)");
+  serve->add_option("--set", serve_opts.overrides, "override one value of the base, KEY=VALUE, repeatable")
+      ->take_all()
+      ->allow_extra_args(false);
+  serve->add_option("--mode", serve_opts.mode, "the base design mode: paper | printed | exact");
+  serve->add_option("--host", srv.host, "address to bind (default 127.0.0.1; any other prints a warning)");
+  serve->add_option("--port", srv.port, "TCP port (default 8000; 0: any free port, printed in the URL)");
+
   // The one place where exceptions end: each maps to its exit status and one stderr line
   // (verify/cli/exit_code.h); nothing reaches std::terminate.
   try {
@@ -398,6 +459,7 @@ int main(int argc, char** argv) {
     if (figures->parsed()) return runFigures(figures_opts, figures_out);
     if (report->parsed()) return runReport(report_opts, report_out);
     if (optimize->parsed()) return runOptimize(optimize_opts, opt);
+    if (serve->parsed()) return runServe(serve_opts, srv);
   } catch (...) {
     std::string line;
     const int code = dynlift::exitCodeFor(std::current_exception(), line);

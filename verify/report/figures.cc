@@ -1125,7 +1125,7 @@ const std::vector<ContactModel>& forwardContactModels() {
 }
 
 Study runStudy(const Scenario& scenario, DesignMode mode,
-               const std::function<void(const std::string&)>& progress) {
+               const std::function<void(const std::string&)>& progress, StudyScope scope) {
   auto say = [&](const std::string& stage) {
     if (progress) progress(stage);
   };
@@ -1169,6 +1169,7 @@ Study runStudy(const Scenario& scenario, DesignMode mode,
     }
   }
   say("simulate (paper, printed, exact)");
+  if (scope == StudyScope::text) return st;
   for (ContactModel c : forwardContactModels()) {
     for (const Study::ModeRun& r : st.modes) {
       Study::ForwardRun f{r.mode, c, std::nullopt, ""};

@@ -76,15 +76,26 @@ struct Study {
 /// @return the contact models the study runs the forward lift with.
 const std::vector<ContactModel>& forwardContactModels();
 
+/// How much of the study to run.
+enum class StudyScope {
+  whole,  ///< everything the report and the figures need
+  /// design + verify, the reduced verdicts and simulate in every mode: what the report's
+  /// walk-through, checks and verdict box need (no forward runs, no static reachable areas, no
+  /// static attempt), ~0.1 s instead of ~3 s
+  text
+};
+
 /// Runs design + verify, simulate and the forward lift in every mode, and the static attempt.
 /// @param scenario a validated scenario with the articulated sections.
 /// @param mode the design the paper's own figures show.
 /// @param progress called with a stage name after each stage (may be empty).
+/// @param scope StudyScope::text leaves out the forward runs and the static parts.
 /// @return the study.
 /// @throws InputError when `mode` itself is infeasible (design or motion), or the scenario
 ///         has no articulated robot: the figures need both.
 Study runStudy(const Scenario& scenario, DesignMode mode,
-               const std::function<void(const std::string&)>& progress = {});
+               const std::function<void(const std::string&)>& progress = {},
+               StudyScope scope = StudyScope::whole);
 
 /// One figure: its CSV and what the report says about it.
 struct FigureData {

@@ -51,6 +51,23 @@ struct ReportDocuments {
 ReportDocuments formatReport(const Study& study, const std::vector<FigureData>& figures,
                              const std::vector<std::string>& svgs, const RunDescription& run);
 
+/// The report's sections that `dynlift serve`'s page shows beside its live views: HTML
+/// fragments written by the very formatters of report.html (one source), so the page and the
+/// report cannot disagree.
+struct ReportSections {
+  std::string walkthrough;  ///< §3: eqs. (1)–(14), each with this scenario's numbers in the three modes
+  std::string checks;       ///< every check of `verify`, one row per check, one column per mode
+  std::string verdict;      ///< the "Does it lift?" box (the forward model only when the study ran it)
+  std::string glossary;     ///< §11: every symbol of the report
+};
+/// @param study a study (runStudy(), StudyScope::text is enough).
+/// @return its sections, as report.html writes them.
+ReportSections formatReportSections(const Study& study);
+
+/// @param markup text in the report's markup (`_{..}`, `^{..}`, `**..**`, backticks).
+/// @return it as report.html writes inline text: escaped HTML with sub, sup, b and code.
+std::string formatMarkupHtml(const std::string& markup);
+
 /// `dynlift report --out DIR`.
 /// @param scenario a validated scenario with the articulated sections.
 /// @param mode the design the paper's own figures show.
