@@ -66,3 +66,6 @@ dynlift_test(forward_claims_test dynlift_forward)
 # sections, its residual tables fold, and its exercises are dynlift's computations.
 dynlift_test(textbook_test dynlift_report)
 add_dependencies(textbook_test dynlift)
+# `dynlift serve` over HTTP, in-process on a loopback port, against the binary's own output.
+dynlift_test(serve_test dynlift_serve PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
+add_dependencies(serve_test dynlift)

@@ -8,7 +8,7 @@
 # Debian's cpp-httplib is a compiled library whose class layout depends on the defines of its
 # build (OpenSSL, zlib, brotli): pkg-config gives them, so the header matches the library.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
 find_file(DYNLIFT_CHARTJS chart.min.js PATHS /usr/share/javascript/chart.js NO_DEFAULT_PATH REQUIRED)
 find_package(Threads REQUIRED)
 

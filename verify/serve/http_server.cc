@@ -9,12 +9,16 @@
 #include <thread>
 #include <vector>
 
-#include <httplib.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+
 #include <nlohmann/json.hpp>
 
 #include "model/input_error.h"
 #include "verify/cli/exit_code.h"
 #include "verify/serve/embedded_assets.h"
+// Last: <resolv.h> (via httplib) defines _res, which Eigen uses as a parameter name.
+#include <httplib.h>
 
 namespace dynlift {
 namespace {
@@ -137,10 +141,15 @@ class BoundedPool : public httplib::TaskQueue {
   bool shutdown_ = false, shed_shutdown_ = false;
 };
 
+// A message may quote the client's bytes, which need not be UTF-8: those become U+FFFD.
+std::string dumpError(const std::string& line) {
+  return nlohmann::json({{"error", line}}).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+
 std::string errorBody(const std::string& message) {
   std::string line = errorLine(message);
   line.pop_back();  // the newline
-  return nlohmann::json({{"error", line}}).dump() + "\n";
+  return dumpError(line);
 }
 
 void setError(httplib::Response& res, int status, const std::string& message) {
@@ -158,7 +167,7 @@ void replyJson(httplib::Response& res, const std::function<std::string()>& compu
     const int code = exitCodeFor(std::current_exception(), line);
     line.pop_back();
     res.status = code == kExitBadInput ? 400 : code == kExitToolOrSystem ? 503 : 422;
-    res.set_content(nlohmann::json({{"error", line}}).dump() + "\n", "application/json");
+    res.set_content(dumpError(line), "application/json");
   }
 }
 
@@ -171,6 +180,28 @@ const char* statusText(int status) {
     case 414: return "request line too long";
     case 503: return "the server is busy: try again";
     default: return "request refused";
+  }
+}
+
+// Debian's cpp-httplib 0.11.4 listens with a backlog of 5 (CPPHTTPLIB_LISTEN_BACKLOG, compiled
+// into the library): a burst of connections beyond it has its SYNs dropped and retried after
+// 1 s, 3 s, ... by the client's kernel. Linux lets listen() be called again on a listening
+// socket to change the backlog; the socket is the one listening on `port` (httplib keeps its
+// descriptor private). The bounded queue, not the backlog, is what sheds load.
+constexpr int kListenBacklog = 512;
+
+void widenBacklog(int port) {
+  for (int fd = 0; fd < 4096; ++fd) {
+    int listening = 0;
+    socklen_t len = sizeof listening;
+    if (getsockopt(fd, SOL_SOCKET, SO_ACCEPTCONN, &listening, &len) != 0 || !listening) continue;
+    sockaddr_storage addr{};
+    socklen_t alen = sizeof addr;
+    if (getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &alen) != 0) continue;
+    const int p = addr.ss_family == AF_INET ? ntohs(reinterpret_cast<sockaddr_in*>(&addr)->sin_port)
+                  : addr.ss_family == AF_INET6 ? ntohs(reinterpret_cast<sockaddr_in6*>(&addr)->sin6_port)
+                                               : -1;
+    if (p == port) ::listen(fd, kListenBacklog);
   }
 }
 
@@ -282,7 +313,7 @@ HttpServer::HttpServer(const ServeApi& api, ServeOptions options) : impl_(std::m
     const int code = exitCodeFor(ep, line);
     line.pop_back();
     res.status = code == kExitBadInput ? 400 : code == kExitToolOrSystem ? 503 : 422;
-    res.set_content(nlohmann::json({{"error", line}}).dump() + "\n", "application/json");
+    res.set_content(dumpError(line), "application/json");
   });
 }
 
@@ -300,6 +331,7 @@ int HttpServer::bind() {
   if (port <= 0)
     throw InputError("--host " + m.options.host + " --port " + std::to_string(m.options.port) +
                      ": cannot listen there (address unknown, port in use, or not permitted)");
+  widenBacklog(port);
   return port;
 }
 
