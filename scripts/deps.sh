@@ -10,7 +10,10 @@ DYNLIFT_PACKAGES=(
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
   libnlopt-cxx-dev libtbb-dev
   gnuplot-nox libpng-dev libexpat1-dev
+  libcpp-httplib-dev libjs-chart.js
 )
+# libcpp-httplib-dev is the HTTP server of `dynlift serve`; libjs-chart.js is the plotting
+# library its page embeds at build time (nothing is downloaded).
 # gnuplot-nox draws the figures of `dynlift figures` / `report`; libpng and expat let the tests
 # decode the PNGs and parse the SVGs. Only the test suite needs a browser (it renders
 # report.html in headless Chromium), so setup.sh does not install it: test.sh asks for --tests.

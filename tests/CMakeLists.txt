@@ -29,7 +29,7 @@ dynlift_test(fuzz_regression_test dynlift_verify)
 #   build/tests/dynlift_benchmarks --benchmark_min_time=0.5
 find_package(benchmark REQUIRED)
 add_executable(dynlift_benchmarks benchmarks.cc)
-target_link_libraries(dynlift_benchmarks PRIVATE dynlift_report dynlift_studies benchmark::benchmark)
+target_link_libraries(dynlift_benchmarks PRIVATE dynlift_serve dynlift_report dynlift_studies benchmark::benchmark)
 dynlift_test(whole_motion_test dynlift_motion dynlift_verify)
 add_dependencies(whole_motion_test dynlift)
 dynlift_test(optimize_test dynlift_studies)
@@ -69,3 +69,10 @@ add_dependencies(textbook_test dynlift)
 # `dynlift serve` over HTTP, in-process on a loopback port, against the binary's own output.
 dynlift_test(serve_test dynlift_serve PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
 add_dependencies(serve_test dynlift)
+# The forward route, 10,000 fuzzed bodies, load, load shedding and memory: seconds each in
+# Release, labelled slow for the sanitizer pass.
+add_executable(serve_load_test serve_load_test.cc)
+target_link_libraries(serve_load_test PRIVATE dynlift_serve PkgConfig::HTTPLIB nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(serve_load_test PRIVATE DYNLIFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DYNLIFT_BINARY="$<TARGET_FILE:dynlift>")
+gtest_discover_tests(serve_load_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow)
+add_dependencies(serve_load_test dynlift)

@@ -19,6 +19,7 @@
 #include "solver/cvode/pendulum_cvode.h"
 #include "solver/motion/whole_motion.h"
 #include "verify/report/report.h"
+#include "verify/serve/serve_api.h"
 #include "verify/studies/sweep.h"
 #include "verify/verification.h"
 
@@ -182,6 +183,22 @@ void BM_Simulate(benchmark::State& state) {
   state.SetLabel("target <= 1 s");
 }
 BENCHMARK(BM_Simulate)->Unit(benchmark::kMillisecond);
+
+// `dynlift serve`, server side: one slider move re-runs design + verify + simulate on the
+// request's scenario, body parsing, scenario validation and the JSON replies included (no
+// HTTP). Target ≤ 50 ms.
+static void BM_ServeDesignVerifySimulate(benchmark::State& state) {
+  const dynlift::ServeApi api{dynlift::ServeBase{}};
+  const std::string body = R"({"mode": "paper", "set": {"object.mass": 4.5}})";
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    bytes = api.design(body).size() + api.verify(body).size() + api.simulate(body).size();
+    benchmark::DoNotOptimize(bytes);
+  }
+  state.counters["reply_bytes"] = static_cast<double>(bytes);
+  state.SetLabel("target <= 50 ms");
+}
+BENCHMARK(BM_ServeDesignVerifySimulate)->Unit(benchmark::kMillisecond);
 
 // `dynlift report`: every mode, the figures (gnuplot included) and the feasibility map, wall time.
 void BM_Report(benchmark::State& state) {

@@ -1,7 +1,7 @@
 // `dynlift serve` over HTTP: the server runs in this process on an ephemeral loopback port and
 // every reply is compared with the command line's own output for the same scenario (the
-// built dynlift binary, run here). Bad input, routes, limits, seeded fuzzing, load and
-// memory; and the `serve` command itself (URL line, signals, exit status).
+// built dynlift binary, run here). Bad input, routes and limits; and the `serve` command
+// itself (URL line, signals, exit status). The heavy checks are in serve_load_test.cc.
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -23,71 +23,19 @@
 
 #include "run_command.h"
 #include "verify/report/exercises.h"
+#include "serve_client.h"
 #include "verify/serve/embedded_assets.h"
-#include "verify/serve/http_server.h"
-#include "verify/serve/serve_api.h"
-// After every header that reaches Eigen: <resolv.h> (via httplib) defines _res, an Eigen parameter name.
-#include <httplib.h>
 
 namespace {
 
+using dynlift::testing::errorOf;
+using dynlift::testing::get;
+using dynlift::testing::header;
+using dynlift::testing::post;
+using dynlift::testing::Reply;
 using dynlift::testing::runDynlift;
+using dynlift::testing::server;
 using Json = nlohmann::json;
-
-// One server for the suite: the default base scenario, loopback, an ephemeral port.
-class Served {
- public:
-  explicit Served(dynlift::ServeOptions o = {}) : api_(dynlift::ServeBase{}) {
-    o.host = "127.0.0.1";
-    o.port = 0;
-    server_ = std::make_unique<dynlift::HttpServer>(api_, o);
-    port_ = server_->bind();
-    thread_ = std::thread([this] { server_->run(); });
-  }
-  ~Served() {
-    server_->stop();
-    thread_.join();
-  }
-  int port() const { return port_; }
-  std::size_t shed() const { return server_->shedCount(); }
-
- private:
-  dynlift::ServeApi api_;
-  std::unique_ptr<dynlift::HttpServer> server_;
-  int port_ = 0;
-  std::thread thread_;
-};
-
-Served& server() {
-  static Served s;
-  return s;
-}
-
-struct Reply {
-  int status = -1;  // -1: no reply (connection failed)
-  std::string body;
-  httplib::Headers headers;
-};
-
-Reply post(const std::string& path, const std::string& body, int port = server().port()) {
-  httplib::Client c("127.0.0.1", port);
-  c.set_read_timeout(std::chrono::seconds(30));
-  const httplib::Result r = c.Post(path.c_str(), body, "application/json");
-  if (!r) return {-static_cast<int>(r.error()), httplib::to_string(r.error()), {}};
-  return {r->status, r->body, r->headers};
-}
-
-Reply get(const std::string& path, int port = server().port()) {
-  httplib::Client c("127.0.0.1", port);
-  const httplib::Result r = c.Get(path.c_str());
-  if (!r) return {};
-  return {r->status, r->body, r->headers};
-}
-
-std::string header(const Reply& r, const std::string& name) {
-  const auto it = r.headers.find(name);
-  return it == r.headers.end() ? "" : it->second;
-}
 
 // The exit-2 line of the command line, without its newline.
 std::string cliError(const std::string& args) {
@@ -99,10 +47,6 @@ std::string cliError(const std::string& args) {
   return line;
 }
 
-std::string errorOf(const Reply& r) {
-  const Json j = Json::parse(r.body, nullptr, false);
-  return j.is_object() && j.contains("error") && j["error"].is_string() ? j["error"].get<std::string>() : "<no error field>";
-}
 
 // A body and the --set/--mode arguments that mean the same scenario.
 struct Case {
@@ -180,20 +124,6 @@ TEST(Serve, SimulateIsSummaryJsonAndMotionCsv) {
     EXPECT_EQ(j["summary"].dump(2) + "\n", cli.out);
     expectRowsMatchCsv(j["samples"], dynlift::testing::readFile(out + "/s/motion.csv"));
   }
-}
-
-TEST(Serve, ForwardIsForwardSummaryJson) {
-  const std::string out = dynlift::testing::tempDir("serve_fwd");
-  const auto cli = runDynlift("simulate --forward --json --out " + out + "/f");
-  ASSERT_EQ(cli.exit_code, 0) << cli.err;
-  const Reply r = post("/api/forward", "{}");
-  ASSERT_EQ(r.status, 200) << r.body;
-  const Json j = Json::parse(r.body);
-  EXPECT_EQ(j["summary"].dump(2) + "\n", cli.out);
-  const std::string csv = dynlift::testing::readFile(out + "/f/forward.csv");
-  const std::size_t lines = std::count(csv.begin(), csv.end(), '\n') - 1;
-  EXPECT_EQ(j["samples"]["rows"].size(), std::min(lines, dynlift::kServeForwardSamples));
-  EXPECT_EQ(j["samples"]["columns"].size(), j["samples"]["rows"][0].size());
 }
 
 TEST(Serve, TextIsTheReportsSections) {
@@ -330,163 +260,6 @@ TEST(Serve, RoutesMethodsAndLimits) {
   EXPECT_EQ(big.status, 413);
   EXPECT_EQ(header(big, "Content-Type"), "application/json");
   EXPECT_EQ(post("/api/design", "{}").status, 200);
-}
-
-// Seeded random and mutated bodies: only 200 or 400, never another status, never a crash.
-TEST(Serve, TenThousandFuzzedBodiesGetOnly200Or400) {
-  std::mt19937_64 rng(20071);
-  const std::vector<std::string> seeds = {
-      "{}", R"({"mode": "paper"})", R"({"mode": "exact", "set": {"object.mass": 6}})",
-      R"({"set": {"object.mass": 6, "impact.torso_com": [0.1, 0.7]}})",
-      R"({"set": {"preliminary.finish_time": 1.2, "impact.lift_angle_deg": 120}})",
-      R"({"set": {"robot.heel": -0.1, "robot.toe": 0.12, "object.grasp": [0.6, 0.5]}})"};
-  const std::vector<std::string> keys = [] {
-    std::vector<std::string> k;
-    for (const Json& e : Json::parse(dynlift::ServeApi(dynlift::ServeBase{}).keys())) k.push_back(e["key"]);
-    return k;
-  }();
-  const std::string alphabet = "{}[]\":,. -+eE0123456789abcdefnulltrue\\\x01\xff";
-  const auto mutate = [&](std::string s) {
-    const int edits = 1 + static_cast<int>(rng() % 4);
-    for (int e = 0; e < edits; ++e) {
-      const std::size_t at = s.empty() ? 0 : rng() % s.size();
-      switch (rng() % 4) {
-        case 0: if (!s.empty()) s.erase(at, 1 + rng() % 3); break;
-        case 1: s.insert(at, 1, alphabet[rng() % alphabet.size()]); break;
-        case 2: if (!s.empty()) s[at] = alphabet[rng() % alphabet.size()]; break;
-        default: s.insert(at, s.substr(rng() % (s.size() + 1), rng() % 8)); break;
-      }
-    }
-    return s;
-  };
-  // A structurally valid body with random keys and values, in and out of their ranges.
-  const auto random = [&] {
-    Json set = Json::object();
-    const int n = static_cast<int>(rng() % 4);
-    for (int i = 0; i < n; ++i) {
-      const std::string& k = keys[rng() % keys.size()];
-      std::uniform_real_distribution<double> u(-2, 2);
-      switch (rng() % 5) {
-        case 0: set[k] = u(rng); break;
-        case 1: set[k] = {u(rng), std::abs(u(rng))}; break;
-        case 2: set[k] = static_cast<int>(rng() % 2000) - 1000; break;
-        case 3: set[k] = std::ldexp(u(rng), static_cast<int>(rng() % 600) - 300); break;
-        default: set[k] = std::string(1, static_cast<char>('a' + rng() % 26)); break;
-      }
-    }
-    static const char* modes[] = {"paper", "printed", "exact", "Paper", ""};
-    Json body = {{"set", set}};
-    if (rng() % 2) body["mode"] = modes[rng() % 5];
-    return body.dump();
-  };
-  std::atomic<int> other{0}, ok{0}, bad{0};
-  std::vector<std::string> bodies;
-  for (int i = 0; i < 10000; ++i) bodies.push_back(i % 2 ? mutate(seeds[rng() % seeds.size()]) : random());
-  const auto worker = [&](int part) {
-    for (std::size_t i = part; i < bodies.size(); i += 2) {
-      // Mostly the design route; every 500th body also goes through verify and simulate.
-      const char* route = i % 500 == 0 ? "/api/simulate" : i % 500 == 250 ? "/api/verify" : "/api/design";
-      const Reply r = post(route, bodies[i]);
-      if (r.status == 200) ++ok;
-      else if (r.status == 400 && errorOf(r).rfind("dynlift: error: ", 0) == 0) ++bad;
-      else {
-        ++other;
-        ADD_FAILURE() << route << " " << r.status << " for " << bodies[i] << ": " << r.body;
-      }
-    }
-  };
-  std::thread a(worker, 0), b(worker, 1);
-  a.join();
-  b.join();
-  std::printf("fuzz: %d bodies: %d got 200, %d got 400, %d anything else\n", ok + bad + other, ok.load(), bad.load(),
-              other.load());
-  EXPECT_EQ(other, 0);
-  EXPECT_GT(ok, 100);
-  EXPECT_GT(bad, 1000);
-}
-
-double percentile(std::vector<double> v, double p) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v[std::min(v.size() - 1, static_cast<std::size_t>(p * v.size()))];
-}
-
-// Concurrent clients on loopback: every reply is 200 or a 503 of load shedding.
-TEST(Serve, LoadSheddingIsTheOnlyFailure) {
-  const auto run = [](int clients, const std::vector<const char*>& routes, const char* what) {
-    std::vector<double> ms(clients);
-    std::vector<int> status(clients);
-    std::vector<std::thread> ts;
-    for (int i = 0; i < clients; ++i)
-      ts.emplace_back([&, i] {
-        const auto t0 = std::chrono::steady_clock::now();
-        int s = 200;
-        for (const char* route : routes) {
-          s = post(route, "{}").status;
-          if (s != 200) break;
-        }
-        ms[i] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-        status[i] = s;
-      });
-    for (std::thread& t : ts) t.join();
-    const int shed = static_cast<int>(std::count(status.begin(), status.end(), 503));
-    const int fine = static_cast<int>(std::count(status.begin(), status.end(), 200));
-    std::printf("load: %d concurrent %s: %d ok, %d shed (503); p50 %.1f ms, p99 %.1f ms\n", clients, what, fine, shed,
-                percentile(ms, 0.5), percentile(ms, 0.99));
-    EXPECT_EQ(fine + shed, clients) << what;
-    for (int s : status)
-      if (s != 200 && s != 503) ADD_FAILURE() << what << ": status " << s;
-    EXPECT_GT(fine, 0) << what;
-  };
-  run(200, {"/api/design"}, "design requests");
-  run(50, {"/api/design", "/api/verify", "/api/simulate"}, "full evaluations (design + verify + simulate)");
-}
-
-// A small queue fills: the excess is told 503 with Retry-After, never queued without bound.
-TEST(Serve, AFullQueueAnswers503) {
-  dynlift::ServeOptions o;
-  o.workers = 1;
-  o.queue = 2;
-  Served small(o);
-  std::vector<int> status(40);
-  std::vector<std::thread> ts;
-  for (int i = 0; i < 40; ++i)
-    ts.emplace_back([&, i] { status[i] = post("/api/simulate", "{}", small.port()).status; });
-  for (std::thread& t : ts) t.join();
-  const int shed = static_cast<int>(std::count(status.begin(), status.end(), 503));
-  EXPECT_EQ(shed + std::count(status.begin(), status.end(), 200), 40);
-  EXPECT_GT(shed, 0);
-  EXPECT_EQ(static_cast<std::size_t>(shed), small.shed());
-  EXPECT_EQ(post("/api/design", "{}", small.port()).status, 200);
-}
-
-long residentKiB() {
-  std::ifstream in("/proc/self/status");
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
-  return -1;
-}
-
-TEST(Serve, ResidentMemoryGrowsLessThan10MBOver10000Requests) {
-  const std::vector<std::string> bodies = {"{}", R"({"set": {"object.mass": 6}})", R"({"set": {"object.mass": -1}})",
-                                           "{", R"({"mode": "exact"})"};
-  for (int i = 0; i < 500; ++i) post("/api/design", bodies[i % bodies.size()]);  // warm-up: pools, caches
-  const long before = residentKiB();
-  std::atomic<int> failures{0};
-  const auto worker = [&](int part) {
-    for (int i = part; i < 10000; i += 2) {
-      const int s = i % 1000 == 0 ? post("/api/verify", "{}").status
-                    : i % 7 == 0 ? get("/api/keys").status
-                                 : post("/api/design", bodies[i % bodies.size()]).status;
-      failures += s != 200 && s != 400;
-    }
-  };
-  std::thread a(worker, 0), b(worker, 1);
-  a.join();
-  b.join();
-  const long after = residentKiB();
-  std::printf("memory: VmRSS %ld kB before, %ld kB after 10000 requests (%+ld kB)\n", before, after, after - before);
-  EXPECT_EQ(failures, 0);
-  EXPECT_LT(after - before, 10 * 1024);
 }
 
 // The command itself: one URL line on stdout, serving until SIGTERM or SIGINT, then exit 0.

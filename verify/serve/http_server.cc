@@ -225,6 +225,8 @@ struct HttpServer::Impl {
   ServeOptions options;
   httplib::Server server;
   std::atomic<std::size_t> shed{0};
+  std::mutex state_mutex;  // guards the four flags below
+  bool stop_requested = false, running = false, stopped = false, finished = false;
 
   Impl(const ServeApi& a, ServeOptions o) : api(a), options(std::move(o)) {}
 
@@ -335,9 +337,40 @@ int HttpServer::bind() {
   return port;
 }
 
-void HttpServer::run() { impl_->server.listen_after_bind(); }
+void HttpServer::run() {
+  Impl& m = *impl_;
+  {
+    std::lock_guard<std::mutex> lock(m.state_mutex);
+    if (m.stop_requested) return;
+    m.running = true;
+  }
+  m.server.listen_after_bind();
+  std::lock_guard<std::mutex> lock(m.state_mutex);
+  m.running = false;
+  m.finished = true;
+}
 
-void HttpServer::stop() { impl_->server.stop(); }
+// httplib's stop() does nothing before its listener has started (a signal right after the URL
+// line would otherwise be lost, and the server would serve on): a stop before run() makes run()
+// return at once, and a stop during run()'s start waits until the listener runs, then stops it.
+void HttpServer::stop() {
+  Impl& m = *impl_;
+  {
+    std::lock_guard<std::mutex> lock(m.state_mutex);
+    m.stop_requested = true;
+    if (!m.running || m.stopped) return;
+    m.stopped = true;
+  }
+  for (;;) {
+    {
+      std::lock_guard<std::mutex> lock(m.state_mutex);
+      if (m.finished) return;
+    }
+    if (m.server.is_running()) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  m.server.stop();
+}
 
 std::size_t HttpServer::shedCount() const { return impl_->shed.load(); }
 
