@@ -13,6 +13,8 @@
 #include <fstream>
 #include <memory>
 #include <random>
+#include <cstdlib>
+#include <cmath>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -23,6 +25,7 @@
 
 #include "run_command.h"
 #include "verify/report/exercises.h"
+#include "model/input_error.h"
 #include "serve_client.h"
 #include "verify/serve/embedded_assets.h"
 
@@ -260,6 +263,57 @@ TEST(Serve, RoutesMethodsAndLimits) {
   EXPECT_EQ(big.status, 413);
   EXPECT_EQ(header(big, "Content-Type"), "application/json");
   EXPECT_EQ(post("/api/design", "{}").status, 200);
+}
+
+// A JSON value becomes the TOML text `--set` would carry: the shortest form that reads back.
+TEST(ServeApi, JsonValuesAreWrittenAsTheCommandLineWouldType) {
+  EXPECT_EQ(dynlift::tomlValueText("k", Json(6)), "6");
+  EXPECT_EQ(dynlift::tomlValueText("k", Json(-6)), "-6");
+  EXPECT_EQ(dynlift::tomlValueText("k", Json(0.1)), "0.1");
+  EXPECT_EQ(dynlift::tomlValueText("k", Json(4.5)), "4.5");
+  EXPECT_EQ(dynlift::tomlValueText("k", Json(1e-9)), "1e-09");
+  EXPECT_EQ(dynlift::tomlValueText("k", Json(0.1 + 0.2)), "0.30000000000000004");
+  EXPECT_EQ(dynlift::tomlValueText("k", Json::array({0.1, 0.7})), "[0.1, 0.7]");
+  EXPECT_EQ(dynlift::tomlValueText("k", Json(true)), "true");
+  EXPECT_EQ(dynlift::tomlValueText("k", Json("a\"b\n")), "\"a\\\"b\\u000a\"");
+  EXPECT_THROW(dynlift::tomlValueText("k", Json(nullptr)), dynlift::InputError);
+  EXPECT_THROW(dynlift::tomlValueText("k", Json::object()), dynlift::InputError);
+  EXPECT_THROW(dynlift::tomlValueText("k", Json::array({Json::array({1})})), dynlift::InputError);
+  // Every double survives the trip: the override is the same number the body held.
+  std::mt19937_64 rng(7);
+  for (int i = 0; i < 10000; ++i) {
+    const double v = std::ldexp(std::uniform_real_distribution<double>(-1, 1)(rng), static_cast<int>(rng() % 200) - 100);
+    EXPECT_EQ(std::strtod(dynlift::tomlValueText("k", Json(v)).c_str(), nullptr), v);
+  }
+}
+
+TEST(ServeApi, TheServersSetIsTheBaseAndARequestsSetComesAfter) {
+  dynlift::ServeBase base;
+  base.overrides = {"object.mass=6"};
+  base.mode = "exact";
+  const dynlift::ServeApi api(base);
+  EXPECT_EQ(api.design("{}"), runDynlift("design --json --mode exact --set object.mass=6").out);
+  EXPECT_EQ(api.design(R"({"mode": "paper", "set": {"object.mass": 5}})"),
+            runDynlift("design --json --set object.mass=6 --set object.mass=5").out);
+  dynlift::ServeBase bad;
+  bad.overrides = {"object.mass=-1"};
+  EXPECT_THROW(dynlift::ServeApi{bad}, dynlift::InputError);
+}
+
+TEST(ServeHttp, StopBeforeRunMakesRunReturnAndHeadHasNoBody) {
+  const dynlift::ServeApi api{dynlift::ServeBase{}};
+  dynlift::ServeOptions o;
+  o.port = 0;
+  dynlift::HttpServer s(api, o);
+  EXPECT_GT(s.bind(), 0);
+  s.stop();
+  s.run();  // returns at once
+  httplib::Client c("127.0.0.1", server().port());
+  const auto head = c.Head("/");
+  ASSERT_TRUE(head);
+  EXPECT_EQ(head->status, 200);
+  EXPECT_EQ(head->body, "");
+  EXPECT_EQ(head->get_header_value("Content-Security-Policy"), "default-src 'self'");
 }
 
 // The command itself: one URL line on stdout, serving until SIGTERM or SIGINT, then exit 0.
