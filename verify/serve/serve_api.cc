@@ -28,9 +28,7 @@ std::string shortestNumber(double v) {
     std::snprintf(buf, sizeof buf, "%.*g", digits, v);
     if (std::strtod(buf, nullptr) == v) break;
   }
-  std::string s = buf;
-  if (s == "inf" || s == "-inf" || s == "nan") return s;  // cannot come from JSON, kept for safety
-  return s;
+  return buf;
 }
 
 std::string tomlString(const std::string& text) {
