@@ -14,6 +14,7 @@ add_library(dynlift_model STATIC
   lift_verdict.cc
   scenario.cc
   static_balance.cc
+  statistics.cc
   support_sharing.cc
   text_file.cc
   torso_trajectory.cc

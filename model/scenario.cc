@@ -264,6 +264,103 @@ void validateForward(const Scenario& s) {
     fail("control.foot_cop_target", fmt(s.control.foot_cop_target), "must lie inside the foot, robot.heel < x < robot.toe");
 }
 
+// [uncertainty]: each entry's rules, in the order validateUncertainty() checks them.
+constexpr double kMaxPercent = 100;
+constexpr double kMaxTimeOffset = 0.1;  // s: a 100 ms error of the impact instant is no longer timing
+constexpr double kTruncation = 3;       // a normal draw beyond 3 sigma is redrawn
+
+enum RuleIndex { kRuleKey, kRuleText, kRulePercent, kRuleTimeOffset, kRuleSupport };
+
+std::string uncertaintyText(const std::string& key, const std::string& text) {
+  return "uncertainty." + key + " = \"" + text + "\"";
+}
+
+// One entry from its text "SHAPE SPREAD[%]" (spaces around % allowed).
+Uncertainty parseUncertainty(const std::string& key, const std::string& text, const std::string& where) {
+  std::istringstream in(text);
+  std::string shape, number, rest;
+  in >> shape >> number;
+  std::getline(in, rest);
+  rest.erase(std::remove(rest.begin(), rest.end(), ' '), rest.end());
+  Uncertainty u;
+  u.key = key;
+  bool ok = shape == "normal" || shape == "uniform";
+  u.shape = shape == "uniform" ? Uncertainty::Shape::uniform : Uncertainty::Shape::normal;
+  if (!number.empty() && number.back() == '%') {
+    number.pop_back();
+    u.percent = true;
+  }
+  if (rest == "%" && !u.percent) {
+    u.percent = true;
+    rest.clear();
+  }
+  char* end = nullptr;
+  u.spread = number.empty() ? 0 : std::strtod(number.c_str(), &end);
+  ok = ok && !number.empty() && end != nullptr && *end == '\0' && rest.empty() && std::isfinite(u.spread) && u.spread > 0;
+  if (!ok)
+    throw InputError(where + "invalid scenario: " + uncertaintyText(key, text) + ": " + uncertaintyRules()[kRuleText].rule);
+  return u;
+}
+
+// Replaces the entry of the same key, or appends.
+void putUncertainty(Scenario& s, const Uncertainty& u) {
+  for (Uncertainty& e : s.uncertainty)
+    if (e.key == u.key) {
+      e = u;
+      return;
+    }
+  s.uncertainty.push_back(u);
+}
+
+void collectUncertainty(Scenario& s, const toml::table& t, const std::string& prefix, const std::string& where) {
+  for (auto&& [name, node] : t) {
+    const std::string key = prefix + std::string(name.str());
+    if (const toml::table* sub = node.as_table()) {
+      collectUncertainty(s, *sub, key + ".", where);
+      continue;
+    }
+    if (!node.is_string())
+      throw InputError(where + "invalid scenario: uncertainty." + key + " = " + typeName(node) + ": " +
+                       uncertaintyRules()[kRuleText].rule);
+    putUncertainty(s, parseUncertainty(key, *node.value<std::string>(), where));
+  }
+}
+
+// The field of a scalar key or a component, and which component.
+const Field* findScalar(const std::vector<Field>& fields, const std::string& key, int& component) {
+  for (const Field& f : fields) {
+    if (f.count == 1 && key == f.key) return component = 0, &f;
+    if (f.count == 2 && (key == f.key + ".x" || key == f.key + ".z")) return component = key.back() == 'x' ? 0 : 1, &f;
+  }
+  return nullptr;
+}
+
+void validateUncertainty(const Scenario& s) {
+  Scenario copy = s;
+  const std::vector<Field> fields = bindFields(copy);
+  const std::vector<UncertaintyRule>& rules = uncertaintyRules();
+  for (const Uncertainty& u : s.uncertainty) {
+    if (u.key == kImpactTimeOffsetKey) {
+      if (u.percent || !(u.reach(0) <= kMaxTimeOffset)) fail("uncertainty." + u.key, "\"" + u.text() + "\"", rules[kRuleTimeOffset].rule);
+      continue;
+    }
+    int c = 0;
+    const Field* f = findScalar(fields, u.key, c);
+    if (f == nullptr || (f->articulated && !s.has_articulated))
+      fail("uncertainty." + u.key, "\"" + u.text() + "\"", rules[kRuleKey].rule);
+    const double nominal = f->target[c];
+    if (!(u.spread > 0 && std::isfinite(u.spread))) fail("uncertainty." + u.key, "\"" + u.text() + "\"", rules[kRuleText].rule);
+    if (u.percent && (!(u.spread <= kMaxPercent) || nominal == 0))
+      fail("uncertainty." + u.key, "\"" + u.text() + "\"",
+           rules[kRulePercent].rule + " (nominal " + fmt(nominal) + (*f->unit ? std::string(" ") + f->unit : "") + ")");
+    const double lo = nominal - u.reach(nominal), hi = nominal + u.reach(nominal);
+    if (!inRange(lo, f->range) || !inRange(hi, f->range))
+      fail("uncertainty." + u.key, "\"" + u.text() + "\"",
+           rules[kRuleSupport].rule + ": nominal " + fmt(nominal) + " -> [" + fmt(lo) + ", " + fmt(hi) + "], the key " +
+               ruleText(*f));
+  }
+}
+
 }  // namespace
 
 const std::string& defaultScenarioToml() {
@@ -282,6 +379,44 @@ const std::vector<ScenarioKey>& scenarioSchema() {
     return out;
   }();
   return keys;
+}
+
+double Uncertainty::absoluteSpread(double nominal) const { return percent ? spread / 100 * std::abs(nominal) : spread; }
+
+double Uncertainty::reach(double nominal) const {
+  return (shape == Shape::normal ? kTruncation : 1.0) * absoluteSpread(nominal);
+}
+
+std::string Uncertainty::text() const {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.17g", spread);
+  return std::string(shape == Shape::normal ? "normal " : "uniform ") + b + (percent ? "%" : "");
+}
+
+const std::vector<UncertaintyRule>& uncertaintyRules() {
+  static const std::vector<UncertaintyRule> rules = {
+      {"key", "must be a scalar scenario key, one component of an [x, z] key (KEY.x or KEY.z) or impact.time_offset; "
+              "a key of [legs], [torso], [arms] needs the articulated robot"},
+      {"value", "must be a string \"SHAPE SPREAD\" or \"SHAPE SPREAD%\": SHAPE normal (SPREAD is sigma; draws beyond 3 "
+                "sigma are redrawn) or uniform (SPREAD is the half-width), SPREAD a positive number in the key's unit "
+                "(dynlift keys) or a percentage of the nominal value"},
+      {"percentage", "a percentage must be in (0, 100] of a nonzero nominal value"},
+      {"impact.time_offset", "must be absolute (its nominal is 0), reaching at most 0.1 s (3 sigma, or the half-width)"},
+      {"support", "every value it can draw (nominal +- 3 sigma, or +- the half-width) must lie in the key's range"},
+  };
+  return rules;
+}
+
+double getScenarioValue(const Scenario& scenario, const std::string& key) {
+  if (key == kImpactTimeOffsetKey) return 0;
+  Scenario s = scenario;
+  const std::vector<Field> fields = bindFields(s);
+  int c = 0;
+  if (const Field* f = findScalar(fields, key, c)) return f->target[c];
+  for (const Field& f : fields)
+    if (f.count == 2 && key == f.key)
+      throw InputError("key '" + key + "' is an [x, z] pair: name one component, " + key + ".x or " + key + ".z");
+  throw InputError(unknownKeyMessage("", key, fields));
 }
 
 std::vector<ScenarioValue> scenarioValues(const Scenario& scenario) {
@@ -333,6 +468,10 @@ Scenario parseScenario(const std::string& toml_text, const std::string& origin,
     const std::string sec(section.str());
     const toml::table* t = node.as_table();
     if (t == nullptr) throw InputError(unknownKeyMessage(where, sec, fields));
+    if (sec == "uncertainty") {
+      collectUncertainty(s, *t, "", where);
+      continue;
+    }
     for (auto&& [name, value] : *t) {
       const std::string key = sec + "." + std::string(name.str());
       auto it = by_key.find(key);
@@ -354,6 +493,21 @@ Scenario parseScenario(const std::string& toml_text, const std::string& origin,
         throw InputError("override '" +
                          o.substr(0, std::find_if(o.begin(), o.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; }) - o.begin()) +
                          "...': KEY=VALUE must be one line (no newline, tab or other control character)");
+      const std::string unc = "uncertainty.";
+      if (key.compare(0, unc.size(), unc) == 0 && key.size() > unc.size()) {
+        toml::table v;
+        try {
+          v = toml::parse(std::string_view("v = " + o.substr(eq + 1)), std::string_view("override"));
+        } catch (const toml::parse_error& e) {
+          throw InputError("override '" + o + "': malformed value, expected a TOML string such as \"normal 10%\" (" +
+                           std::string(e.description()) + ")");
+        }
+        if (v.size() != 1 || !v.contains("v") || !v.get("v")->is_string())
+          throw InputError("override: invalid scenario: " + key + " = " + (v.contains("v") ? typeName(*v.get("v")) : o.substr(eq + 1)) +
+                           ": " + uncertaintyRules()[kRuleText].rule);
+        putUncertainty(s, parseUncertainty(key.substr(unc.size()), *v.get("v")->value<std::string>(), "override: "));
+        continue;
+      }
       auto it = by_key.find(key);
       if (it == by_key.end()) throw InputError(unknownKeyMessage("override: ", key, fields));
       toml::table v;
@@ -432,6 +586,7 @@ void validateScenario(const Scenario& s) {
 
   if (s.has_articulated) validateArticulated(s);
   validateForward(s);
+  validateUncertainty(s);
 
   // φ_A > 0: the whole-system CoM A must be ahead of B, otherwise there is nothing to lift.
   const double m_all = s.robot.mass + s.object.mass;

@@ -13,6 +13,33 @@
 
 namespace dynlift {
 
+/// The pseudo-key of the [uncertainty] table for the impact instant: the world's arm lock
+/// engages this much after the plan's t_f/2 [s] (nominal 0; absolute spreads only).
+inline constexpr const char* kImpactTimeOffsetKey = "impact.time_offset";
+
+/// One uncertain quantity of a robustness study: one entry of the [uncertainty] table, e.g.
+/// `object.mass = "normal 10%"` (docs/scenario.md). Each sample draws the *true* world's value;
+/// the robot keeps the nominal one.
+struct Uncertainty {
+  /// How the true value scatters about the nominal one.
+  enum class Shape {
+    normal,  ///< nominal + σ N(0, 1), truncated at ±3σ (redrawn beyond)
+    uniform  ///< nominal + a U(−1, 1)
+  };
+  std::string key;      ///< a scalar key, a component (`object.grasp.x`) or kImpactTimeOffsetKey
+  Shape shape = Shape::normal;  ///< the distribution
+  bool percent = false; ///< spread is a percentage of the nominal value
+  double spread = 0;    ///< σ (normal) or the half-width a (uniform), in the key's unit or per cent
+  /// @param nominal the nominal value of the key.
+  /// @return σ or a in the key's unit.
+  double absoluteSpread(double nominal) const;
+  /// @param nominal the nominal value of the key.
+  /// @return the largest deviation a draw can take: 3σ (normal) or a (uniform), in the key's unit.
+  double reach(double nominal) const;
+  /// @return the entry as the TOML writes it, e.g. "normal 10%" (%.17g).
+  std::string text() const;
+};
+
 /// The inputs of the design. Field names follow the TOML keys; comments give the paper's symbol.
 struct Scenario {
   /// [world]
@@ -112,6 +139,10 @@ struct Scenario {
     double lock_damping = 800;          ///< its damping [N m s/rad]
     double accuracy = 1e-5;             ///< relative accuracy of the error-controlled integrator
   } contact;  ///< [contact]
+  /// [uncertainty]: the distributions of a robustness study, in the order of their keys
+  /// (TOML tables are unordered: sorted by key), then the overrides' new keys in their order;
+  /// empty when the table is absent. Other commands ignore it.
+  std::vector<Uncertainty> uncertainty;
 
   /// @return the torso mass: what the limbs leave of m_rob [kg].
   double torsoMass() const {
@@ -161,6 +192,22 @@ void validateScenario(const Scenario& scenario);
 /// @param value its new value.
 /// @throws InputError for an unknown key, or an [x, z] key given without its component.
 void setScenarioValue(Scenario& scenario, const std::string& key, double value);
+
+/// Reads one number of a scenario by its dotted key (components as for setScenarioValue()).
+/// @param scenario the scenario.
+/// @param key the dotted key; kImpactTimeOffsetKey reads 0.
+/// @return its value.
+/// @throws InputError for an unknown key, or an [x, z] key without its component.
+double getScenarioValue(const Scenario& scenario, const std::string& key);
+
+/// One rule of the [uncertainty] table, for its documentation (docs/scenario.md's generated
+/// table) and its messages.
+struct UncertaintyRule {
+  std::string what;  ///< what the rule is about, e.g. "key"
+  std::string rule;  ///< the rule as a message says it
+};
+/// @return every rule an [uncertainty] entry is held to, in the order they are checked.
+const std::vector<UncertaintyRule>& uncertaintyRules();
 
 /// One key of the schema: its dotted name, how many numbers it holds (1, or 2 for [x, z]), its
 /// unit and the range validateScenario() holds it to (each component of a pair alike). Cross-key

@@ -89,8 +89,12 @@ std::vector<std::string> classifyForward(const ForwardResult& r) {
   return out;
 }
 
-ForwardResult simulateForward(const Scenario& s_in, DesignMode mode, const ForwardOptions& o) {
-  if (!s_in.has_articulated)
+ForwardResult simulateForward(const Scenario& s, DesignMode mode, const ForwardOptions& o) {
+  return simulateForward(s, s, mode, o);
+}
+
+ForwardResult simulateForward(const Scenario& s_in, const Scenario& world_in, DesignMode mode, const ForwardOptions& o) {
+  if (!s_in.has_articulated || !world_in.has_articulated)
     throw InputError("simulate: the scenario has no articulated robot: add the [legs], [torso] and [arms] sections (see data/hrp2_box.toml)");
   // The plan checks dt against its duration (checkSampleSpacing); the contact phases ask for 10 ms at most.
   if (!(o.dt > 0 && o.dt <= 0.01))
@@ -103,23 +107,33 @@ ForwardResult simulateForward(const Scenario& s_in, DesignMode mode, const Forwa
   s.object.inertia = forwardBoxInertia(s_in);
   const WholeMotion w = simulateWholeMotion(s, mode, o.dt);
   const JointPlan plan(w, w.design.C.x(), s.control.foot_cop_target);
-  const TrackingController ctl(s, plan);
-  const ForwardModel model(s, {o.contact, true, true});
+  // The robot's model is the nominal one; only its servo gains are the world's.
+  Scenario believed = s;
+  believed.control = world_in.control;
+  const TrackingController ctl(believed, plan);
+  Scenario world = world_in;
+  world.object.inertia = forwardBoxInertia(world_in);
+  const ForwardModel model(world, {o.contact, true, true});
   const SimTK::MultibodySystem& sys = model.system();
 
   ForwardResult r;
   r.contact = o.contact;
   r.mode = mode;
   r.dt = o.dt;
-  r.box_inertia = s.object.inertia;
+  r.box_inertia = world.object.inertia;
   r.t_impact = plan.impactTime();
+  if (!(std::abs(o.lock_time_offset) < 0.25 * s.preliminary.finish_time))
+    throw InputError("lock time offset = " + fmt(o.lock_time_offset) + " s: must be below t_f/4 = " +
+                         fmt(0.25 * s.preliminary.finish_time) + " s in magnitude",
+                     "lock time offset");
+  const double t_lock = r.t_impact + o.lock_time_offset;
   r.plan_final_angle = w.final_angle;
   r.plan_foot_impulse_x = w.impact.foot_impulse.x();
   r.plan_foot_impulse_z = w.impact.foot_impulse.y();
   r.plan_outcome = toString(w.outcome);
   r.plan_box_rise = w.samples.back().object.y() - w.samples.front().object.y();
-  r.heel = s.robot.heel;
-  r.toe = s.robot.toe;
+  r.heel = world.robot.heel;
+  r.toe = world.robot.toe;
 
   const JointReference r0 = plan.at(0);
   SimTK::State init = model.makeState(r0.q, r0.qd);
@@ -129,7 +143,7 @@ ForwardResult simulateForward(const Scenario& s_in, DesignMode mode, const Forwa
   const long k0 = -static_cast<long>(std::llround(kSettle / o.dt));
   for (long k = k0 + 1; k * o.dt <= t_end + 1e-12; ++k) {
     const double t = k * o.dt;
-    if (ticks.empty() ? r.t_impact < t : (ticks.back() < r.t_impact && r.t_impact < t)) ticks.push_back(r.t_impact);
+    if (ticks.empty() ? t_lock < t : (ticks.back() < t_lock && t_lock < t)) ticks.push_back(t_lock);
     ticks.push_back(t);
   }
 
@@ -149,12 +163,12 @@ ForwardResult simulateForward(const Scenario& s_in, DesignMode mode, const Forwa
     pgs = solver;
     stepper->setImpulseSolver(solver);  // the stepper owns it
     stepper->initialize(init);
-    r.rigid_step_bound = model.calcFreeFootStepBound(init, s.control.kd);
+    r.rigid_step_bound = model.calcFreeFootStepBound(init, world.control.kd);
   } else {
     // Implicit BDF: the Stribeck friction's sticking slope μN/v_t and the stiff arm lock make
     // the system stiff; an explicit method's stability, not its accuracy, would set the step.
     integ = std::make_unique<SimTK::CPodesIntegrator>(sys, SimTK::CPodes::BDF);
-    integ->setAccuracy(s.contact.accuracy);
+    integ->setAccuracy(world.contact.accuracy);
     integ->setAllowInterpolation(false);
     integ->initialize(init);
   }
@@ -194,7 +208,7 @@ ForwardResult simulateForward(const Scenario& s_in, DesignMode mode, const Forwa
   double t = -kSettle;
   for (const double tn : ticks) {
     SimTK::State& st = current();
-    if (!locked && t >= r.t_impact) {
+    if (!locked && t >= t_lock) {
       model.engageLock(st);
       if (!rigid) integ->reinitialize(SimTK::Stage::Instance, false);
       if (rigid) {
@@ -206,7 +220,7 @@ ForwardResult simulateForward(const Scenario& s_in, DesignMode mode, const Forwa
         r.impact_impulse = imp.impulse;
         r.impact_friction_cone_holds = imp.friction_cone_holds;
         r.impact_residual = imp.residual;
-        r.rigid_step_bound = std::min(r.rigid_step_bound, model.calcFreeFootStepBound(st, s.control.kd));
+        r.rigid_step_bound = std::min(r.rigid_step_bound, model.calcFreeFootStepBound(st, world.control.kd));
       }
       locked = true;
     }

@@ -49,6 +49,9 @@ struct ForwardOptions {
   double hold = 1.0;      ///< hold after the plan ends [s]
   bool controller = true; ///< false: zero torques (passive tests)
   double t_stop = 1e9;    ///< stop the run here if it comes before the end of the hold [s] (shortened runs)
+  /// The world's arm lock engages this long after the plan's t_f/2 [s] (negative: before): an
+  /// error of the impact instant, which the controller does not know of.
+  double lock_time_offset = 0;
 };
 
 /// Runs the lift forward from t = 0 (after a settling of the contacts) to the end of the hold.
@@ -62,6 +65,19 @@ struct ForwardOptions {
 ///         ForwardResult::rigid_step_bound, or when the lock impact's PGS solve does not converge.
 /// @throws std::runtime_error when the compliant integrator stops before the end.
 ForwardResult simulateForward(const Scenario& s, DesignMode mode, const ForwardOptions& options);
+
+/// Runs the lift of a robot that believes the `nominal` scenario in the `world` scenario (model
+/// error, as in a robustness study): the plan (simulateWholeMotion) and the controller's model
+/// come from `nominal`, the controller's gains ([control]) and the simulated bodies, contacts
+/// and lock from `world`. With world = nominal this is simulateForward(nominal, mode, options).
+/// @param nominal the scenario the robot was designed for; it must have the articulated robot.
+/// @param world the true scenario; it must have the articulated robot.
+/// @param mode the design mode of the plan.
+/// @param options contact model, sample spacing, hold, stop time and the lock's time offset.
+/// @return the samples, the measures and the outcome classes (plan measures from `nominal`).
+/// @throws InputError, NumericalError, std::runtime_error as simulateForward(s, mode, options);
+///         InputError when |lock_time_offset| is not below t_f/4 of the plan.
+ForwardResult simulateForward(const Scenario& nominal, const Scenario& world, DesignMode mode, const ForwardOptions& options);
 
 /// The outcome classes of a finished run (documented thresholds in OutcomeThresholds).
 /// @param r the run's measures (samples are not read).

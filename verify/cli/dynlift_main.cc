@@ -3,6 +3,7 @@
 // failed, 4 a numerical method failed on validated input (verify/cli/exit_code.h). Every failure is
 // one line on stderr (verify/cli/error_line.h) and nothing on stdout. Only this file names flags:
 // the library names quantities (InputError::quantity()), mapped to flags here.
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -32,6 +33,8 @@
 #include "verify/report/report.h"
 #include "verify/output/simulate_report.h"
 #include "verify/output/keys_report.h"
+#include "verify/output/robustness_report.h"
+#include "verify/studies/robustness.h"
 #include "verify/report/sweep_figures.h"
 #include "verify/studies/sweep.h"
 #include "verify/output/verify_report.h"
@@ -310,6 +313,76 @@ int runOptimize(const CommonOptions& o, const OptimizeCliOptions& oo) {
                    });
 }
 
+struct RobustnessCliOptions {
+  std::string out_dir = "out/robustness";
+  std::string contact = "compliant";
+  long long samples = 0;
+  unsigned long long seed = 0;
+  int jobs = 0;
+  int boundary_steps = 5;
+  bool resume = false;
+};
+
+// A Monte-Carlo study of model error (verify/studies/robustness.h): the checkpoint grows in
+// --out as samples finish; robustness.csv and robustness_summary.json are written at the end.
+int runRobustnessCommand(const CommonOptions& o, const RobustnessCliOptions& ro) {
+  const dynlift::DesignMode mode = designMode(o);
+  const dynlift::Scenario s = loadScenarioFor(o);
+  const unsigned cores = std::thread::hardware_concurrency();
+  const int max_threads = cores > 0 ? static_cast<int>(cores) : 1;
+  if (ro.jobs < 0 || ro.jobs > max_threads)
+    throw dynlift::InputError("--jobs = " + std::to_string(ro.jobs) + ": must be in [0, " + std::to_string(max_threads) +
+                              "], the cores of this machine (0: every core)");
+  if (ro.samples < 1 || static_cast<unsigned long long>(ro.samples) > dynlift::kMaxRobustnessSamples)
+    throw dynlift::InputError("--samples = " + std::to_string(ro.samples) + ": must be in [1, " +
+                              std::to_string(dynlift::kMaxRobustnessSamples) + "] (about 0.5 kB of memory per sample)");
+  if (!s.has_articulated)
+    throw dynlift::InputError("robustness: the scenario has no articulated robot: add the [legs], [torso] and [arms] sections (see data/hrp2_box.toml)");
+  dynlift::ForwardOptions fo;
+  fo.contact = ro.contact == "rigid" ? dynlift::ContactModel::rigid : dynlift::ContactModel::compliant;
+  dynlift::RobustnessSpec spec;
+  spec.samples = static_cast<std::uint64_t>(ro.samples);
+  spec.seed = ro.seed;
+  spec.boundary_steps = ro.boundary_steps;
+  spec.measure_names = dynlift::forwardMeasureNames();
+  spec.out_dir = ro.out_dir;
+  spec.resume = ro.resume;
+  char opts[128];
+  std::snprintf(opts, sizeof opts, "mode=%s\ncontact=%s\ndt=%.17g\nhold=%.17g\nrigid_step=%.17g\n", dynlift::toString(mode),
+                dynlift::toString(fo.contact), fo.dt, fo.hold, fo.rigid_step);
+  spec.binding_text = dynlift::formatScenarioToml(s, "") + opts;
+  const bool tty = isatty(2);
+  spec.progress = [tty](std::uint64_t done, std::uint64_t total) {
+    if (tty) std::fprintf(stderr, "\rdynlift robustness: %llu/%llu samples%s", static_cast<unsigned long long>(done),
+                          static_cast<unsigned long long>(total), done == total ? "\n" : "");
+  };
+  return withFlags({{"samples", "--samples"}, {"boundary steps", "--boundary-steps"}, {"checkpoint exists", "--resume"}}, [&] {
+    dynlift::StagingFolder::checkTarget(ro.out_dir, dynlift::StagingFolder::Commit::merge);
+    const auto t0 = std::chrono::steady_clock::now();
+    const dynlift::RobustnessStudy st =
+        dynlift::runRobustness(s, spec, dynlift::forwardOutcome(s, mode, fo), dynlift::threadRunner(ro.jobs));
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const nlohmann::json j = dynlift::robustnessSummary(st);
+    const std::string summary = dynlift::checkedJson(j, "robustness_summary.json");
+    dynlift::writeResultFiles(ro.out_dir, {{"robustness.csv", dynlift::formatRobustnessCsv(st)},
+                                           {"robustness_summary.json", summary}});
+    // The study is complete in its outputs: the checkpoint has served.
+    std::remove((ro.out_dir + "/" + dynlift::kCheckpointName).c_str());
+    if (o.json) {
+      std::cout << summary;
+    } else {
+      const auto& sens = j["sensitivity"];
+      std::printf("dynlift robustness: %llu samples (%llu resumed) in %.1f s: success %.4f, 95 %% CI [%.4f, %.4f]; most "
+                  "sensitive: %s, %s\nwrote %s/robustness.csv, robustness_summary.json\n",
+                  static_cast<unsigned long long>(st.samples.size()), static_cast<unsigned long long>(st.resumed), seconds,
+                  j["success_probability"].get<double>(), j["ci95"][0].get<double>(), j["ci95"][1].get<double>(),
+                  sens.empty() ? "-" : sens[0]["key"].get<std::string>().c_str(),
+                  sens.size() < 2 ? "-" : sens[1]["key"].get<std::string>().c_str(), ro.out_dir.c_str());
+    }
+    return 0;
+  });
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -375,6 +448,21 @@ int main(int argc, char** argv) {
   CLI::Option* min_box_height_flag = optimize->add_option(
       "--min-box-height", min_box_height, "the box must end at least this high [m] (default: as high as the given design lifts it)");
 
+  CommonOptions robustness_opts;
+  RobustnessCliOptions rob;
+  CLI::App* robustness =
+      app.add_subcommand("robustness", "Monte-Carlo study of model error: the nominal robot lifting in perturbed worlds");
+  addCommonOptions(robustness, robustness_opts);
+  robustness->add_option("--samples", rob.samples, "number of samples N")->required();
+  robustness->add_option("--seed", rob.seed, "seed S: sample i draws from the stream (S, i)")->required();
+  robustness->add_option("--out", rob.out_dir, "output folder (default out/robustness); holds the checkpoint while it runs");
+  robustness->add_option("--contact", rob.contact, "forward contact model: compliant (default) or rigid")
+      ->check(CLI::IsMember({"compliant", "rigid"}));
+  robustness->add_flag("--resume", rob.resume, "continue the checkpoint in --out");
+  robustness->add_option("--jobs", rob.jobs, "worker threads (default 0: every core)");
+  robustness->add_option("--boundary-steps", rob.boundary_steps,
+                         "halvings per one-at-a-time failure boundary, 2 per key (default 5; 0: none)");
+
   // The one place where exceptions end: each maps to its exit status and one stderr line
   // (verify/cli/exit_code.h); nothing reaches std::terminate.
   try {
@@ -398,6 +486,7 @@ int main(int argc, char** argv) {
     if (figures->parsed()) return runFigures(figures_opts, figures_out);
     if (report->parsed()) return runReport(report_opts, report_out);
     if (optimize->parsed()) return runOptimize(optimize_opts, opt);
+    if (robustness->parsed()) return runRobustnessCommand(robustness_opts, rob);
   } catch (...) {
     std::string line;
     const int code = dynlift::exitCodeFor(std::current_exception(), line);

@@ -5,6 +5,7 @@ add_library(dynlift_output STATIC
   forward_report.cc
   json_output.cc
   keys_report.cc
+  robustness_report.cc
   simulate_report.cc
   verify_report.cc)
 target_include_directories(dynlift_output PUBLIC ${PROJECT_SOURCE_DIR})

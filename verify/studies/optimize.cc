@@ -567,6 +567,8 @@ std::string formatScenarioToml(const Scenario& s, const std::string& header) {
     out += v.key.substr(dot + 1) + " = " +
            (v.count == 1 ? exactNumber(v.value[0]) : exactPair(Vec2(v.value[0], v.value[1]))) + "\n";
   }
+  if (!s.uncertainty.empty()) out += "\n[uncertainty]\n";
+  for (const Uncertainty& u : s.uncertainty) out += u.key + " = \"" + u.text() + "\"\n";
   return out;
 }
 

@@ -1,0 +1,422 @@
+#include "verify/studies/robustness.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <memory>
+#include <mutex>
+#include <new>
+#include <sstream>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include "verify/io/atomic_file.h"
+#include "verify/io/tool_error.h"
+
+namespace dynlift {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr const char* kHeaderTag = "dynlift-robustness-checkpoint";
+constexpr int kFormatVersion = 1;
+// A normal draw beyond this many sigma is redrawn: the support the [uncertainty] rules check.
+constexpr double kTruncationSigma = 3;
+
+std::string num(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
+std::string hex(std::uint64_t v) {
+  char b[20];
+  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(v));
+  return b;
+}
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::size_t p = 0;
+  while (true) {
+    const std::size_t q = s.find(sep, p);
+    out.push_back(s.substr(p, q == std::string::npos ? std::string::npos : q - p));
+    if (q == std::string::npos) return out;
+    p = q + 1;
+  }
+}
+
+bool parseDouble(const std::string& t, double& v) {
+  if (t.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  v = std::strtod(t.c_str(), &end);
+  return end != nullptr && *end == '\0';
+}
+
+bool parseIndex(const std::string& t, std::uint64_t& v) {
+  if (t.empty() || t.size() > 20 || t.find_first_not_of("0123456789") != std::string::npos) return false;
+  errno = 0;
+  v = std::strtoull(t.c_str(), nullptr, 10);
+  return errno == 0;
+}
+
+// The limb masses whose link keeps its shape: the inertia scales with the mass.
+struct LimbMass {
+  const char* mass;
+  const char* inertia;  // nullptr: the foot, whose inertia follows from its mass (forward_model.h)
+};
+constexpr LimbMass kLimbMasses[] = {{"legs.foot_mass", nullptr},
+                                    {"legs.shank_mass", "legs.shank_inertia"},
+                                    {"legs.thigh_mass", "legs.thigh_inertia"},
+                                    {"arms.upper_arm_mass", "arms.upper_arm_inertia"},
+                                    {"arms.forearm_mass", "arms.forearm_inertia"}};
+
+// A checkpoint record back into a sample; false when any field does not check.
+bool decodeSample(const std::string& payload, std::size_t keys, std::size_t measures, std::uint64_t samples,
+                  RobustnessSample& out) {
+  const std::vector<std::string> t = split(payload, ' ');
+  if (t.size() != 3 + keys + measures) return false;
+  if (!parseIndex(t[0], out.index) || out.index >= samples) return false;
+  if (t[1] != "0" && t[1] != "1") return false;
+  out.outcome.success = t[1] == "1";
+  out.outcome.classes.clear();
+  if (t[2] != "-")
+    for (const std::string& c : split(t[2], ',')) {
+      if (c.empty()) return false;
+      out.outcome.classes.push_back(c);
+    }
+  out.values.assign(keys, 0);
+  out.outcome.measures.assign(measures, 0);
+  for (std::size_t j = 0; j < keys; ++j)
+    if (!parseDouble(t[3 + j], out.values[j])) return false;
+  for (std::size_t j = 0; j < measures; ++j)
+    if (!parseDouble(t[3 + keys + j], out.outcome.measures[j])) return false;
+  return true;
+}
+
+std::string withCheck(const std::string& payload) { return payload + " check=" + hex(fnv1a64(payload)) + "\n"; }
+
+// Splits "PAYLOAD check=HEX" and verifies the checksum.
+bool checkedPayload(const std::string& line, std::string& payload) {
+  const std::size_t p = line.rfind(" check=");
+  if (p == std::string::npos || line.size() - p != 7 + 16) return false;
+  payload = line.substr(0, p);
+  return line.substr(p + 7) == hex(fnv1a64(payload));
+}
+
+void writeAll(int fd, const std::string& text, const std::string& path) {
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw ToolError("cannot write " + path + ": " + std::strerror(errno));
+    done += static_cast<std::size_t>(n);
+  }
+  if (::fdatasync(fd) != 0 && errno != EINVAL) throw ToolError("cannot write " + path + ": " + std::strerror(errno));
+}
+
+// The checkpoint's file descriptor, closed on every path.
+struct Fd {
+  int fd = -1;
+  ~Fd() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
+}  // namespace
+
+std::uint64_t fnv1a64(const std::string& text) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : text) h = (h ^ c) * 0x100000001b3ULL;
+  return h;
+}
+
+std::string encodeSample(const RobustnessSample& s) {
+  std::string out = std::to_string(s.index) + (s.outcome.success ? " 1 " : " 0 ");
+  std::string classes;
+  for (const std::string& c : s.outcome.classes) classes += (classes.empty() ? "" : ",") + c;
+  out += classes.empty() ? "-" : classes;
+  for (double v : s.values) out += " " + num(v);
+  for (double v : s.outcome.measures) out += " " + num(v);
+  return out;
+}
+
+SampleRunner serialRunner() {
+  return [](const std::vector<std::size_t>& todo, const std::function<std::string(std::size_t)>& work,
+            const std::function<void(std::size_t, const std::string&)>& on_result) {
+    for (std::size_t i : todo) on_result(i, work(i));
+    return true;
+  };
+}
+
+SampleRunner threadRunner(int threads) {
+  return [threads](const std::vector<std::size_t>& todo, const std::function<std::string(std::size_t)>& work,
+                   const std::function<void(std::size_t, const std::string&)>& on_result) {
+    std::unique_ptr<tbb::global_control> limit;
+    if (threads > 0) limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
+    std::mutex m;
+    tbb::parallel_for(std::size_t{0}, todo.size(), std::size_t{1}, [&](std::size_t k) {
+      const std::string r = work(todo[k]);
+      const std::lock_guard<std::mutex> lock(m);
+      on_result(todo[k], r);
+    });
+    return true;
+  };
+}
+
+std::vector<double> drawSample(const Scenario& s, std::uint64_t seed, std::uint64_t index) {
+  SampleStream stream(seed, index);
+  std::vector<double> values;
+  for (const Uncertainty& u : s.uncertainty) {
+    const double nominal = getScenarioValue(s, u.key), spread = u.absoluteSpread(nominal);
+    double x;
+    if (u.shape == Uncertainty::Shape::uniform) {
+      x = 2 * stream.uniform() - 1;
+    } else {
+      do x = stream.normal();
+      while (std::abs(x) > kTruncationSigma);
+    }
+    values.push_back(nominal + spread * x);
+  }
+  return values;
+}
+
+Scenario perturbedWorld(const Scenario& s, const std::vector<double>& values, double& lock_time_offset) {
+  Scenario w = s;
+  lock_time_offset = 0;
+  for (std::size_t j = 0; j < s.uncertainty.size() && j < values.size(); ++j) {
+    const std::string& key = s.uncertainty[j].key;
+    const double v = values[j];
+    if (key == kImpactTimeOffsetKey) {
+      lock_time_offset = v;
+      continue;
+    }
+    for (const LimbMass& l : kLimbMasses)
+      if (key == l.mass) {
+        const double m0 = getScenarioValue(s, key);
+        // The torso keeps its mass: robot.mass is the sum of the parts.
+        w.robot.mass += v - m0;
+        if (l.inertia != nullptr) setScenarioValue(w, l.inertia, getScenarioValue(s, l.inertia) * v / m0);
+      }
+    setScenarioValue(w, key, v);
+  }
+  // The hand holds the box at its CoM (the handle is C in the box frame): it follows a moved grasp.
+  w.object.handle = Vec2(w.object.com_from_edge, w.object.grasp.y());
+  return w;
+}
+
+const std::vector<std::string>& forwardMeasureNames() {
+  static const std::vector<std::string> names = {
+      "foot_lift_max",  "foot_slip_max",  "foot_rotation_max", "foot_airborne_time", "box_slide_max",
+      "box_corner_lift_max", "box_liftoff_time", "box_rise", "box_final_height", "upper_com_x",
+      "system_com_x",   "final_angle",    "max_tracking_error", "max_torque"};
+  return names;
+}
+
+
+OutcomeFunction forwardOutcome(const Scenario& nominal, DesignMode mode, const ForwardOptions& options) {
+  return [nominal, mode, options](const std::vector<double>& values) {
+    SampleOutcome o;
+    o.measures.assign(forwardMeasureNames().size(), kNaN);
+    ForwardOptions fo = options;
+    const Scenario world = perturbedWorld(nominal, values, fo.lock_time_offset);
+    try {
+      validateScenario(world);
+    } catch (const InputError&) {
+      o.classes = {kInvalidWorldClass};
+      return o;
+    }
+    ForwardResult r;
+    try {
+      r = simulateForward(nominal, world, mode, fo);
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::bad_alloc&) {
+      throw;
+    } catch (const std::exception&) {
+      // A numerical failure in one world is that sample's result, not the study's end.
+      o.classes = {kSimulationFailedClass};
+      return o;
+    }
+    o.classes = classifyForward(r);
+    o.success = o.classes.size() == 1 && o.classes[0] == "lifted";
+    if (o.classes.empty()) o.classes = {kNoClass};
+    o.measures = {r.foot_lift_max,   r.foot_slip_max,    r.foot_rotation_max, r.foot_airborne_time, r.box_slide_max,
+                  r.box_corner_lift_max, r.box_liftoff_time, r.box_rise,     r.box_final_height,   r.upper_com_x,
+                  r.system_com_x,    r.final_angle,      r.max_tracking_error, r.max_torque};
+    return o;
+  };
+}
+
+RobustnessStudy runRobustness(const Scenario& nominal, const RobustnessSpec& spec, const OutcomeFunction& outcome,
+                              const SampleRunner& runner) {
+  if (spec.samples == 0 || spec.samples > kMaxRobustnessSamples)
+    throw InputError("samples = " + std::to_string(spec.samples) + ": must be in [1, " +
+                         std::to_string(kMaxRobustnessSamples) + "] (about 0.5 kB of memory per sample)",
+                     "samples");
+  if (nominal.uncertainty.empty())
+    throw InputError("the scenario has no [uncertainty] table: a robustness study needs at least one uncertain key "
+                     "(see docs/scenario.md, e.g. object.mass = \"uniform 10%\")");
+  if (spec.boundary_steps < 0 || spec.boundary_steps > 30)
+    throw InputError("boundary steps = " + std::to_string(spec.boundary_steps) + ": must be in [0, 30]", "boundary steps");
+  const std::size_t K = nominal.uncertainty.size(), M = spec.measure_names.size();
+  const std::uint64_t N = spec.samples;
+
+  RobustnessStudy st;
+  st.uncertainty = nominal.uncertainty;
+  for (const Uncertainty& u : nominal.uncertainty) st.nominal.push_back(getScenarioValue(nominal, u.key));
+  st.measure_names = spec.measure_names;
+  st.seed = spec.seed;
+
+  // The header binds the checkpoint to this study.
+  std::string binding = std::string(kHeaderTag) + " " + std::to_string(kFormatVersion) + "\n" + spec.binding_text +
+                        "\nseed=" + std::to_string(spec.seed) + "\nsamples=" + std::to_string(N) + "\nkeys=";
+  for (const Uncertainty& u : nominal.uncertainty) binding += u.key + "=" + u.text() + ";";
+  binding += "\nmeasures=";
+  for (const std::string& m : spec.measure_names) binding += m + ";";
+  const std::string header_payload = std::string(kHeaderTag) + " " + std::to_string(kFormatVersion) +
+                                     " binding=" + hex(fnv1a64(binding)) + " samples=" + std::to_string(N) +
+                                     " seed=" + std::to_string(spec.seed);
+  const std::string header = withCheck(header_payload);
+
+  std::vector<RobustnessSample> by_index(N);
+  std::vector<char> done(N, 0);
+  const std::string path = spec.out_dir.empty() ? "" : spec.out_dir + "/" + kCheckpointName;
+  Fd cp;
+  if (!path.empty()) {
+    std::string text;
+    bool exists = false;
+    if (FILE* f = std::fopen(path.c_str(), "rb")) {
+      exists = true;
+      char buf[1 << 16];
+      std::size_t n;
+      while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
+      std::fclose(f);
+    }
+    if (exists && !spec.resume)
+      throw InputError("output folder " + spec.out_dir + " holds the checkpoint of an unfinished study (" + kCheckpointName +
+                           "): resume it, or remove the file to start anew",
+                       "checkpoint exists");
+    // The valid prefix: complete lines only; a last line without its newline was cut short.
+    std::size_t valid = 0;
+    const std::size_t first_nl = text.find('\n');
+    if (first_nl != std::string::npos) {
+      const std::string first = text.substr(0, first_nl + 1);
+      std::string payload;
+      if (!checkedPayload(first.substr(0, first.size() - 1), payload))
+        throw InputError(path + ": corrupted checkpoint header (its checksum does not match): refused, not merged; "
+                         "remove the file to start anew");
+      if (first != header)
+        throw InputError(path + ": the checkpoint belongs to another study (" + payload.substr(payload.find("binding=")) +
+                         "; this study: " + header_payload.substr(header_payload.find("binding=")) +
+                         "): scenario, uncertainty, mode, contact, seed or samples differ; refused, not merged");
+      valid = first_nl + 1;
+      std::size_t line_no = 1;
+      while (true) {
+        const std::size_t nl = text.find('\n', valid);
+        if (nl == std::string::npos) break;
+        ++line_no;
+        std::string payload_r;
+        RobustnessSample s;
+        if (!checkedPayload(text.substr(valid, nl - valid), payload_r) || !decodeSample(payload_r, K, M, N, s) ||
+            done[s.index])
+          throw InputError(path + ": corrupted checkpoint record at line " + std::to_string(line_no) +
+                           " (checksum, fields or a repeated index): refused, not merged; remove the file to start anew");
+        done[s.index] = 1;
+        ++st.resumed;
+        by_index[s.index] = std::move(s);
+        valid = nl + 1;
+      }
+    }
+    if (spec.writer) {
+      createFolders(spec.out_dir);
+      cp.fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
+      if (cp.fd < 0) throw ToolError("cannot write " + path + ": " + std::strerror(errno));
+      // Cut a record that a kill left half-written; the prefix stays.
+      if (::ftruncate(cp.fd, static_cast<off_t>(valid)) != 0 || ::lseek(cp.fd, 0, SEEK_END) < 0)
+        throw ToolError("cannot write " + path + ": " + std::strerror(errno));
+      if (valid == 0) writeAll(cp.fd, header, path);
+    }
+  }
+
+  std::vector<std::size_t> todo;
+  for (std::uint64_t i = 0; i < N; ++i)
+    if (!done[i]) todo.push_back(i);
+  std::uint64_t finished = st.resumed;
+  const auto work = [&](std::size_t i) {
+    RobustnessSample s;
+    s.index = i;
+    s.values = drawSample(nominal, spec.seed, i);
+    s.outcome = outcome(s.values);
+    return encodeSample(s);
+  };
+  const auto on_result = [&](std::size_t i, const std::string& payload) {
+    RobustnessSample s;
+    if (!decodeSample(payload, K, M, N, s) || s.index != i || done[i])
+      throw std::runtime_error("robustness: sample " + std::to_string(i) + " came back malformed");
+    if (cp.fd >= 0) writeAll(cp.fd, withCheck(payload), path);
+    done[i] = 1;
+    by_index[i] = std::move(s);
+    ++finished;
+    if (spec.progress) spec.progress(finished, N);
+  };
+  const bool writes = runner(todo, work, on_result);
+
+  // The nominal world once per process, shared by the boundary searches of its threads.
+  struct NominalCache {
+    std::once_flag once;
+    SampleOutcome outcome;
+  };
+  auto cache = std::make_shared<NominalCache>();
+  const auto nominalOutcome = [&]() -> const SampleOutcome& {
+    std::call_once(cache->once, [&] { cache->outcome = outcome(st.nominal); });
+    return cache->outcome;
+  };
+  // One-at-a-time boundaries: item 2j is key j below its nominal value, 2j + 1 above.
+  std::vector<KeyBoundary> boundaries(spec.boundary_steps > 0 ? 2 * K : 0);
+  if (spec.boundary_steps > 0) {
+    std::vector<std::size_t> items(2 * K);
+    for (std::size_t j = 0; j < items.size(); ++j) items[j] = j;
+    const auto bwork = [&](std::size_t item) {
+      const std::size_t j = item / 2;
+      const int dir = item % 2 ? 1 : -1;
+      const double x0 = st.nominal[j], edge = x0 + dir * st.uncertainty[j].reach(x0);
+      const auto succeeds = [&](double x) {
+        std::vector<double> v = st.nominal;
+        v[j] = x;
+        return outcome(v).success;
+      };
+      const Boundary b = bisectBoundary(succeeds, x0, nominalOutcome().success, edge, spec.boundary_steps);
+      return std::string(b.nominal_succeeds ? "1" : "0") + (b.found ? " 1 " : " 0 ") + num(b.last_success) + " " +
+             num(b.first_failure) + " " + num(edge);
+    };
+    const auto bresult = [&](std::size_t item, const std::string& text) {
+      const std::vector<std::string> t = split(text, ' ');
+      KeyBoundary& kb = boundaries[item];
+      kb.key = st.uncertainty[item / 2].key;
+      kb.direction = item % 2 ? 1 : -1;
+      if (t.size() != 5 || !parseDouble(t[2], kb.bracket.last_success) || !parseDouble(t[3], kb.bracket.first_failure) ||
+          !parseDouble(t[4], kb.edge))
+        throw std::runtime_error("robustness: boundary " + std::to_string(item) + " came back malformed");
+      kb.bracket.nominal_succeeds = t[0] == "1";
+      kb.bracket.found = t[1] == "1";
+    };
+    runner(items, bwork, bresult);
+  }
+  if (!writes) return st;
+  st.nominal_outcome = nominalOutcome();
+  st.boundaries = std::move(boundaries);
+  st.samples = std::move(by_index);
+  return st;
+}
+
+}  // namespace dynlift
