@@ -19,6 +19,7 @@
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
+#include "verify/distribute/work_distribution.h"
 #include "verify/io/atomic_file.h"
 #include "verify/io/tool_error.h"
 
@@ -173,6 +174,13 @@ SampleRunner threadRunner(int threads) {
   };
 }
 
+SampleRunner distributedRunner(int threads) {
+  return [threads](const std::vector<std::size_t>& todo, const std::function<std::string(std::size_t)>& work,
+                   const std::function<void(std::size_t, const std::string&)>& on_result) {
+    return runDistributed(todo, work, on_result, WorkOptions{threads});
+  };
+}
+
 std::vector<double> drawSample(const Scenario& s, std::uint64_t seed, std::uint64_t index) {
   SampleStream stream(seed, index);
   std::vector<double> values;
@@ -292,7 +300,7 @@ RobustnessStudy runRobustness(const Scenario& nominal, const RobustnessSpec& spe
   std::vector<char> done(N, 0);
   const std::string path = spec.out_dir.empty() ? "" : spec.out_dir + "/" + kCheckpointName;
   Fd cp;
-  if (!path.empty()) {
+  const auto load = [&] {
     std::string text;
     bool exists = false;
     if (FILE* f = std::fopen(path.c_str(), "rb")) {
@@ -346,6 +354,13 @@ RobustnessStudy runRobustness(const Scenario& nominal, const RobustnessSpec& spe
         throw ToolError("cannot write " + path + ": " + std::strerror(errno));
       if (valid == 0) writeAll(cp.fd, header, path);
     }
+  };
+  // Only the writer reads the checkpoint: the other ranks get their indices from it.
+  if (!path.empty() && spec.writer) {
+    if (spec.on_root)
+      spec.on_root(load);
+    else
+      load();
   }
 
   std::vector<std::size_t> todo;

@@ -70,6 +70,9 @@ SampleRunner serialRunner();
 /// @param threads TBB worker threads (0: every core).
 /// @return a runner on TBB threads in this process; on_result runs under a lock.
 SampleRunner threadRunner(int threads);
+/// @param threads TBB threads per rank (0: the node's cores shared among its ranks).
+/// @return runDistributed() of verify/distribute: MPI ranks under a launcher, else TBB threads.
+SampleRunner distributedRunner(int threads);
 
 /// One one-at-a-time failure boundary: the key alone moved from its nominal value, the others nominal.
 struct KeyBoundary {
@@ -88,7 +91,10 @@ struct RobustnessSpec {
   std::vector<std::string> measure_names;  ///< the names of SampleOutcome::measures
   std::string out_dir;        ///< the output folder holding the checkpoint; "" for none (tests)
   bool resume = false;        ///< continue the checkpoint in out_dir
-  bool writer = true;         ///< this process writes the checkpoint (rank 0)
+  bool writer = true;         ///< this process reads and writes the checkpoint and the outputs (rank 0)
+  /// Runs the checkpoint's loading (a function that may throw) on the writing process and
+  /// shares its failure with every process (checkOnRoot() of verify/distribute); empty: calls it.
+  std::function<void(const std::function<void()>&)> on_root;
   /// Called on the writer after each finished sample with (done, N); may throw to stop the study
   /// (the tests' "kill").
   std::function<void(std::uint64_t, std::uint64_t)> progress;
