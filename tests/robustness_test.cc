@@ -29,7 +29,7 @@ namespace fs = std::filesystem;
 // Wilson intervals worked by hand (z = 1.959964, z² = 3.841459):
 //  8/10: centre (0.8 + 0.192073)/1.384146 = 0.716740, half 1.959964·sqrt(0.016 + 0.0096037)/1.384146
 //        = 0.226578 → [0.490162, 0.943318];
-//  0/10: centre = half = 0.192073/1.384146 = 0.138767 → [0, 0.277535];
+//  0/10: centre = half = 0.1920729/1.3841459 = 0.1387664 → [0, 0.277533];
 //  50/100: half 1.959964·sqrt(0.0025 + 0.00009604)/1.038415 = 0.096170 → [0.403830, 0.596170].
 // Six digits by hand: 2e-6.
 TEST(Statistics, WilsonIntervalMatchesHandComputedValues) {
@@ -39,9 +39,9 @@ TEST(Statistics, WilsonIntervalMatchesHandComputedValues) {
   EXPECT_NEAR(i.high, 0.943318, kHand);
   i = wilsonInterval(0, 10);
   EXPECT_EQ(i.low, 0.0);
-  EXPECT_NEAR(i.high, 0.277535, kHand);
+  EXPECT_NEAR(i.high, 0.277533, kHand);
   i = wilsonInterval(10, 10);
-  EXPECT_NEAR(i.low, 1 - 0.277535, kHand);
+  EXPECT_NEAR(i.low, 1 - 0.277533, kHand);
   EXPECT_EQ(i.high, 1.0);
   i = wilsonInterval(50, 100);
   EXPECT_NEAR(i.low, 0.403830, kHand);
@@ -311,7 +311,8 @@ TEST(Checkpoint, ForeignCorruptedOrUnrequestedCheckpointsAreRefused) {
   EXPECT_NE(e.find("belongs to another study"), std::string::npos) << e;
   // A complete record with a changed digit: corrupted.
   std::string bad = original;
-  const std::size_t line3 = bad.find('\n', bad.find('\n', bad.find('\n') + 1) + 1) + 1;
+  // Line 1 is the header; line 3 the second record.
+  const std::size_t line3 = bad.find('\n', bad.find('\n') + 1) + 1;
   const std::size_t digit = bad.find_first_of("0123456789", bad.find(' ', line3) + 3);
   bad[digit] = bad[digit] == '9' ? '8' : bad[digit] + 1;
   { std::ofstream(path, std::ios::binary) << bad; }
