@@ -80,7 +80,7 @@ add_dependencies(mpi_test dynlift)
 gtest_discover_tests(mpi_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS mpi)
 # Robustness studies: statistics, synthetic studies, checkpoint rules, [uncertainty] validation
 # (an injected outcome instead of forward lifts: fast).
-dynlift_test(robustness_test dynlift_studies dynlift_output nlohmann_json::nlohmann_json)
+dynlift_test(robustness_test dynlift_report dynlift_studies dynlift_output nlohmann_json::nlohmann_json)
 add_dependencies(robustness_test dynlift)
 # `dynlift robustness` end to end on real forward lifts (a few samples), its bad input, a kill
 # and resume of the process, and the same bytes under mpirun -n 1, 2, 3.

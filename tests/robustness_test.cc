@@ -16,6 +16,7 @@
 #include "model/scenario.h"
 #include "model/statistics.h"
 #include "verify/output/robustness_report.h"
+#include "verify/report/figures.h"
 #include "verify/studies/robustness.h"
 #include "tests/run_command.h"
 
@@ -198,6 +199,28 @@ TEST(Robustness, ThreadsGiveTheSameBytes) {
   const std::string a = outputsOf(runRobustness(s, spec(300), thresholdOutcome, serialRunner()));
   const std::string b = outputsOf(runRobustness(s, spec(300), thresholdOutcome, threadRunner(2)));
   EXPECT_EQ(a, b);
+}
+
+// The three figures of a study: their CSV columns are the registry's, one row per class, key or
+// sample, and the scatter shows the two most influential keys.
+TEST(Robustness, FiguresComeFromTheRegistry) {
+  const Scenario s = synthetic();
+  const RobustnessStudy st = runRobustness(s, spec(50), thresholdOutcome, serialRunner());
+  const std::vector<FigureData> figs = calcFigures(FigureSource::robustness, {nullptr, nullptr, &st});
+  ASSERT_EQ(figs.size(), 3u);
+  std::map<std::string, std::size_t> rows;
+  for (const FigureData& f : figs) {
+    std::string header = f.csv.substr(0, f.csv.find('\n'));
+    std::string expect;
+    for (const std::string& c : figureEntry(f.name).columns) expect += (expect.empty() ? "" : ",") + c;
+    EXPECT_EQ(header, expect) << f.name;
+    rows[f.name] = std::count(f.csv.begin(), f.csv.end(), '\n') - 1;
+    EXPECT_FALSE(f.caption.empty());
+  }
+  EXPECT_EQ(rows["robustness_success"], 3u);  // success, lifted, foot_hopped
+  EXPECT_EQ(rows["robustness_sensitivity"], 2u);
+  EXPECT_EQ(rows["robustness_scatter"], 50u);
+  EXPECT_NE(figs[2].csv.find(",object.mass,robot.mu_foot\n"), std::string::npos);
 }
 
 // ---- Checkpoint -------------------------------------------------------------------------------

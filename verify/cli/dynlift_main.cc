@@ -177,6 +177,7 @@ int runSimulate(const CommonOptions& o, const SimulateOptions& so) {
 struct OutputOptions {
   std::string out_dir;
   int jobs = 0;  // 0: one gnuplot per core
+  std::uint64_t robustness_samples = 0;  // report: a robustness study of this many samples
 };
 
 int checkedJobs(const OutputOptions& oo) {
@@ -204,6 +205,7 @@ int runReport(const CommonOptions& o, const OutputOptions& oo) {
   dynlift::RunDescription run;
   if (!o.scenario_path.empty()) run.scenario_origin = o.scenario_path;
   run.overrides = o.overrides;
+  run.robustness_samples = oo.robustness_samples;
   dynlift::writeReport(s, mode, run, oo.out_dir, jobs, progressStream());
   const std::string page = (std::filesystem::path(oo.out_dir) / "report.html").string();
   if (o.json)
@@ -436,6 +438,9 @@ int runCommand(int argc, char** argv) {
   addCommonOptions(report, report_opts);
   report->add_option("--out", report_out.out_dir, "output folder (default out/report), replaced as a whole at the end");
   report->add_option("--jobs", report_out.jobs, "gnuplot processes at a time (default: one per core)");
+  long long report_robustness = 0;
+  report->add_option("--robustness", report_robustness,
+                     "include a robustness study of N samples (seed 1, the scenario's [uncertainty] table)");
 
   CommonOptions optimize_opts;
   optimize_opts.mode = "exact";
@@ -494,7 +499,13 @@ int runCommand(int argc, char** argv) {
     if (simulate->parsed()) return runSimulate(simulate_opts, sim);
     if (sweep->parsed()) return runSweepCommand(sweep_opts, sw);
     if (figures->parsed()) return runFigures(figures_opts, figures_out);
-    if (report->parsed()) return runReport(report_opts, report_out);
+    if (report->parsed()) {
+      if (report_robustness < 0 || static_cast<unsigned long long>(report_robustness) > dynlift::kMaxRobustnessSamples)
+        throw dynlift::InputError("--robustness = " + std::to_string(report_robustness) + ": must be in [0, " +
+                                  std::to_string(dynlift::kMaxRobustnessSamples) + "] (0: no robustness study)");
+      report_out.robustness_samples = static_cast<std::uint64_t>(report_robustness);
+      return runReport(report_opts, report_out);
+    }
     if (optimize->parsed()) return runOptimize(optimize_opts, opt);
     if (robustness->parsed()) return runRobustnessCommand(robustness_opts, rob);
   } catch (...) {

@@ -1,5 +1,7 @@
 #include "verify/report/figures.h"
 
+#include "verify/output/robustness_report.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -1196,6 +1198,81 @@ Study runStudy(const Scenario& scenario, DesignMode mode,
   return st;
 }
 
+// ---------------------------------------------------------------------------------------------
+// Robustness studies (`report --robustness N`)
+namespace {
+
+const RobustnessStudy& robustnessOf(const FigureInputs& in) {
+  if (in.robustness == nullptr) throw std::logic_error("figure needs a robustness study");
+  return *in.robustness;
+}
+
+std::string csvNumber(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
+std::string robustnessHead(const RobustnessStudy& r) {
+  return std::to_string(r.samples.size()) + " true worlds drawn from the scenario's [uncertainty] table (seed " +
+         std::to_string(r.seed) + "), each lifted by the robot with its nominal plan and model (forward dynamics). ";
+}
+
+FigureBody robustnessSuccessFigure(const FigureEntry& e, const FigureInputs& in) {
+  const RobustnessStudy& r = robustnessOf(in);
+  const nlohmann::json j = robustnessSummary(r);
+  std::string csv;
+  for (std::size_t c = 0; c < e.columns.size(); ++c) csv += (c ? "," : "") + e.columns[c];
+  csv += "\nsuccess," + csvNumber(j["success_probability"].get<double>()) + "," + csvNumber(j["ci95"][0].get<double>()) +
+         "," + csvNumber(j["ci95"][1].get<double>()) + "," +
+         std::to_string(static_cast<std::uint64_t>(std::llround(j["success_probability"].get<double>() * r.samples.size()))) +
+         "\n";
+  for (const auto& [cls, v] : j["by_class"].items())
+    csv += cls + "," + csvNumber(v["probability"].get<double>()) + "," + csvNumber(v["ci95"][0].get<double>()) + "," +
+           csvNumber(v["ci95"][1].get<double>()) + "," + std::to_string(v["count"].get<std::uint64_t>()) + "\n";
+  char p[160];
+  std::snprintf(p, sizeof p, "Success (the classes are exactly lifted): %.3f, Wilson 95 %% interval [%.3f, %.3f]. ",
+                j["success_probability"].get<double>(), j["ci95"][0].get<double>(), j["ci95"][1].get<double>());
+  return {csv, robustnessHead(r) + p +
+                   "Each bar is the probability of one outcome class (a sample counts in each of its classes), with "
+                   "its Wilson 95 % interval. The distributions are assumed (docs/scenario.md)."};
+}
+
+FigureBody robustnessSensitivityFigure(const FigureEntry& e, const FigureInputs& in) {
+  const RobustnessStudy& r = robustnessOf(in);
+  const nlohmann::json j = robustnessSummary(r);
+  std::string csv;
+  for (std::size_t c = 0; c < e.columns.size(); ++c) csv += (c ? "," : "") + e.columns[c];
+  csv += "\n";
+  int rank = 0;
+  for (const auto& k : j["sensitivity"])
+    csv += std::to_string(++rank) + "," + k["key"].get<std::string>() + "," + csvNumber(k["effect"].get<double>()) +
+           "," + csvNumber(k["ci95"][0].get<double>()) + "," + csvNumber(k["ci95"][1].get<double>()) + "\n";
+  return {csv, robustnessHead(r) +
+                   "The keys by decreasing influence: the logistic-regression effect of each key's true value on the "
+                   "log-odds of success, per standard deviation of the key, with its 95 % interval (an interval that "
+                   "holds 0 is no measurable effect at this N)."};
+}
+
+FigureBody robustnessScatterFigure(const FigureEntry& e, const FigureInputs& in) {
+  const RobustnessStudy& r = robustnessOf(in);
+  const auto [a, b] = twoMostInfluential(r);
+  std::string csv;
+  for (std::size_t c = 0; c < e.columns.size(); ++c) csv += (c ? "," : "") + e.columns[c];
+  csv += "\n";
+  for (const RobustnessSample& s : r.samples) {
+    std::string classes;
+    for (const std::string& c : s.outcome.classes) classes += (classes.empty() ? "" : "|") + c;
+    csv += csvNumber(s.values[a]) + "," + csvNumber(s.values[b]) + "," + (s.outcome.success ? "1," : "0,") + classes +
+           "," + r.uncertainty[a].key + "," + r.uncertainty[b].key + "\n";
+  }
+  return {csv, robustnessHead(r) + "Every sample at its true values of the two most influential keys, " +
+                   r.uncertainty[a].key + " and " + r.uncertainty[b].key +
+                   ", green where the lift succeeded and red where it did not (robustness.csv names its classes)."};
+}
+
+}  // namespace
+
 const std::vector<FigureEntry>& figureRegistry() {
   using S = FigureSource;
   static const std::vector<FigureEntry> registry = {
@@ -1243,6 +1320,12 @@ const std::vector<FigureEntry>& figureRegistry() {
        {"x_c", "m_obj", "class", "half_dx", "half_dm"}, S::study, false, articulatedMapFigure},
       {"sweep_heatmap", "dynlift sweep: the grid", sweepColumns(), S::sweep, false, sweepHeatmapFigure},
       {"sweep_line", "dynlift sweep: along one axis", sweepColumns(), S::sweep, false, sweepLineFigure},
+      {"robustness_success", "Robustness: the probability of success and of each outcome class",
+       {"class", "probability", "ci_low", "ci_high", "count"}, S::robustness, false, robustnessSuccessFigure},
+      {"robustness_sensitivity", "Robustness: which uncertain key matters most",
+       {"rank", "key", "effect", "ci_low", "ci_high"}, S::robustness, false, robustnessSensitivityFigure},
+      {"robustness_scatter", "Robustness: the two most influential keys, coloured by outcome",
+       {"x", "y", "success", "outcomes", "x_key", "y_key"}, S::robustness, false, robustnessScatterFigure},
   };
   return registry;
 }

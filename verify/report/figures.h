@@ -28,6 +28,7 @@
 #include "solver/motion/whole_motion.h"
 #include "verify/io/staging_folder.h"
 #include "verify/io/tool_error.h"
+#include "verify/studies/robustness.h"
 #include "verify/studies/sweep.h"
 #include "verify/verification.h"
 
@@ -99,6 +100,7 @@ struct FigureData {
 enum class FigureSource {
   study,  ///< a Study (and the feasibility map's sweep): `dynlift figures` and `dynlift report`
   sweep,  ///< a sweep alone: `dynlift sweep`
+  robustness,  ///< a robustness study: `dynlift report --robustness N`
 };
 
 /// The inputs a figure's builder reads; a builder throws std::logic_error when its input is
@@ -106,6 +108,7 @@ enum class FigureSource {
 struct FigureInputs {
   const Study* study = nullptr;        ///< the study (FigureSource::study)
   const SweepResult* sweep = nullptr;  ///< the sweep: `dynlift sweep`'s, or the feasibility map's
+  const RobustnessStudy* robustness = nullptr;  ///< the robustness study (FigureSource::robustness)
 };
 
 /// What a builder computes: the CSV and the caption.

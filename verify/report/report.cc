@@ -1,5 +1,7 @@
 #include "verify/report/report.h"
 
+#include "verify/output/robustness_report.h"
+
 #include "verify/report/exercises.h"
 #include "verify/report/glossary.h"
 #include "verify/report/sweep_figures.h"
@@ -1286,6 +1288,19 @@ void writeReport(const Scenario& scenario, DesignMode mode, const RunDescription
   const SweepResult feasibility_map = runFeasibilityMap(scenario);
   std::vector<FigureData> figs = calcFigures(FigureSource::study, {&st, &feasibility_map});
   say("figure data (" + std::to_string(figs.size()) + " figures, the feasibility map's sweep included)");
+  if (run.robustness_samples > 0) {
+    RobustnessSpec spec;
+    spec.samples = run.robustness_samples;
+    spec.seed = 1;
+    spec.boundary_steps = 0;
+    spec.measure_names = forwardMeasureNames();
+    const RobustnessStudy rs = runRobustness(scenario, spec, forwardOutcome(scenario, mode, ForwardOptions{}), threadRunner(0));
+    stage.writeFile("robustness/robustness.csv", formatRobustnessCsv(rs));
+    stage.writeFile("robustness/robustness_summary.json",
+                    checkedJson(robustnessSummary(rs), "robustness/robustness_summary.json"));
+    for (FigureData& f : calcFigures(FigureSource::robustness, {nullptr, nullptr, &rs})) figs.push_back(std::move(f));
+    say("robustness study (" + std::to_string(rs.samples.size()) + " samples)");
+  }
   const auto warnings = drawFigures(figs, stage, "figures", jobs);
   reportWarnings(warnings, progress);
   say("gnuplot: SVG and PNG of every figure");

@@ -17,6 +17,7 @@
 /// is replaced only then, and a folder that someone else created meanwhile is never removed.
 
 #include <ostream>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,9 @@ struct RunDescription {
   /// The --scenario path, or the built-in default.
   std::string scenario_origin = "built-in default (data/hrp2_box.toml)";
   std::vector<std::string> overrides;  ///< the --set values
+  /// Samples of a robustness study to include (its figures and files; seed 1, no boundary
+  /// searches); 0: none.
+  std::uint64_t robustness_samples = 0;
 };
 
 /// The file that marks a folder as one `dynlift report` wrote (so it may replace it).
