@@ -346,8 +346,10 @@ void validateUncertainty(const Scenario& s) {
     }
     int c = 0;
     const Field* f = findScalar(fields, u.key, c);
-    if (f == nullptr || (f->articulated && !s.has_articulated))
-      fail("uncertainty." + u.key, "\"" + u.text() + "\"", rules[kRuleKey].rule);
+    if (f == nullptr) fail("uncertainty." + u.key, "\"" + u.text() + "\"", rules[kRuleKey].rule);
+    // A scenario stripped of its articulated robot in code keeps the table; parseScenario()
+    // refuses such an entry in a file without the robot.
+    if (f->articulated && !s.has_articulated) continue;
     const double nominal = f->target[c];
     if (!(u.spread > 0 && std::isfinite(u.spread))) fail("uncertainty." + u.key, "\"" + u.text() + "\"", rules[kRuleText].rule);
     if (u.percent && (!(u.spread <= kMaxPercent) || nominal == 0))
@@ -535,6 +537,12 @@ Scenario parseScenario(const std::string& toml_text, const std::string& origin,
       throw InputError(where + "missing key " + f.key +
                        (f.articulated ? ": the articulated robot ([legs], [torso], [arms]) needs it"
                                       : ": every scenario must give it"));
+  if (!s.has_articulated) {
+    int c = 0;
+    for (const Uncertainty& u : s.uncertainty)
+      if (const Field* f = findScalar(fields, u.key, c); f != nullptr && f->articulated)
+        fail("uncertainty." + u.key, "\"" + u.text() + "\"", uncertaintyRules()[kRuleKey].rule);
+  }
   if (!assigned.count("object.inertia")) s.object.inertia = 0.0;
   if (!assigned.count("object.handle"))
     s.object.handle = Vec2(s.object.com_from_edge, s.object.grasp.y());

@@ -19,6 +19,7 @@
 #include "solver/cvode/pendulum_cvode.h"
 #include "solver/motion/whole_motion.h"
 #include "verify/report/report.h"
+#include "verify/studies/robustness.h"
 #include "verify/studies/sweep.h"
 #include "verify/verification.h"
 
@@ -245,6 +246,22 @@ void BM_ForwardLiftRigid(benchmark::State& state, DesignMode mode) {
   state.counters["simulated_s"] = r.t_end;
 }
 BENCHMARK_CAPTURE(BM_ForwardLiftRigid, paper, DesignMode::paper)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// Robustness throughput: forward lifts per core-second. Each iteration is one sample of a study
+// of the built-in [uncertainty] table (its own perturbed world, drawn from stream (1, i)), run
+// on one thread; CPU time is the process's.
+void BM_RobustnessSample(benchmark::State& state) {
+  const Scenario& scenario = defaultScenario();
+  const OutcomeFunction lift = forwardOutcome(scenario, DesignMode::paper, ForwardOptions{});
+  std::uint64_t i = 0, lifted = 0;
+  for (auto _ : state) {
+    const SampleOutcome o = lift(drawSample(scenario, 1, i++));
+    lifted += o.success;
+    benchmark::DoNotOptimize(lifted);
+  }
+  state.counters["lifts_per_core_s"] = benchmark::Counter(static_cast<double>(i), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RobustnessSample)->Unit(benchmark::kMillisecond)->Iterations(8);
 
 }  // namespace
 }  // namespace dynlift

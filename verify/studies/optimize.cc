@@ -567,8 +567,15 @@ std::string formatScenarioToml(const Scenario& s, const std::string& header) {
     out += v.key.substr(dot + 1) + " = " +
            (v.count == 1 ? exactNumber(v.value[0]) : exactPair(Vec2(v.value[0], v.value[1]))) + "\n";
   }
-  if (!s.uncertainty.empty()) out += "\n[uncertainty]\n";
-  for (const Uncertainty& u : s.uncertainty) out += u.key + " = \"" + u.text() + "\"\n";
+  // The table's entries on the articulated robot go with it.
+  std::string table;
+  for (const Uncertainty& u : s.uncertainty) {
+    bool articulated = false;
+    for (const ScenarioKey& k : scenarioSchema())
+      if (u.key == k.key || u.key.rfind(k.key + ".", 0) == 0) articulated = k.articulated;
+    if (!articulated || s.has_articulated) table += u.key + " = \"" + u.text() + "\"\n";
+  }
+  if (!table.empty()) out += "\n[uncertainty]\n" + table;
   return out;
 }
 
