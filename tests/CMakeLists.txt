@@ -100,3 +100,17 @@ target_link_libraries(serve_load_test PRIVATE dynlift_serve PkgConfig::HTTPLIB n
 target_compile_definitions(serve_load_test PRIVATE DYNLIFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DYNLIFT_BINARY="$<TARGET_FILE:dynlift>")
 gtest_discover_tests(serve_load_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow)
 add_dependencies(serve_load_test dynlift)
+# Robustness studies: statistics, synthetic studies, checkpoint rules, [uncertainty] validation
+# (an injected outcome instead of forward lifts: fast).
+dynlift_test(robustness_test dynlift_report dynlift_studies dynlift_output nlohmann_json::nlohmann_json)
+add_dependencies(robustness_test dynlift)
+# `dynlift robustness` end to end on real forward lifts (a few samples), its bad input, a kill
+# and resume of the process, and the same bytes under mpirun -n 1, 2, 3.
+add_executable(robustness_cli_test robustness_cli_test.cc)
+target_link_libraries(robustness_cli_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_include_directories(robustness_cli_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(robustness_cli_test PRIVATE
+  DYNLIFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DYNLIFT_BINARY="$<TARGET_FILE:dynlift>"
+  DYNLIFT_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+add_dependencies(robustness_cli_test dynlift)
+gtest_discover_tests(robustness_cli_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "slow;mpi")

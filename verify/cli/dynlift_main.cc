@@ -3,6 +3,7 @@
 // failed, 4 a numerical method failed on validated input (verify/cli/exit_code.h). Every failure is
 // one line on stderr (verify/cli/error_line.h) and nothing on stdout. Only this file names flags:
 // the library names quantities (InputError::quantity()), mapped to flags here.
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -36,6 +37,8 @@
 #include "verify/report/report.h"
 #include "verify/output/simulate_report.h"
 #include "verify/output/keys_report.h"
+#include "verify/output/robustness_report.h"
+#include "verify/studies/robustness.h"
 #include "verify/report/sweep_figures.h"
 #include "verify/studies/sweep.h"
 #include "verify/output/verify_report.h"
@@ -178,6 +181,7 @@ int runSimulate(const CommonOptions& o, const SimulateOptions& so) {
 struct OutputOptions {
   std::string out_dir;
   int jobs = 0;  // 0: one gnuplot per core
+  std::uint64_t robustness_samples = 0;  // report: a robustness study of this many samples
 };
 
 int checkedJobs(const OutputOptions& oo) {
@@ -205,6 +209,7 @@ int runReport(const CommonOptions& o, const OutputOptions& oo) {
   dynlift::RunDescription run;
   if (!o.scenario_path.empty()) run.scenario_origin = o.scenario_path;
   run.overrides = o.overrides;
+  run.robustness_samples = oo.robustness_samples;
   dynlift::writeReport(s, mode, run, oo.out_dir, jobs, progressStream());
   const std::string page = (std::filesystem::path(oo.out_dir) / "report.html").string();
   if (o.json)
@@ -368,6 +373,79 @@ int runServe(const CommonOptions& o, const ServeCliOptions& so) {
   return 0;
 }
 
+struct RobustnessCliOptions {
+  std::string out_dir = "out/robustness";
+  std::string contact = "compliant";
+  long long samples = 0;
+  unsigned long long seed = 0;
+  int jobs = 0;
+  int boundary_steps = 5;
+  bool resume = false;
+};
+
+// A Monte-Carlo study of model error (verify/studies/robustness.h): the checkpoint grows in
+// --out as samples finish; robustness.csv and robustness_summary.json are written at the end.
+int runRobustnessCommand(const CommonOptions& o, const RobustnessCliOptions& ro) {
+  const dynlift::DesignMode mode = designMode(o);
+  const dynlift::Scenario s = loadScenarioFor(o);
+  const unsigned cores = std::thread::hardware_concurrency();
+  const int max_threads = cores > 0 ? static_cast<int>(cores) : 1;
+  if (ro.jobs < 0 || ro.jobs > max_threads)
+    throw dynlift::InputError("--jobs = " + std::to_string(ro.jobs) + ": must be in [0, " + std::to_string(max_threads) +
+                              "], the cores of this machine (0: every core)");
+  if (ro.samples < 1 || static_cast<unsigned long long>(ro.samples) > dynlift::kMaxRobustnessSamples)
+    throw dynlift::InputError("--samples = " + std::to_string(ro.samples) + ": must be in [1, " +
+                              std::to_string(dynlift::kMaxRobustnessSamples) + "] (about 0.5 kB of memory per sample)");
+  if (!s.has_articulated)
+    throw dynlift::InputError("robustness: the scenario has no articulated robot: add the [legs], [torso] and [arms] sections (see data/hrp2_box.toml)");
+  dynlift::ForwardOptions fo;
+  fo.contact = ro.contact == "rigid" ? dynlift::ContactModel::rigid : dynlift::ContactModel::compliant;
+  dynlift::RobustnessSpec spec;
+  spec.samples = static_cast<std::uint64_t>(ro.samples);
+  spec.seed = ro.seed;
+  spec.boundary_steps = ro.boundary_steps;
+  spec.measure_names = dynlift::forwardMeasureNames();
+  spec.out_dir = ro.out_dir;
+  spec.resume = ro.resume;
+  spec.writer = dynlift::isRootRank();
+  spec.on_root = [](const std::function<void()>& f) { dynlift::checkOnRoot(f); };
+  char opts[128];
+  std::snprintf(opts, sizeof opts, "mode=%s\ncontact=%s\ndt=%.17g\nhold=%.17g\nrigid_step=%.17g\n", dynlift::toString(mode),
+                dynlift::toString(fo.contact), fo.dt, fo.hold, fo.rigid_step);
+  spec.binding_text = dynlift::formatScenarioToml(s, "") + opts;
+  const bool tty = isatty(2);
+  spec.progress = [tty](std::uint64_t done, std::uint64_t total) {
+    if (tty) std::fprintf(stderr, "\rdynlift robustness: %llu/%llu samples%s", static_cast<unsigned long long>(done),
+                          static_cast<unsigned long long>(total), done == total ? "\n" : "");
+  };
+  return withFlags({{"samples", "--samples"}, {"boundary steps", "--boundary-steps"}, {"checkpoint exists", "--resume"}}, [&] {
+    dynlift::checkOnRoot([&] { dynlift::StagingFolder::checkTarget(ro.out_dir, dynlift::StagingFolder::Commit::merge); });
+    const auto t0 = std::chrono::steady_clock::now();
+    const dynlift::RobustnessStudy st =
+        dynlift::runRobustness(s, spec, dynlift::forwardOutcome(s, mode, fo), dynlift::distributedRunner(ro.jobs));
+    if (!spec.writer) return 0;  // an MPI rank other than 0: rank 0 writes everything
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const nlohmann::json j = dynlift::robustnessSummary(st);
+    const std::string summary = dynlift::checkedJson(j, "robustness_summary.json");
+    dynlift::writeResultFiles(ro.out_dir, {{"robustness.csv", dynlift::formatRobustnessCsv(st)},
+                                           {"robustness_summary.json", summary}});
+    // The study is complete in its outputs: the checkpoint has served.
+    std::remove((ro.out_dir + "/" + dynlift::kCheckpointName).c_str());
+    if (o.json) {
+      std::cout << summary;
+    } else {
+      const auto& sens = j["sensitivity"];
+      std::printf("dynlift robustness: %llu samples (%llu resumed) in %.1f s: success %.4f, 95 %% CI [%.4f, %.4f]; most "
+                  "sensitive: %s, %s\nwrote %s/robustness.csv, robustness_summary.json\n",
+                  static_cast<unsigned long long>(st.samples.size()), static_cast<unsigned long long>(st.resumed), seconds,
+                  j["success_probability"].get<double>(), j["ci95"][0].get<double>(), j["ci95"][1].get<double>(),
+                  sens.empty() ? "-" : sens[0]["key"].get<std::string>().c_str(),
+                  sens.size() < 2 ? "-" : sens[1]["key"].get<std::string>().c_str(), ro.out_dir.c_str());
+    }
+    return 0;
+  });
+}
+
 // The command line on this process; under MPI only rank 0 prints (help, errors, results).
 int runCommand(int argc, char** argv) {
   const bool root = dynlift::isRootRank();
@@ -414,6 +492,9 @@ int runCommand(int argc, char** argv) {
   addCommonOptions(report, report_opts);
   report->add_option("--out", report_out.out_dir, "output folder (default out/report), replaced as a whole at the end");
   report->add_option("--jobs", report_out.jobs, "gnuplot processes at a time (default: one per core)");
+  long long report_robustness = 0;
+  report->add_option("--robustness", report_robustness,
+                     "include a robustness study of N samples (seed 1, the scenario's [uncertainty] table)");
 
   CommonOptions optimize_opts;
   optimize_opts.mode = "exact";
@@ -443,6 +524,20 @@ int runCommand(int argc, char** argv) {
   serve->add_option("--mode", serve_opts.mode, "the base design mode: paper | printed | exact");
   serve->add_option("--host", srv.host, "address to bind (default 127.0.0.1; any other prints a warning)");
   serve->add_option("--port", srv.port, "TCP port (default 8000; 0: any free port, printed in the URL)");
+  CommonOptions robustness_opts;
+  RobustnessCliOptions rob;
+  CLI::App* robustness =
+      app.add_subcommand("robustness", "Monte-Carlo study of model error: the nominal robot lifting in perturbed worlds");
+  addCommonOptions(robustness, robustness_opts);
+  robustness->add_option("--samples", rob.samples, "number of samples N")->required();
+  robustness->add_option("--seed", rob.seed, "seed S: sample i draws from the stream (S, i)")->required();
+  robustness->add_option("--out", rob.out_dir, "output folder (default out/robustness); holds the checkpoint while it runs");
+  robustness->add_option("--contact", rob.contact, "forward contact model: compliant (default) or rigid")
+      ->check(CLI::IsMember({"compliant", "rigid"}));
+  robustness->add_flag("--resume", rob.resume, "continue the checkpoint in --out");
+  robustness->add_option("--jobs", rob.jobs, "worker threads (default 0: every core)");
+  robustness->add_option("--boundary-steps", rob.boundary_steps,
+                         "halvings per one-at-a-time failure boundary, 2 per key (default 5; 0: none)");
 
   // The one place where exceptions end: each maps to its exit status and one stderr line
   // (verify/cli/exit_code.h); nothing reaches std::terminate.
@@ -459,9 +554,9 @@ int runCommand(int argc, char** argv) {
     }
     if (min_box_height_flag->count() > 0) opt.search.min_box_height = min_box_height;
 
-    // Under mpirun, sweep and optimize --independent-starts share their work among the ranks; every other command
-    // runs on rank 0 alone while the other ranks wait for its exit status.
-    if (!sweep->parsed() && !(optimize->parsed() && opt.search.independent_starts)) {
+    // Under mpirun, sweep, robustness and optimize --independent-starts share their work among the ranks; every
+    // other command runs on rank 0 alone while the other ranks wait for its exit status.
+    if (!sweep->parsed() && !robustness->parsed() && !(optimize->parsed() && opt.search.independent_starts)) {
       dynlift::runOnRootAlone();
       if (!root) return 0;
     }
@@ -471,9 +566,16 @@ int runCommand(int argc, char** argv) {
     if (simulate->parsed()) return runSimulate(simulate_opts, sim);
     if (sweep->parsed()) return runSweepCommand(sweep_opts, sw);
     if (figures->parsed()) return runFigures(figures_opts, figures_out);
-    if (report->parsed()) return runReport(report_opts, report_out);
+    if (report->parsed()) {
+      if (report_robustness < 0 || static_cast<unsigned long long>(report_robustness) > dynlift::kMaxRobustnessSamples)
+        throw dynlift::InputError("--robustness = " + std::to_string(report_robustness) + ": must be in [0, " +
+                                  std::to_string(dynlift::kMaxRobustnessSamples) + "] (0: no robustness study)");
+      report_out.robustness_samples = static_cast<std::uint64_t>(report_robustness);
+      return runReport(report_opts, report_out);
+    }
     if (optimize->parsed()) return runOptimize(optimize_opts, opt);
     if (serve->parsed()) return runServe(serve_opts, srv);
+    if (robustness->parsed()) return runRobustnessCommand(robustness_opts, rob);
   } catch (...) {
     std::string line;
     const int code = dynlift::exitCodeFor(std::current_exception(), line);
