@@ -230,8 +230,9 @@ void BM_ForwardLiftCompliant(benchmark::State& state, DesignMode mode) {
 BENCHMARK_CAPTURE(BM_ForwardLiftCompliant, paper, DesignMode::paper)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(BM_ForwardLiftCompliant, exact, DesignMode::exact)->Unit(benchmark::kMillisecond)->Iterations(3);
 
-// The same lift on rigid contacts: SemiExplicitEulerTimeStepper at its fixed 20 µs step
-// (forward_simulation.h), the PGS lock impact, locked mobilizers after it.
+// The same lift on rigid contacts: SemiExplicitEulerTimeStepper at its adaptive step (1 ms
+// while heel and toe stick, 20 µs while the foot is free; forward_simulation.h), the PGS lock
+// impact, locked mobilizers after it. The same 0.2 s of settling, plan and 1 s of hold.
 void BM_ForwardLiftRigid(benchmark::State& state, DesignMode mode) {
   const Scenario& scenario = defaultScenario();
   ForwardOptions o;
@@ -242,9 +243,12 @@ void BM_ForwardLiftRigid(benchmark::State& state, DesignMode mode) {
     benchmark::DoNotOptimize(r);
   }
   state.counters["steps"] = r.steps;
+  state.counters["held_steps"] = r.held_steps;
   state.counters["simulated_s"] = r.t_end;
+  state.SetLabel("target <= 1 s");
 }
-BENCHMARK_CAPTURE(BM_ForwardLiftRigid, paper, DesignMode::paper)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_ForwardLiftRigid, paper, DesignMode::paper)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_ForwardLiftRigid, exact, DesignMode::exact)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 }  // namespace dynlift

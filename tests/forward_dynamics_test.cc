@@ -522,10 +522,16 @@ TEST(ForwardRigidLift, PaperDesignLiftsTheBoxAndTheFootStaysPutThroughTheHold) {
   EXPECT_TRUE(r.at_rest);
 
   // The explicit controller's step bound against what the stepper does: this lift holds at the
-  // default 2e-5 s step and hops and tumbles at 4e-5 s (measured, forward_simulation.h), so the
-  // bound must lie between them.
+  // default 2e-5 s free-foot step and hops and tumbles at 4e-5 s (measured,
+  // forward_simulation.h), so the bound must lie between them.
   EXPECT_GT(r.rigid_step_bound, rigidOptions().rigid_step);
   EXPECT_LT(r.rigid_step_bound, 2 * rigidOptions().rigid_step);
+
+  // The adaptive step: most of the run at the held step, and every sample spacing in which the
+  // foot was off the floor at the free-foot step (the foot leaves it for ~17 ms after the lock).
+  EXPECT_GT(r.foot_airborne_time, 0.005);
+  EXPECT_GE((r.steps - r.held_steps) * rigidOptions().rigid_step, r.foot_airborne_time);
+  EXPECT_LT((r.steps - r.held_steps) * rigidOptions().rigid_step, 0.1 * (r.t_end + 0.2));  // from the settling's start
 }
 
 // The light-limbed robot in the exact design on rigid contacts: lifted, no hop, no slip.
@@ -546,21 +552,34 @@ TEST(ForwardRigidLift, TheSameScenarioGivesTheSameCsvBitForBit) {
   EXPECT_TRUE(a == b);
 }
 
-// Halving the stepper's step changes no outcome and moves the foot's lift and slip by less
-// than a tenth of their thresholds: the default step is converged, not tuned.
-TEST(ForwardRigidLift, HalvedStepChangesNoOutcome) {
+// Halving every step of the stepper (free-foot, held, box-down) changes no outcome and moves
+// each maximum by less than kHalvingTolerance of its class threshold, so that only a measure
+// within that fraction of its threshold could change class with the step. Measured (paper):
+// lift and slip move by 10 µm and 14 µm, the box's creep before the impact (first order in the
+// box-down step) by 76 µm; the exact design's by nanometres. The whole lift, through the hold.
+constexpr double kHalvingTolerance = 0.1;
+
+void expectHalvedStepsChangeNoOutcome(DesignMode mode) {
   const Scenario s = loadScenario("");
   ForwardOptions o = rigidOptions();
-  const WholeMotion w = simulateWholeMotion(s, DesignMode::paper, o.dt);
-  o.t_stop = w.design.finish_time / 2 + 0.2;
-  const ForwardResult a = simulateForward(s, DesignMode::paper, o);
+  const ForwardResult a = simulateForward(s, mode, o);
   o.rigid_step /= 2;
-  const ForwardResult b = simulateForward(s, DesignMode::paper, o);
-  EXPECT_EQ(a.outcomes, b.outcomes);
-  EXPECT_EQ(b.steps, 2 * a.steps);
-  EXPECT_NEAR(a.foot_lift_max, b.foot_lift_max, 0.1 * OutcomeThresholds::kHop);
-  EXPECT_NEAR(a.foot_slip_max, b.foot_slip_max, 0.1 * OutcomeThresholds::kSlip);
+  o.rigid_held_step /= 2;
+  o.rigid_box_step /= 2;
+  const ForwardResult b = simulateForward(s, mode, o);
+  EXPECT_EQ(a.outcomes, b.outcomes) << outcomesOf(a) << " | " << outcomesOf(b);
+  EXPECT_GT(b.steps, a.steps);
+  EXPECT_NEAR(a.foot_lift_max, b.foot_lift_max, kHalvingTolerance * OutcomeThresholds::kHop);
+  EXPECT_NEAR(a.foot_slip_max, b.foot_slip_max, kHalvingTolerance * OutcomeThresholds::kSlip);
+  EXPECT_NEAR(a.box_slide_max, b.box_slide_max, kHalvingTolerance * OutcomeThresholds::kBoxSlide);
+  EXPECT_NEAR(a.box_corner_lift_max, b.box_corner_lift_max, kHalvingTolerance * OutcomeThresholds::kBoxTip);
+  EXPECT_NEAR(a.max_tracking_error, b.max_tracking_error, kHalvingTolerance * OutcomeThresholds::kTracking);
+  EXPECT_NEAR(a.final_angle, b.final_angle, kHalvingTolerance * OutcomeThresholds::kUpright);
+  EXPECT_NEAR(a.box_rise, b.box_rise, kHalvingTolerance * OutcomeThresholds::kLiftedFraction * a.plan_box_rise);
 }
+
+TEST(ForwardRigidLift, HalvedStepsChangeNoOutcomePaper) { expectHalvedStepsChangeNoOutcome(DesignMode::paper); }
+TEST(ForwardRigidLift, HalvedStepsChangeNoOutcomeExact) { expectHalvedStepsChangeNoOutcome(DesignMode::exact); }
 
 TEST(ForwardRigidFalsifier, SlipperyFloorSlips) {
   Scenario s = loadScenario("");
@@ -593,6 +612,17 @@ TEST(ForwardRigidFalsifier, NonPositiveStepIsRejectedNamingIt) {
   }
 }
 
+TEST(ForwardRigidFalsifier, HeldStepBelowTheFreeFootStepIsRejectedNamingIt) {
+  ForwardOptions o = rigidOptions();
+  o.rigid_held_step = o.rigid_step / 2;
+  try {
+    simulateForward(loadScenario(""), DesignMode::paper, o);
+    FAIL() << "a held step below the free-foot step was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("rigid held time step = 1e-05 s"), std::string::npos) << e.what();
+  }
+}
+
 TEST(StdoutSilencer, SwallowsLibraryPrintsAndRestores) {
   ::testing::internal::CaptureStdout();
   {
@@ -603,6 +633,25 @@ TEST(StdoutSilencer, SwallowsLibraryPrintsAndRestores) {
   std::printf("shown\n");
   std::fflush(stdout);
   EXPECT_EQ(::testing::internal::GetCapturedStdout(), "shown\n");
+}
+
+// The silencer's stdout, wide-oriented so that glibc's printf formats nothing, is handed back
+// byte-oriented as it was: printf, puts and fwrite all reach it again.
+TEST(StdoutSilencer, HandsBackAByteStream) {
+  const int before = std::fwide(stdout, 0);
+  ::testing::internal::CaptureStdout();
+  {
+    StdoutSilencer quiet;
+#if defined(__GLIBC__)
+    EXPECT_LT(std::printf("DBG: %.17g\n", 1.0 / 3), 0);  // nothing formatted
+#endif
+  }
+  EXPECT_EQ(std::fwide(stdout, 0), before);
+  std::printf("a");
+  std::puts("b");
+  std::fwrite("c", 1, 1, stdout);
+  std::fflush(stdout);
+  EXPECT_EQ(::testing::internal::GetCapturedStdout(), "ab\nc");
 }
 
 TEST(ForwardCli, BadControlGainIsRejectedNamingTheKey) {

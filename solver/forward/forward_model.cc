@@ -489,6 +489,15 @@ std::array<double, kNumContacts> ForwardModel::calcContactX(const SimTK::State& 
   return x;
 }
 
+std::array<Vec2, kNumContacts> ForwardModel::calcContactVelocities(const SimTK::State& s) const {
+  std::array<Vec2, kNumContacts> v;
+  for (int i = 0; i < kNumContacts; ++i) {
+    const SimTK::Vec3 w = contactBody(i).findStationVelocityInGround(s, station_[i]);
+    v[i] = Vec2(w[0], w[1]);
+  }
+  return v;
+}
+
 std::array<ContactForce2, kNumContacts> ForwardModel::getCompliantForces(const SimTK::State& s) const {
   std::array<ContactForce2, kNumContacts> f{};
   if (!compliant_) return f;

@@ -205,6 +205,10 @@ class ForwardModel {
   /// @param s a state realized through Stage::Position or later.
   /// @return x of the contact points (sphere centres) in ContactPoint order [m].
   std::array<double, kNumContacts> calcContactX(const SimTK::State& s) const;
+  /// Velocities of the contact points (sphere centres) in Σ.
+  /// @param s a state realized through Stage::Velocity or later.
+  /// @return (ẋ, ż) of each contact point in ContactPoint order [m/s].
+  std::array<Vec2, kNumContacts> calcContactVelocities(const SimTK::State& s) const;
   /// Compliant contact forces at the present state.
   /// @pre compliant; realized through Dynamics.
   /// @param s the state.

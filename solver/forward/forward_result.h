@@ -74,6 +74,7 @@ struct ForwardResult {
   double dt;           ///< sample spacing [s]
   double step;         ///< rigid: the stepper's step; compliant: the integrator's accuracy-controlled steps' mean [s]
   int steps = 0;       ///< integrator or stepper steps
+  int held_steps = 0;  ///< rigid: the steps taken at ForwardOptions::rigid_held_step; compliant: 0
   double rigid_step_bound = 0;  ///< rigid: ForwardModel::calcFreeFootStepBound() before and after the lock, the smaller [s]; compliant: 0
   int impulse_solver_failures = 0;  ///< rigid: stepper PGS solves that stopped at kRigidPgsIterations; compliant: 0
   double t_impact;     ///< the arm lock's time t_f/2 [s]

@@ -98,6 +98,14 @@ ForwardResult simulateForward(const Scenario& s_in, DesignMode mode, const Forwa
                      "sample spacing dt");
   if (o.contact == ContactModel::rigid && !(o.rigid_step > 0))
     throw InputError("rigid time step = " + fmt(o.rigid_step) + " s: must be positive", "rigid time step");
+  if (o.contact == ContactModel::rigid && !(o.rigid_held_step >= o.rigid_step))
+    throw InputError("rigid held time step = " + fmt(o.rigid_held_step) + " s: must be at least the free-foot step " +
+                         fmt(o.rigid_step) + " s",
+                     "rigid held time step");
+  if (o.contact == ContactModel::rigid && !(o.rigid_box_step >= o.rigid_step))
+    throw InputError("rigid box-down time step = " + fmt(o.rigid_box_step) + " s: must be at least the free-foot step " +
+                         fmt(o.rigid_step) + " s",
+                     "rigid box-down time step");
   // The forward box turns in the hand before the impact: it needs an inertia (forward_model.h).
   Scenario s = s_in;
   s.object.inertia = forwardBoxInertia(s_in);
@@ -190,6 +198,44 @@ ForwardResult simulateForward(const Scenario& s_in, DesignMode mode, const Forwa
     return model.getCompliantForces(st);
   };
 
+  // Rigid: the held step is taken only while the controller's fixed-foot model is the robot's,
+  // that is while heel and toe are both down, pressed (N > 0) and sticking (slower than the
+  // stepper's rolling-to-sliding speed), and only after that, with no contact of foot or box
+  // changing state, has lasted kRigidHeldDwell; while a box corner is down it is the box-down
+  // step; the free-foot step everywhere else.
+  std::array<bool, kNumContacts> was_down{};
+  double held_for = 0;  // how long the foot has held and no contact changed state [s]
+  auto updateHeld = [&](const SimTK::State& st, const std::array<ContactForce2, kNumContacts>& f, double h) {
+    sys.realize(st, SimTK::Stage::Velocity);
+    const auto height = model.calcContactHeights(st);
+    const auto v = model.calcContactVelocities(st);
+    const double v_stick = stepper->getDefaultFrictionTransitionVelocityInUse();
+    std::array<bool, kNumContacts> down;
+    for (int c = 0; c < kNumContacts; ++c) down[c] = height[c] <= kContactTol;
+    bool held = down == was_down;
+    for (int c : {kHeel, kToe}) held = held && down[c] && f[c].normal > 0 && v[c].norm() < v_stick;
+    held_for = held ? held_for + h : 0;
+    was_down = down;
+  };
+
+  if (rigid) {  // the run starts standing: the foot flat on the floor, at rest, held
+    sys.realize(init, SimTK::Stage::Position);
+    const auto height = model.calcContactHeights(init);
+    for (int c = 0; c < kNumContacts; ++c) was_down[c] = height[c] <= kContactTol;
+    held_for = kRigidHeldDwell;
+  }
+
+  // On the floor the contacts carry the foot; off it, a free-foot step beyond the bound makes
+  // the once-per-step torque diverge (within a sample spacing for the light limbs' foot), and
+  // what followed would be the stepper's, not the robot's.
+  auto checkStepBound = [&](double time, const std::array<double, kNumContacts>& height) {
+    if (o.rigid_step > r.rigid_step_bound && height[kHeel] > kContactTol && height[kToe] > kContactTol)
+      throw NumericalError("rigid forward simulation: the foot left the floor at t = " + fmt(time) + " s, and the step " +
+                           fmt(o.rigid_step) + " s exceeds 2 / (control.kd mu_max) = " + fmt(r.rigid_step_bound) +
+                           " s, above which the torque evaluated once per step diverges through the free foot: use the "
+                           "compliant contact");
+  };
+
   bool locked = false;
   double t = -kSettle;
   for (const double tn : ticks) {
@@ -209,16 +255,28 @@ ForwardResult simulateForward(const Scenario& s_in, DesignMode mode, const Forwa
         r.rigid_step_bound = std::min(r.rigid_step_bound, model.calcFreeFootStepBound(st, s.control.kd));
       }
       locked = true;
+      held_for = 0;  // the lock is an event of its own: the dwell restarts
     }
     // The controller is continuous (model.setJointLaw): a held torque on the floating foot's
     // rocking mode, whose inertia is tiny against the fixed-base model's, is unstable.
     std::array<ContactForce2, kNumContacts> f{};
     if (rigid) {
       const SimTK::State s0 = st;
-      const int n = std::max(1, static_cast<int>(std::ceil((tn - t) / o.rigid_step - 1e-9)));
-      for (int j = 1; j <= n; ++j) stepper->stepTo(t + (tn - t) * j / n);
+      const bool held = held_for >= kRigidHeldDwell - 1e-12;
+      const double h = !held ? o.rigid_step : was_down[kBoxNear] || was_down[kBoxFar] ? o.rigid_box_step : o.rigid_held_step;
+      const int n = std::max(1, static_cast<int>(std::ceil((tn - t) / h - 1e-9)));
+      for (int j = 1; j <= n; ++j) {
+        stepper->stepTo(t + (tn - t) * j / n);
+        if (!held && o.rigid_step > r.rigid_step_bound) {  // every step: the divergence is that fast
+          const SimTK::State& sj = stepper->getState();
+          sys.realize(sj, SimTK::Stage::Position);
+          checkStepBound(sj.getTime(), model.calcContactHeights(sj));
+        }
+      }
       r.steps += n;
+      if (held) r.held_steps += n;
       f = model.calcRigidForces(s0, stepper->getState().getU(), tn - t, kContactTol);
+      updateHeld(stepper->getState(), f, tn - t);
     } else {
       // After a reinitialize the first call only reports the start of a continuous interval.
       while (integ->getAdvancedTime() < tn) {
@@ -231,13 +289,7 @@ ForwardResult simulateForward(const Scenario& s_in, DesignMode mode, const Forwa
     if (t < -1e-12) continue;
     record(current(), locked ? ForwardPhase::after_impact : ForwardPhase::preliminary, f);
     const ForwardSample& m = r.samples.back();
-    // On the floor the contacts carry the foot; off it, a step beyond the bound makes the
-    // once-per-step torque diverge, and what followed would be the stepper's, not the robot's.
-    if (rigid && o.rigid_step > r.rigid_step_bound && m.height[kHeel] > kContactTol && m.height[kToe] > kContactTol)
-      throw NumericalError("rigid forward simulation: the foot left the floor at t = " + fmt(m.t) + " s, and the step " +
-                           fmt(o.rigid_step) + " s exceeds 2 / (control.kd mu_max) = " + fmt(r.rigid_step_bound) +
-                           " s, above which the torque evaluated once per step diverges through the free foot: use the "
-                           "compliant contact");
+    if (rigid) checkStepBound(m.t, m.height);
     if (!std::isfinite(m.foot[1]) || std::abs(m.foot[1]) > kRunaway || std::abs(m.foot[0]) > kRunaway) break;
   }
   if (!rigid) r.steps = integ->getNumStepsTaken();

@@ -13,13 +13,22 @@
 ///   Stribeck friction's sticking slope μN/v_t, the arm lock): an explicit Runge–Kutta–Merson
 ///   gives the same lift in about ten times the steps;
 /// - rigid: SemiExplicitEulerTimeStepper (PGS, restitution 0, contacts proximal within
-///   kRigidProximity) at a fixed step of at most rigid_step. The step is set by the controller,
-///   not by the contacts: the stepper evaluates the torque once per step, and the loop through
-///   the light free foot (when it lifts at the impact) diverges at 4e-5 s (measured: the paper
-///   design hops and tumbles at 1e-3, 1e-4 and 4e-5 s, is lifted at 2e-5 s and 1e-5 s, whose
-///   foot lift and slip differ by 0.6 µm and 0.3 µm). ForwardModel::calcFreeFootStepBound()
-///   gives the bound, 2.5e-5 s for data/hrp2_box.toml and 2e-9 s for the light limbs' 0.28 g
-///   foot; a run whose foot leaves the floor with its step above the bound stops (NumericalError).
+///   kRigidProximity) at one of two steps. The step is set by the controller, not by the
+///   contacts: the stepper evaluates the torque once per step. While the foot is free (a contact
+///   of heel or toe released or sliding) the loop through the light foot diverges at 4e-5 s
+///   (measured: the paper design hops and tumbles at 1e-3, 1e-4 and 4e-5 s, is lifted at 2e-5 s
+///   and 1e-5 s); ForwardModel::calcFreeFootStepBound() gives that bound, 2.5e-5 s for
+///   data/hrp2_box.toml and 2e-9 s for the light limbs' 0.28 g foot, and rigid_step must stay
+///   below it: a run whose foot leaves the floor with rigid_step above the bound stops
+///   (NumericalError). While heel and toe are both pressed and sticking, the controller's
+///   fixed-foot model is the robot's and one explicit step is stable below about 2 / k_d
+///   (33 ms at k_d = 60 /s): there the stepper takes rigid_held_step (1 ms, one sample spacing),
+///   or rigid_box_step (0.5 ms) while the box also rests on the floor: the box's creep before
+///   the impact is first order in that step (measured 0.29 / 0.16 / 0.08 / 0.04 mm at 1, 0.5,
+///   0.25, 0.125 ms; 6.5 µm at 20 µs), and 0.5 ms keeps step halving within a tenth of its
+///   1 mm threshold. It returns to a held step only after the foot has held, and no contact
+///   changed state, for kRigidHeldDwell; the lock restarts that wait. Halving every step moves
+///   the default design's foot lift and slip by < 10 µm (tests).
 
 #include "model/closed_form.h"
 #include "model/scenario.h"
@@ -40,12 +49,19 @@ constexpr double kRigidPgsTol = 1e-9;
 /// PGS sweeps per solve allowed to the rigid stepper (ForwardResult::impulse_solver_failures
 /// counts the solves that stop here).
 constexpr int kRigidPgsIterations = 1000;
+/// How long the heel and the toe must have held, and every contact kept its state, before the
+/// rigid stepper takes its held step again [s]: a contact that just landed or stopped sliding
+/// may bounce or slip once more, and the free-foot step must see that through; the lock impact
+/// (every joint's rate jumps, the box leaves the floor) restarts the wait.
+constexpr double kRigidHeldDwell = 0.01;
 
 /// How simulateForward() runs the lift.
 struct ForwardOptions {
   ContactModel contact = ContactModel::compliant;  ///< floor contact and arm lock model
   double dt = 1e-3;       ///< sample spacing [s]
-  double rigid_step = 2e-5; ///< the stepper's largest step (rigid) [s]; each sample spacing takes ⌈dt / rigid_step⌉ equal steps
+  double rigid_step = 2e-5; ///< rigid: the free-foot step [s], below ForwardResult::rigid_step_bound; a sample spacing takes ⌈dt / rigid_step⌉ equal steps
+  double rigid_held_step = 1e-3; ///< rigid: the held step [s], taken while heel and toe stick and the box is off the floor (see simulateForward()); a sample spacing takes ⌈dt / rigid_held_step⌉ equal steps
+  double rigid_box_step = 5e-4;  ///< rigid: the held step while a box corner is also on the floor [s]
   double hold = 1.0;      ///< hold after the plan ends [s]
   bool controller = true; ///< false: zero torques (passive tests)
   double t_stop = 1e9;    ///< stop the run here if it comes before the end of the hold [s] (shortened runs)
@@ -57,7 +73,8 @@ struct ForwardOptions {
 /// @param options contact model, sample spacing, hold and stop time.
 /// @return the samples, the measures and the outcome classes.
 /// @throws InputError as simulateWholeMotion, when the scenario has no [legs], [torso] and
-///         [arms], for dt outside (0, 0.01] s, or (rigid) for a rigid_step that is not positive.
+///         [arms], for dt outside (0, 0.01] s, or (rigid) for a rigid_step that is not positive
+///         or a rigid_held_step or rigid_box_step below it.
 /// @throws NumericalError (rigid) when the foot leaves the floor while rigid_step exceeds
 ///         ForwardResult::rigid_step_bound, or when the lock impact's PGS solve does not converge.
 /// @throws std::runtime_error when the compliant integrator stops before the end.

@@ -18,9 +18,18 @@ StdoutSilencer::StdoutSilencer() {
   // A failed C++ stream formats nothing: the library's `cout << Vector` lines cost no time.
   saved_state_ = std::cout.rdstate();
   std::cout.setstate(std::ios::badbit);
+#if defined(__GLIBC__)
+  // glibc's printf family returns EOF on a wide-oriented stream before formatting anything: the
+  // library's printf lines then cost no time either.
+  saved_mode_ = stdout->_mode;
+  stdout->_mode = 1;
+#endif
 }
 
 StdoutSilencer::~StdoutSilencer() {
+#if defined(__GLIBC__)
+  stdout->_mode = saved_mode_;
+#endif
   std::cout.clear(saved_state_);
   std::cout.flush();
   std::fflush(stdout);

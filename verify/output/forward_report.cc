@@ -74,6 +74,7 @@ nlohmann::json summarize(const ForwardResult& r) {
       {"t_end", r.t_end},
       {"dt", r.dt},
       {"steps", r.steps},
+      {"held_steps", r.held_steps},
       {"impulse_solver_failures", r.impulse_solver_failures},
       {"rigid_step_bound", r.rigid_step_bound},
       {"mean_step", r.step},
