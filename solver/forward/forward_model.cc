@@ -519,48 +519,60 @@ std::array<ContactForce2, kNumContacts> ForwardModel::getCompliantForces(const S
   return f;
 }
 
-std::array<ContactForce2, kNumContacts> ForwardModel::calcRigidForces(const SimTK::State& s0, const SimTK::Vector& u1, double h,
-                                                                      double contact_tol) const {
+ForwardModel::RigidStepStart ForwardModel::calcRigidStepStart(const SimTK::State& s0, double contact_tol) const {
   system_.realize(s0, SimTK::Stage::Dynamics);
-  const SimTK::Vector udot = (u1 - s0.getU()) / h;
-  SimTK::Vector residual;
-  matter_.calcResidualForceIgnoringConstraints(s0, system_.getMobilityForces(s0, SimTK::Stage::Dynamics),
-                                               system_.getRigidBodyForces(s0, SimTK::Stage::Dynamics), udot, residual);
+  RigidStepStart r;
   const int n = s0.getNU();
+  matter_.calcM(s0, r.M);
+  r.u0 = s0.getU();
+  // The residual is linear in u̇: M u̇ + (c − f_applied); its value at u̇ = 0 is the bias.
+  matter_.calcResidualForceIgnoringConstraints(s0, system_.getMobilityForces(s0, SimTK::Stage::Dynamics),
+                                               system_.getRigidBodyForces(s0, SimTK::Stage::Dynamics),
+                                               SimTK::Vector(n, 0.0), r.bias);
   const auto height = calcContactHeights(s0);
-  std::vector<Eigen::VectorXd> cols;
-  std::vector<int> owner;  // contact index * 2 + (0 normal, 1 tangent); −1 a lock
+  std::vector<SimTK::Vector> cols;
   for (int i = 0; i < kNumContacts; ++i) {
     if (height[i] > contact_tol) continue;
     SimTK::Matrix JS;
     matter_.calcStationJacobian(s0, contactBody(i).getMobilizedBodyIndex(), station_[i], JS);
     for (int dir : {1, 0}) {
-      Eigen::VectorXd c(n);
+      SimTK::Vector c(n);
       for (int j = 0; j < n; ++j) c[j] = JS(dir, j);
       cols.push_back(c);
-      owner.push_back(2 * i + (dir == 1 ? 0 : 1));
+      r.owner.push_back(2 * i + (dir == 1 ? 0 : 1));
     }
   }
   if (isLocked(s0)) {
     for (int k = 3; k < 6; ++k) {
       SimTK::Vector e(n, 0.0);
       joint(k).updOneFromUPartition(s0, 0, e) = 1;
-      Eigen::VectorXd c(n);
-      for (int j = 0; j < n; ++j) c[j] = e[j];
-      cols.push_back(c);
-      owner.push_back(-1);
+      cols.push_back(e);
+      r.owner.push_back(-1);
     }
   }
+  r.A.resize(n, static_cast<int>(cols.size()));
+  for (std::size_t k = 0; k < cols.size(); ++k) r.A(static_cast<int>(k)) = cols[k];
+  return r;
+}
+
+std::array<ContactForce2, kNumContacts> ForwardModel::calcRigidForces(const RigidStepStart& start, const SimTK::Vector& u1,
+                                                                      double h) const {
   std::array<ContactForce2, kNumContacts> f{};
-  if (cols.empty()) return f;
-  Eigen::MatrixXd A(n, static_cast<Eigen::Index>(cols.size()));
-  for (std::size_t k = 0; k < cols.size(); ++k) A.col(static_cast<Eigen::Index>(k)) = cols[k];
+  const int n = start.M.nrow(), m = start.A.ncol();
+  if (m == 0) return f;
+  const SimTK::Vector udot = (u1 - start.u0) / h;
+  const SimTK::Vector residual = start.M * udot + start.bias;
+  Eigen::MatrixXd A(n, m);
   Eigen::VectorXd b(n);
-  for (int j = 0; j < n; ++j) b[j] = residual[j];
+  for (int j = 0; j < n; ++j) {
+    b[j] = residual[j];
+    for (int k = 0; k < m; ++k) A(j, k) = start.A(j, k);
+  }
   const Eigen::VectorXd lam = A.completeOrthogonalDecomposition().solve(b);
-  for (std::size_t k = 0; k < cols.size(); ++k) {
-    if (owner[k] < 0) continue;
-    (owner[k] % 2 == 0 ? f[owner[k] / 2].normal : f[owner[k] / 2].friction) = lam[static_cast<Eigen::Index>(k)];
+  for (int k = 0; k < m; ++k) {
+    const int o = start.owner[static_cast<std::size_t>(k)];
+    if (o < 0) continue;
+    (o % 2 == 0 ? f[o / 2].normal : f[o / 2].friction) = lam[k];
   }
   return f;
 }

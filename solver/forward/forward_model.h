@@ -214,18 +214,31 @@ class ForwardModel {
   /// @param s the state.
   /// @return the floor's force on each body in ContactPoint order [N]; zeros without compliant contacts.
   std::array<ContactForce2, kNumContacts> getCompliantForces(const SimTK::State& s) const;
+  /// What calcRigidForces() needs of the state at the start of a step, taken before the step
+  /// so that the state need not be copied: \f$M\f$, \f$u_0\f$, the bias
+  /// \f$c - f_{applied}\f$, and the force directions of the contacts within `contact_tol` and of
+  /// the locks.
+  struct RigidStepStart {
+    SimTK::Matrix M;          ///< mass matrix at the start [kg, kg m, kg m²]
+    SimTK::Vector u0;         ///< generalized speeds at the start
+    SimTK::Vector bias;       ///< \f$c - f_{applied}\f$: the residual force at \f$\dot u = 0\f$
+    SimTK::Matrix A;          ///< one column per unknown force: \f$J_i^T\f$ rows normal, tangent; the locks' unit columns
+    std::vector<int> owner;   ///< per column: contact index × 2 + (0 normal, 1 tangent); −1 a lock
+  };
+  /// @param s0 the state at the start of the step; realized through Stage::Dynamics here.
+  /// @param contact_tol a contact point at most this high above the floor may carry force [m].
+  /// @return the start of the step for calcRigidForces().
+  RigidStepStart calcRigidStepStart(const SimTK::State& s0, double contact_tol) const;
   /// Floor forces inferred over one rigid step from u₀ to u₁ (duration h): the least-squares,
   /// minimum-norm split of \f$M\dot u + c - f_{applied} = \sum_i J_i^T f_i + G_{lock}^T\lambda\f$
-  /// over the contacts within `contact_tol` (with a statically indeterminate loop, foot and
-  /// box both down, the split is the minimum-norm one).
-  /// @param s0 the state at the start of the step; realized through Stage::Dynamics here.
+  /// over the contacts within the start's `contact_tol` (with a statically indeterminate loop,
+  /// foot and box both down, the split is the minimum-norm one).
+  /// @param start calcRigidStepStart() of the state at the start of the step.
   /// @param u1 the generalized speeds at the end of the step.
   /// @param h the step's duration [s].
-  /// @param contact_tol a contact point at most this high above the floor may carry force [m].
   /// @return the floor's force on each body in ContactPoint order [N].
-  std::array<ContactForce2, kNumContacts> calcRigidForces(const SimTK::State& s0,
-                                                          const SimTK::Vector& u1, double h,
-                                                          double contact_tol) const;
+  std::array<ContactForce2, kNumContacts> calcRigidForces(const RigidStepStart& start, const SimTK::Vector& u1,
+                                                          double h) const;
 
   /// Foot pose in Σ: its frame origin B on the sole and its pitch.
   /// @param s a state realized through Stage::Position or later.

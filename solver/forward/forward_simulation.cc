@@ -261,7 +261,7 @@ ForwardResult simulateForward(const Scenario& s_in, DesignMode mode, const Forwa
     // rocking mode, whose inertia is tiny against the fixed-base model's, is unstable.
     std::array<ContactForce2, kNumContacts> f{};
     if (rigid) {
-      const SimTK::State s0 = st;
+      const ForwardModel::RigidStepStart s0 = model.calcRigidStepStart(st, kContactTol);
       const bool held = held_for >= kRigidHeldDwell - 1e-12;
       const double h = !held ? o.rigid_step : was_down[kBoxNear] || was_down[kBoxFar] ? o.rigid_box_step : o.rigid_held_step;
       const int n = std::max(1, static_cast<int>(std::ceil((tn - t) / h - 1e-9)));
@@ -275,7 +275,7 @@ ForwardResult simulateForward(const Scenario& s_in, DesignMode mode, const Forwa
       }
       r.steps += n;
       if (held) r.held_steps += n;
-      f = model.calcRigidForces(s0, stepper->getState().getU(), tn - t, kContactTol);
+      f = model.calcRigidForces(s0, stepper->getState().getU(), tn - t);
       updateHeld(stepper->getState(), f, tn - t);
     } else {
       // After a reinitialize the first call only reports the start of a continuous interval.
