@@ -72,7 +72,7 @@ struct ForwardResult {
   ContactModel contact;  ///< the contact model of the run
   DesignMode mode;       ///< the design mode of the plan
   double dt;           ///< sample spacing [s]
-  double step;         ///< rigid: the stepper's step; compliant: the integrator's accuracy-controlled steps' mean [s]
+  double step;         ///< the mean step [s]: rigid, of the adaptive stepper (ForwardOptions); compliant, of the integrator's accuracy-controlled steps
   int steps = 0;       ///< integrator or stepper steps
   int held_steps = 0;  ///< rigid: the steps taken at ForwardOptions::rigid_held_step; compliant: 0
   double rigid_step_bound = 0;  ///< rigid: ForwardModel::calcFreeFootStepBound() before and after the lock, the smaller [s]; compliant: 0
