@@ -1,0 +1,218 @@
+#!/usr/bin/env python3
+"""`dynlift serve`'s page in a real browser: headless Chromium over the DevTools protocol.
+
+Starts `dynlift serve --port 0`, reads its URL, loads the page and checks:
+- moving the object-mass slider shows the L_B that `dynlift design --json --set object.mass=V` prints;
+- the lift animation advances frames when played;
+- an exercise answered right and wrong: the page says which;
+- no console error, no exception, no CSP violation;
+- a screenshot that is not blank;
+- no request outside the server's origin (Network events);
+and prints the slider-to-redrawn time (a measurement, not asserted).
+
+Usage: serve_page_test.py DYNLIFT [--screenshot FILE.png] [--url URL (a running server)]
+Exit status 0 when every check passes, 1 otherwise, 77 (skipped) without Chromium.
+"""
+
+import argparse
+import json
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import time
+import urllib.parse
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import cdp  # noqa: E402
+import png_check  # noqa: E402
+
+failures = []
+
+
+def check(ok, what):
+    print(("ok    " if ok else "FAIL  ") + what, flush=True)
+    if not ok:
+        failures.append(what)
+
+
+def start_server(dynlift):
+    proc = subprocess.Popen([dynlift, "serve", "--port", "0"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True)
+    deadline = time.monotonic() + 15
+    while time.monotonic() < deadline:
+        line = proc.stdout.readline()
+        if not line:
+            break
+        m = re.search(r"http://[0-9.:\[\]a-z]+/?", line)
+        if m:
+            return proc, m.group(0).rstrip("/")
+    proc.kill()
+    raise SystemExit("dynlift serve printed no URL: " + proc.stderr.read())
+
+
+def design_L_B(dynlift, mass):
+    out = subprocess.run([dynlift, "design", "--json", "--set", "object.mass=%s" % mass], capture_output=True,
+                         text=True, check=True).stdout
+    return json.loads(out)["L_B"]
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("dynlift")
+    ap.add_argument("--screenshot", help="also write a full-size screenshot of the page here (the README's)")
+    ap.add_argument("--url", help="use this running server instead of starting one")
+    args = ap.parse_args()
+    chromium = cdp.find_chromium()
+    if not chromium:
+        print("chromium is not installed: `bash scripts/test.sh` installs the Debian package chromium")
+        return 77
+    server = None
+    if args.url:
+        url = args.url.rstrip("/")
+    else:
+        server, url = start_server(args.dynlift)
+    origin = urllib.parse.urlsplit(url)
+    browser = cdp.Browser(chromium, window=(1280, 1000))
+    try:
+        browser.attach_page()
+        browser.send("Page.navigate", {"url": url + "/"})
+        browser.wait_for("window.dynliftPage && dynliftPage.generation >= 1", timeout=20)
+        check(True, "the page loads and draws its first scenario")
+
+        # The object-mass slider: the shown L_B is the CLI's.
+        moved = browser.evaluate("""(() => {
+            const s = document.querySelector('input[type=range][data-key="object.mass"]');
+            const g = dynliftPage.generation;
+            s.value = String(Number(s.value) + 1.5);
+            s.dispatchEvent(new Event('input', {bubbles: true}));
+            return {value: s.value, generation: g};
+        })()""")
+        browser.wait_for("dynliftPage.generation > %d && !document.body.classList.contains('computing')"
+                         % moved["generation"], timeout=10)
+        shown = browser.evaluate("document.getElementById('L_B').dataset.value")
+        expected = design_L_B(args.dynlift, moved["value"])
+        check(float(shown) == expected,
+              "object.mass = %s: the page shows L_B = %s, `dynlift design --json` says %r" % (moved["value"], shown,
+                                                                                            expected))
+        times = []
+        for v in ("5", "6", "7", "4.5", "5.5"):
+            g = browser.evaluate("""(() => {
+                const s = document.querySelector('input[type=range][data-key="object.mass"]');
+                const g = dynliftPage.generation;
+                s.value = '%s';
+                s.dispatchEvent(new Event('input', {bubbles: true}));
+                return g; })()""" % v)
+            browser.wait_for("dynliftPage.generation > %d" % g, timeout=10)
+            times.append(browser.evaluate("dynliftPage.lastRedrawMs"))
+            time.sleep(0.15)
+        times.sort()
+        print("measured: slider-to-redrawn time (design + verify + simulate, charts and animation redrawn): "
+              "median %.1f ms, max %.1f ms over %d moves (target <= 150 ms)" % (times[len(times) // 2], times[-1],
+                                                                              len(times)), flush=True)
+        shown = browser.evaluate("document.getElementById('L_B').dataset.value")
+        check(float(shown) == design_L_B(args.dynlift, "5.5"), "after five more moves the page shows mass 5.5's L_B")
+
+        # The animation: frames advance when it plays.
+        before = browser.evaluate("({frame: dynliftPage.anim.frame, drawn: dynliftPage.anim.framesDrawn})")
+        browser.evaluate("document.querySelector('.lift-play').click()")
+        time.sleep(0.8)
+        after = browser.evaluate("({frame: dynliftPage.anim.frame, drawn: dynliftPage.anim.framesDrawn, "
+                                 "playing: dynliftPage.anim.playing})")
+        check(after["drawn"] > before["drawn"] + 5 and after["frame"] != before["frame"],
+              "the animation advances: frame %d -> %d, %d frames drawn" % (before["frame"], after["frame"],
+                                                                           after["drawn"] - before["drawn"]))
+        # The drawn hand is at the box's grasp point: forward kinematics from q1..q7 and the
+        # link lengths agrees with the simulation's own object point.
+        gap = browser.evaluate("""(() => { const a = dynliftPage.anim; let m = 0;
+            a.samples.forEach((s, i) => { const h = a.poses[i].hand;
+              m = Math.max(m, Math.hypot(h[0] - s.object_x, h[1] - s.object_z)); }); return m; })()""")
+        check(gap < 1e-6, "the animation's hand (forward kinematics) is at the simulated grasp point: %.2g m" % gap)
+
+        # An exercise, answered right and wrong: the page says which.
+        browser.wait_for("document.querySelectorAll('.exercise').length > 0", timeout=10)
+        questions = browser.evaluate("[...document.querySelectorAll('.exercise')].map(e => "
+                                     "({id: e.dataset.id, text: e.querySelector('.question').textContent}))")
+        target = next((q for q in questions if "r_BF" in q["text"].replace("{", "").replace("}", "")
+                       and re.search(r"φ = ([0-9.]+)", q["text"])), None)
+        check(target is not None, "the |r_BF| exercise is on the page (%d exercises)" % len(questions))
+        if target:
+            phi = re.search(r"φ = ([0-9.]+)", target["text"]).group(1)
+            out = subprocess.run([args.dynlift, "design", "--json", "--set", "impact.lift_angle_deg=" + phi],
+                                 capture_output=True, text=True, check=True).stdout
+            right = json.loads(out)["r_BF"]
+            for answer, word in ((right, "Right"), (right * 1.2 + 0.05, "Wrong")):
+                said = browser.evaluate("""(async () => {
+                    const e = document.querySelector('.exercise[data-id="%s"]');
+                    const r = e.querySelector('.result');
+                    r.textContent = '';
+                    e.querySelector('input').value = '%r';
+                    e.querySelector('button').click();
+                    for (let i = 0; i < 200 && (r.textContent === '' || r.textContent.startsWith('checking')); ++i)
+                      await new Promise(res => setTimeout(res, 25));
+                    return r.textContent; })()""" % (target["id"], answer), await_promise=True)
+                check(said.startswith(word), "exercise %s answered %.6g: the page says %r" % (target["id"], answer, said))
+
+        # Bad input: a 400 is shown and the last good view stays.
+        g = browser.evaluate("dynliftPage.generation")
+        browser.evaluate("""(() => { const n = document.querySelector('input[type=number][data-key="object.mass"]');
+            n.value = '-3'; n.dispatchEvent(new Event('change', {bubbles: true})); })()""")
+        msg = browser.wait_for("document.getElementById('status').classList.contains('error') && "
+                               "document.getElementById('status').textContent", timeout=10)
+        check("object.mass" in msg and browser.evaluate("dynliftPage.generation") == g,
+              "a rejected mass is shown (%r) and the last good view stays" % msg)
+
+        # The screenshot is not blank (decoded at half size: the pure-Python decoder is slow).
+        work = tempfile.mkdtemp(prefix="dynlift-shot-")
+        shot = os.path.join(work, "page.png")
+        data = browser.send("Page.captureScreenshot", {"format": "png", "clip": {
+            "x": 0, "y": 0, "width": 1280, "height": 1000, "scale": 0.5}})["data"]
+        import base64
+        with open(shot, "wb") as f:
+            f.write(base64.b64decode(data))
+        w, h, colours, coloured = png_check.colour_stats(shot)
+        check(w == 640 and h == 500 and colours > 50 and coloured > 0.002,
+              "the screenshot is drawn: %dx%d, %d colours, %.1f%% coloured" % (w, h, colours, 100 * coloured))
+        if args.screenshot:
+            browser.evaluate("(() => { const s = document.querySelector('.lift-scrubber'); "
+                             "dynliftPage.anim.pause(); dynliftPage.anim.seek(Math.round(0.45 * s.max)); })()")
+            browser.screenshot(args.screenshot)
+            print("wrote " + args.screenshot)
+
+        # No console error, no exception, no CSP violation.
+        errors = [e["params"]["entry"]["text"] for e in browser.events_of("Log.entryAdded")
+                  if e["params"]["entry"]["level"] == "error"
+                  and not e["params"]["entry"].get("url", "").endswith("/api/design")  # the rejected mass above
+                  and "400" not in e["params"]["entry"]["text"]]
+        errors += [json.dumps(e["params"]["args"])[:300] for e in browser.events_of("Runtime.consoleAPICalled")
+                   if e["params"]["type"] in ("error", "assert")]
+        errors += [e["params"]["exceptionDetails"].get("text", "") + " " +
+                   json.dumps(e["params"]["exceptionDetails"].get("exception", {}))[:300]
+                   for e in browser.events_of("Runtime.exceptionThrown")]
+        check(not errors, "no console errors" + ("" if not errors else ": " + " | ".join(errors)))
+
+        # Every request the page made went to the server.
+        urls = [e["params"]["request"]["url"] for e in browser.events_of("Network.requestWillBeSent")]
+        outside = [u for u in urls if urllib.parse.urlsplit(u)[:2] != origin[:2]]
+        check(urls and not outside, "%d requests, none outside %s://%s%s" % (
+            len(urls), origin.scheme, origin.netloc, "" if not outside else ": " + ", ".join(outside[:5])))
+    except cdp.CdpError as e:
+        check(False, "browser: %s" % e)
+        for ev in browser.events:  # what the page said before it failed
+            if ev.get("method") in ("Log.entryAdded", "Runtime.exceptionThrown", "Runtime.consoleAPICalled"):
+                print("      " + json.dumps(ev["params"])[:400])
+    finally:
+        browser.close()
+        if server:
+            server.terminate()
+            try:
+                server.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                server.kill()
+    print("%d failure(s)" % len(failures))
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
