@@ -66,3 +66,15 @@ dynlift_test(forward_claims_test dynlift_forward)
 # sections, its residual tables fold, and its exercises are dynlift's computations.
 dynlift_test(textbook_test dynlift_report)
 add_dependencies(textbook_test dynlift)
+# The report's lift animation: the serve page's script, with the simulation's samples inline.
+dynlift_test(lift_animation_test dynlift_report nlohmann_json::nlohmann_json)
+# `dynlift serve`'s page and report.html's animation in headless Chromium, driven over the
+# DevTools protocol by a client of Python's standard library (tests/browser/cdp.py).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME browser.serve_page
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/browser/serve_page_test.py $<TARGET_FILE:dynlift>)
+add_test(NAME browser.report_animation
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/browser/serve_page_test.py $<TARGET_FILE:dynlift>
+                 --report)
+set_tests_properties(browser.serve_page browser.report_animation PROPERTIES LABELS slow TIMEOUT 120
+                     SKIP_RETURN_CODE 77)

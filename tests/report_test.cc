@@ -235,8 +235,16 @@ void ReportCommand::HtmlIsSelfContained() {
     images += r.rfind("data:image/svg+xml;base64,", 0) == 0;
   }
   EXPECT_GE(images, static_cast<int>(studyFigureNames().size()));
-  for (const char* s : {"<link", "<script", "@import", "http://", "https://", "file:"})
+  for (const char* s : {"<link", "@import", "http://", "https://", "file:"})
     EXPECT_EQ(html.find(s), std::string::npos) << s;
+  // Its only scripts are inline: the lift animation and its data (no src=, checked above).
+  int scripts = 0;
+  for (std::size_t p = html.find("<script"); p != std::string::npos; p = html.find("<script", p + 1)) {
+    const std::string tag = html.substr(p, html.find('>', p) - p);
+    EXPECT_TRUE(tag == "<script" || tag == "<script type=\"application/json\" id=\"lift-data\"") << tag;
+    ++scripts;
+  }
+  EXPECT_EQ(scripts, 2);
   // The inlined SVGs are well-formed and reference nothing outside themselves either.
   int parsed = 0;
   for (const std::string& b64 : inlineSvgs(html)) {

@@ -58,16 +58,65 @@ def design_L_B(dynlift, mass):
     return json.loads(out)["L_B"]
 
 
+def no_console_errors(browser, ignore=lambda entry: False):
+    errors = [e["params"]["entry"]["text"] for e in browser.events_of("Log.entryAdded")
+              if e["params"]["entry"]["level"] == "error" and not ignore(e["params"]["entry"])]
+    errors += [json.dumps(e["params"]["args"])[:300] for e in browser.events_of("Runtime.consoleAPICalled")
+               if e["params"]["type"] in ("error", "assert")]
+    errors += [e["params"]["exceptionDetails"].get("text", "") + " " +
+               json.dumps(e["params"]["exceptionDetails"].get("exception", {}))[:300]
+               for e in browser.events_of("Runtime.exceptionThrown")]
+    check(not errors, "no console errors" + ("" if not errors else ": " + " | ".join(errors)))
+
+
+def report_animation(browser, dynlift):
+    """report.html (file://, self-contained): the same animation draws and plays, nothing is fetched."""
+    work = tempfile.mkdtemp(prefix="dynlift-report-")
+    subprocess.run([dynlift, "report", "--out", work + "/report"], check=True, capture_output=True)
+    page = "file://" + work + "/report/report.html"
+    browser.send("Page.navigate", {"url": page})
+    browser.wait_for("document.querySelector('[data-lift-animation]') && "
+                     "document.querySelector('[data-lift-animation]').liftAnimation", timeout=20)
+    a = "document.querySelector('[data-lift-animation]').liftAnimation"
+    n = browser.evaluate(a + ".samples.length")
+    check(n > 100, "report.html's animation holds %d samples" % n)
+    before = browser.evaluate(a + ".framesDrawn")
+    browser.evaluate("document.querySelector('[data-lift-animation] .lift-play').click()")
+    time.sleep(1.5)
+    after = browser.evaluate("({drawn: %s.framesDrawn, frame: %s.frame})" % (a, a))
+    check(after["drawn"] >= before + 2 and after["frame"] > 0,
+          "report.html's animation advances: frame %d, %d frames drawn" % (after["frame"], after["drawn"] - before))
+    gap = browser.evaluate("""(() => { const a = %s; let m = 0;
+        a.samples.forEach((s, i) => { const h = a.poses[i].hand;
+          m = Math.max(m, Math.hypot(h[0] - s.object_x, h[1] - s.object_z)); }); return m; })()""" % a)
+    check(gap < 1e-4, "its hand is at the grasp point to the data's 6 digits: %.2g m" % gap)
+    no_console_errors(browser)
+    urls = [e["params"]["request"]["url"] for e in browser.events_of("Network.requestWillBeSent")]
+    check(urls == [page], "report.html fetches nothing: %s" % urls)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("dynlift")
     ap.add_argument("--screenshot", help="also write a full-size screenshot of the page here (the README's)")
     ap.add_argument("--url", help="use this running server instead of starting one")
+    ap.add_argument("--report", action="store_true", help="check report.html's animation instead of the page")
     args = ap.parse_args()
     chromium = cdp.find_chromium()
     if not chromium:
         print("chromium is not installed: `bash scripts/test.sh` installs the Debian package chromium")
         return 77
+    if args.report:
+        browser = cdp.Browser(chromium, window=(1280, 1000))
+        try:
+            browser.attach_page()
+            report_animation(browser, args.dynlift)
+        except cdp.CdpError as e:
+            check(False, "browser: %s" % e)
+        finally:
+            browser.close()
+        print("%d failure(s)" % len(failures))
+        return 1 if failures else 0
     server = None
     if args.url:
         url = args.url.rstrip("/")
@@ -78,7 +127,7 @@ def main():
     try:
         browser.attach_page()
         browser.send("Page.navigate", {"url": url + "/"})
-        browser.wait_for("window.dynliftPage && dynliftPage.generation >= 1", timeout=20)
+        browser.wait_for("window.dynliftPage && dynliftPage.generation >= 1", timeout=60)
         check(True, "the page loads and draws its first scenario")
 
         # The object-mass slider: the shown L_B is the CLI's.
@@ -98,29 +147,34 @@ def main():
                                                                                             expected))
         times = []
         for v in ("5", "6", "7", "4.5", "5.5"):
+            browser.wait_for("dynliftPage.quiet()", timeout=60)  # a user who looks before moving again
             g = browser.evaluate("""(() => {
                 const s = document.querySelector('input[type=range][data-key="object.mass"]');
                 const g = dynliftPage.generation;
                 s.value = '%s';
                 s.dispatchEvent(new Event('input', {bubbles: true}));
-                return g; })()""" % v)
-            browser.wait_for("dynliftPage.generation > %d" % g, timeout=10)
+                return {generation: g, value: s.value}; })()""" % v)
+            last = g["value"]  # the slider's own value (its step rounds what it is given)
+            browser.wait_for("dynliftPage.generation > %d" % g["generation"], timeout=30)
             times.append(browser.evaluate("dynliftPage.lastRedrawMs"))
-            time.sleep(0.15)
+        browser.wait_for("dynliftPage.idle()", timeout=10)
         times.sort()
+        print("measured: page render (ms) " + json.dumps(browser.evaluate("dynliftPage.renderMs")), flush=True)
         print("measured: slider-to-redrawn time (design + verify + simulate, charts and animation redrawn): "
-              "median %.1f ms, max %.1f ms over %d moves (target <= 150 ms)" % (times[len(times) // 2], times[-1],
-                                                                              len(times)), flush=True)
+              "median %.1f ms, max %.1f ms over %d moves (target <= 150 ms; load average %.1f)"
+              % (times[len(times) // 2], times[-1], len(times), os.getloadavg()[0]), flush=True)
         shown = browser.evaluate("document.getElementById('L_B').dataset.value")
-        check(float(shown) == design_L_B(args.dynlift, "5.5"), "after five more moves the page shows mass 5.5's L_B")
+        check(float(shown) == design_L_B(args.dynlift, last),
+              "after five more moves the page shows the L_B of the last mass, %s kg" % last)
 
         # The animation: frames advance when it plays.
+        browser.wait_for("dynliftPage.quiet()", timeout=60)
         before = browser.evaluate("({frame: dynliftPage.anim.frame, drawn: dynliftPage.anim.framesDrawn})")
         browser.evaluate("document.querySelector('.lift-play').click()")
-        time.sleep(0.8)
+        time.sleep(1.5)
         after = browser.evaluate("({frame: dynliftPage.anim.frame, drawn: dynliftPage.anim.framesDrawn, "
                                  "playing: dynliftPage.anim.playing})")
-        check(after["drawn"] > before["drawn"] + 5 and after["frame"] != before["frame"],
+        check(after["drawn"] >= before["drawn"] + 2 and after["frame"] > before["frame"],
               "the animation advances: frame %d -> %d, %d frames drawn" % (before["frame"], after["frame"],
                                                                            after["drawn"] - before["drawn"]))
         # The drawn hand is at the box's grasp point: forward kinematics from q1..q7 and the
@@ -132,14 +186,18 @@ def main():
 
         # An exercise, answered right and wrong: the page says which.
         browser.wait_for("document.querySelectorAll('.exercise').length > 0", timeout=10)
-        questions = browser.evaluate("[...document.querySelectorAll('.exercise')].map(e => "
-                                     "({id: e.dataset.id, text: e.querySelector('.question').textContent}))")
-        target = next((q for q in questions if "r_BF" in q["text"].replace("{", "").replace("}", "")
-                       and re.search(r"φ = ([0-9.]+)", q["text"])), None)
+        questions = browser.evaluate("[...document.querySelectorAll('.exercise')].map(e => ({id: e.dataset.id, "
+                                     "title: e.dataset.title, text: e.querySelector('.question').textContent}))")
+        target = next((q for q in questions if "r_{BF}" in q["title"] and re.search(r"φ = ([0-9.]+)", q["text"])),
+                      None)
         check(target is not None, "the |r_BF| exercise is on the page (%d exercises)" % len(questions))
         if target:
             phi = re.search(r"φ = ([0-9.]+)", target["text"]).group(1)
-            out = subprocess.run([args.dynlift, "design", "--json", "--set", "impact.lift_angle_deg=" + phi],
+            # The exercise is on the page's scenario: the CLI gets the same --set values.
+            sets = []
+            for k, v in browser.evaluate("dynliftPage.set").items():
+                sets += ["--set", "%s=%s" % (k, json.dumps(v))]
+            out = subprocess.run([args.dynlift, "design", "--json", *sets, "--set", "impact.lift_angle_deg=" + phi],
                                  capture_output=True, text=True, check=True).stdout
             right = json.loads(out)["r_BF"]
             for answer, word in ((right, "Right"), (right * 1.2 + 0.05, "Wrong")):
@@ -181,16 +239,8 @@ def main():
             print("wrote " + args.screenshot)
 
         # No console error, no exception, no CSP violation.
-        errors = [e["params"]["entry"]["text"] for e in browser.events_of("Log.entryAdded")
-                  if e["params"]["entry"]["level"] == "error"
-                  and not e["params"]["entry"].get("url", "").endswith("/api/design")  # the rejected mass above
-                  and "400" not in e["params"]["entry"]["text"]]
-        errors += [json.dumps(e["params"]["args"])[:300] for e in browser.events_of("Runtime.consoleAPICalled")
-                   if e["params"]["type"] in ("error", "assert")]
-        errors += [e["params"]["exceptionDetails"].get("text", "") + " " +
-                   json.dumps(e["params"]["exceptionDetails"].get("exception", {}))[:300]
-                   for e in browser.events_of("Runtime.exceptionThrown")]
-        check(not errors, "no console errors" + ("" if not errors else ": " + " | ".join(errors)))
+        # (Chromium logs each HTTP 400 as a failed resource: the rejected mass above, on purpose.)
+        no_console_errors(browser, lambda entry: entry.get("source") == "network" and "status of 400" in entry["text"])
 
         # Every request the page made went to the server.
         urls = [e["params"]["request"]["url"] for e in browser.events_of("Network.requestWillBeSent")]

@@ -2,6 +2,7 @@
 
 #include "verify/report/exercises.h"
 #include "verify/report/glossary.h"
+#include "verify/report/lift_animation.h"
 #include "verify/report/sweep_figures.h"
 #include "verify/studies/sweep.h"
 
@@ -1031,10 +1032,15 @@ aside.keyideas h2{margin-top:.3em;border:none}
 details{margin:.4em 0 1em}
 details>summary{cursor:pointer;color:#1f3b73}
 table.glossary td:first-child{white-space:nowrap}
+.lift-animation{margin:1em 0;padding:.6em;border:1px solid #ddd;background:#fff}
+.lift-canvas{width:100%;height:auto;display:block}
+.lift-controls{display:flex;gap:.5em;align-items:center;margin-top:.3em}
+.lift-scrubber{flex:1}
+.lift-time{font-family:"DejaVu Sans Mono",monospace;min-width:7em}
 @page{margin:18mm 16mm}
 @media print{
   body{max-width:100%;margin:0;padding:0;font-size:10pt}
-  nav{display:none}
+  nav,.lift-controls{display:none}
   figure,table,.formula,aside{break-inside:avoid;page-break-inside:avoid}
   figure img{max-width:100%;max-height:230mm}
   h2,h3{break-after:avoid;page-break-after:avoid}
@@ -1171,6 +1177,11 @@ ReportDocuments formatReport(const Study& st, const std::vector<FigureData>& fig
       doc.figure("glance-fig16", figures[i].title, "The lift of mode " + std::string(toString(st.mode)) +
                                                        " on the articulated model (details in §8).",
                  svgs[i], "figures/" + figures[i].name + ".svg", filesOf(figures[i].name));
+  doc.p("**The lift, animated** (mode " + std::string(toString(st.mode)) + ", the samples of `dynlift simulate`): the "
+        "robot and the box, the ZMP (red) and the foot's CoP (green) on the floor, the floor's force on the foot "
+        "and the hand's force on the box as arrows. Play, pause, drag the time or change the speed; `dynlift serve` "
+        "shows the same animation for any scenario.");
+  doc.rawHtml(formatLiftAnimationHtml(st.scenario, w));
   doc.rawHtml("<nav><ol><li><a href=\"#model\">The model and its conventions</a></li><li><a href=\"#scenario\">The "
               "scenario</a></li><li><a href=\"#equations\">The design, equation by equation</a></li><li><a "
               "href=\"#simplifications\">The three simplifications</a></li><li><a href=\"#exact\">The exact "

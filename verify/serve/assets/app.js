@@ -27,6 +27,8 @@
     lastRedrawMs: null,    // change (input event) to redrawn main views
     changeAt: null,
     anim: null, charts: {}, exercises: [], copnKey: null,
+    idle() { return !running && !timer && !dirty; },  // the shown scenario is the last one asked
+    quiet() { return page.idle() && !slowTimer && !slowAbort; },  // and every slow view is drawn too
   };
   window.dynliftPage = page;
 
@@ -188,19 +190,29 @@
   }
 
   // ------------------------------------------------------------------------------------------
-  // Requests: debounced, the stale one cancelled, 400 shown, 503 retried
+  // Requests. The server has a few workers and finishes a request even when the page stops
+  // waiting for it, so the page keeps it busy with one scenario at a time: a change is
+  // debounced, then design + verify + simulate run together and are drawn; the walk-through
+  // text follows; forward dynamics and the CoPn sweep (the slow ones) start only once the
+  // scenario has stayed put for QUIET_MS, and a newer change cancels them (their replies are
+  // dropped). A stale reply is never drawn over a newer one. 400: the line is shown and the last
+  // good view stays; 503: retried after a pause.
 
-  let timer = null, lastFire = 0, inFlight = null;
+  const TEXT_QUIET_MS = 200;  // the walk-through text (~0.3 s on the server) once the scenario rests
+  const QUIET_MS = 700;       // forward dynamics (~1-2 s) and the CoPn sweep after a longer rest
+  let timer = null, lastFire = 0, running = false, dirty = false, slowTimer = null, slowAbort = null;
 
   function changed() {
     page.changeAt = performance.now();
     history.replaceState(null, "", "#" + encodeHash());
     $("share").href = location.href;
-    // Fire at once when idle (a single change redraws fast); coalesce a drag to one per ~100 ms.
-    const now = performance.now();
+    dirty = true;
+    cancelSlow();
+    // At once when idle (one change redraws fast); a drag is coalesced to one run per ~100 ms.
     clearTimeout(timer);
-    if (!inFlight && now - lastFire > DEBOUNCE_MS) refresh();
-    else timer = setTimeout(refresh, DEBOUNCE_MS);
+    timer = null;
+    if (!running && performance.now() - lastFire > DEBOUNCE_MS) pump();
+    else timer = setTimeout(() => { timer = null; pump(); }, DEBOUNCE_MS);
   }
 
   function status(text, cls) {
@@ -222,7 +234,7 @@
       if (r.status === 503 && attempt < MAX_503_RETRIES) {
         status("The server is busy (503): trying again…", "shed");
         await new Promise((res) => setTimeout(res, RETRY_503_MS * (attempt + 1)));
-        if (signal.aborted) throw new DOMException("aborted", "AbortError");
+        if (signal && signal.aborted) throw new DOMException("aborted", "AbortError");
         continue;
       }
       let j = null;
@@ -235,36 +247,59 @@
 
   function body(extra) { return Object.assign({ mode: page.mode, set: page.set }, extra || {}); }
 
-  async function refresh() {
-    clearTimeout(timer);
-    if (inFlight) inFlight.abort();
-    const ctl = new AbortController();
-    inFlight = ctl;
-    lastFire = performance.now();
-    const changeAt = page.changeAt;
-    status("computing…", "busy");
+  async function pump() {
+    if (running) return;
+    running = true;
     document.body.classList.add("computing");
     try {
-      const b = body();
-      const textP = post("text", b, ctl.signal).catch((e) => e);
-      const [design, verify, simulate] = await Promise.all([
-        post("design", b, ctl.signal), post("verify", b, ctl.signal), post("simulate", b, ctl.signal)]);
-      if (ctl.signal.aborted) return;
-      renderMain(design, verify, simulate);
-      page.generation += 1;
-      if (changeAt !== null) page.lastRedrawMs = performance.now() - changeAt;
-      document.body.dataset.generation = String(page.generation);
-      status("");
-      const text = await textP;
-      if (!ctl.signal.aborted && !(text instanceof Error)) renderText(text);
-      if (!ctl.signal.aborted) { refreshForward(); refreshCopn(design); }
-    } catch (e) {
-      if (e.name === "AbortError") return;
-      // A rejected scenario keeps the last good view: only the status line says why.
-      status(e.message, "error");
+      while (dirty) {
+        dirty = false;
+        lastFire = performance.now();
+        const changeAt = page.changeAt, b = JSON.parse(JSON.stringify(body()));
+        status("computing…", "busy");
+        try {
+          const [design, verify, simulate] = await Promise.all([
+            post("design", b), post("verify", b), post("simulate", b)]);
+          renderMain(design, verify, simulate);
+          page.generation += 1;
+          if (changeAt !== null) page.lastRedrawMs = performance.now() - changeAt;
+          document.body.dataset.generation = String(page.generation);
+          page.shown = b;
+          status("");
+        } catch (e) {
+          // A rejected scenario keeps the last good view: only the status line says why.
+          status(e.message, "error");
+          continue;
+        }
+      }
     } finally {
-      if (inFlight === ctl) inFlight = null;
+      running = false;
       document.body.classList.remove("computing");
+    }
+    if (page.shown) slowTimer = setTimeout(runSlow, TEXT_QUIET_MS);
+  }
+
+  function cancelSlow() {
+    clearTimeout(slowTimer);
+    slowTimer = null;
+    if (slowAbort) slowAbort.abort();
+    slowAbort = null;
+  }
+
+  async function runSlow() {
+    slowTimer = null;
+    const ctl = new AbortController();
+    slowAbort = ctl;
+    const b = page.shown;
+    try {
+      renderText(await post("text", b, ctl.signal));
+      await new Promise((res) => setTimeout(res, QUIET_MS - TEXT_QUIET_MS));
+      if (!ctl.signal.aborted) await refreshForward(b, ctl.signal);
+      if (!ctl.signal.aborted) await refreshCopn(b, ctl.signal);
+    } catch (e) {
+      if (e.name !== "AbortError") status(e.message, "error");
+    } finally {
+      if (slowAbort === ctl) slowAbort = null;
     }
   }
 
@@ -287,16 +322,25 @@
     const verdict = sim.summary.verdict || {};
     $("lift-verdict").textContent = (verdict.class || sim.summary.outcome) + (verdict.success ? " ✓" : "");
     $("lift-verdict").dataset.value = verdict.class || "";
+    const t = [performance.now()];
     renderChecks(verify.checks);
     const data = { values: values(), samples: sim.samples };
     if (!page.anim) page.anim = new window.DynliftLift.LiftAnimation($("animation"), data);
     else page.anim.setData(data);
+    t.push(performance.now());
     page.design = design;
     page.verify = verify;
     page.sim = sim;
     drawPhase(design, verify);
+    t.push(performance.now());
     drawZmp(design, sim);
+    t.push(performance.now());
     drawForces(sim);
+    t.push(performance.now());
+    drawCopn(design);
+    t.push(performance.now());
+    page.renderMs = { animation: t[1] - t[0], phase: t[2] - t[1], zmp: t[3] - t[2], forces: t[4] - t[3], copn: t[5] - t[4] };
+    $("forward-section").classList.add("stale");
   }
 
   function renderChecks(checks) {
@@ -325,7 +369,12 @@
     if (typeof t.walkthrough === "string") $("walkthrough").innerHTML = t.walkthrough;
     if (typeof t.verdict === "string") $("verdict").innerHTML = t.verdict;
     if (typeof t.glossary === "string" && !page.glossaryShown) { $("glossary").innerHTML = t.glossary; page.glossaryShown = true; }
-    if (Array.isArray(t.exercises) && !page.exercises.length) buildExercises(t.exercises);
+    if (Array.isArray(t.exercises)) {
+      const ids = (list) => list.map((e) => e.id).join(" ");
+      if (ids(t.exercises) !== ids(page.exercises)) buildExercises(t.exercises);
+      else t.exercises.forEach((ex) => setQuestion(document.querySelector('.exercise[data-id="' + ex.id + '"] .question'), ex));
+      page.exercises = t.exercises;
+    }
   }
 
   // ------------------------------------------------------------------------------------------
@@ -346,9 +395,13 @@
     return Object.assign({ label, data: points, borderColor: colour, backgroundColor: colour, showLine: true }, extra || {});
   }
   function column(sim, name) { return sim.samples.columns.indexOf(name); }
+  const CHART_POINTS = 400;  // a chart draws at most this many samples per curve (evenly thinned)
   function xy(sim, xName, yName, filter) {
     const ix = column(sim, xName), iy = column(sim, yName), out = [];
-    for (const r of sim.samples.rows) if (!filter || filter(r)) out.push({ x: r[ix], y: r[iy] });
+    const rows = filter ? sim.samples.rows.filter(filter) : sim.samples.rows;
+    const step = Math.max(1, Math.ceil(rows.length / CHART_POINTS));
+    for (let i = 0; i < rows.length; i += step) out.push({ x: rows[i][ix], y: rows[i][iy] });
+    if (rows.length && (rows.length - 1) % step) out.push({ x: rows[rows.length - 1][ix], y: rows[rows.length - 1][iy] });
     return out;
   }
   function hline(y, x0, x1) { return [{ x: x0, y }, { x: x1, y }]; }
@@ -445,28 +498,25 @@
 
   // The CoPn sweep: /api/verify at each phi of COPN_PHIS with this scenario's other values (mode
   // paper, the scenario's t_f), redone only when something other than phi changed.
-  async function refreshCopn(design) {
-    const rest = Object.assign({}, page.set);
+  async function refreshCopn(b, signal) {
+    const rest = Object.assign({}, b.set);
     delete rest["impact.lift_angle_deg"];
     const key = JSON.stringify(rest);
-    drawCopn(design);
     if (page.copnKey === key) return;
-    page.copnKey = key;
-    page.copn = [];
-    const ctl = new AbortController();
-    if (page.copnAbort) page.copnAbort.abort();
-    page.copnAbort = ctl;
+    const pts = [];
     for (const phi of COPN_PHIS) {
-      if (ctl.signal.aborted) return;
+      if (signal.aborted) return;
       const set = Object.assign({}, rest, { "impact.lift_angle_deg": phi });
       try {
-        const v = await post("verify", { mode: "paper", set }, ctl.signal);
-        page.copn.push({ phi, vB: Math.hypot(...v.free_impact.v_B), JB: Math.hypot(...v.pinned_impact.foot_impulse) });
+        const v = await post("verify", { mode: "paper", set }, signal);
+        pts.push({ phi, vB: Math.hypot(...v.free_impact.v_B), JB: Math.hypot(...v.pinned_impact.foot_impulse) });
       } catch (e) {
         if (e.name === "AbortError") return;  // a φ with no CoPn design is left out
       }
-      drawCopn(page.design);
     }
+    page.copn = pts;
+    page.copnKey = key;
+    drawCopn(page.design);
   }
 
   function drawCopn(design) {
@@ -542,13 +592,9 @@
   }
 
   // Forward dynamics, after the main views (it takes ~1 s): its outcome and its measured ZMP.
-  async function refreshForward() {
-    if (page.forwardAbort) page.forwardAbort.abort();
-    const ctl = new AbortController();
-    page.forwardAbort = ctl;
-    $("forward-section").classList.add("stale");
+  async function refreshForward(b, signal) {
     try {
-      const r = await post("forward", body(), ctl.signal);
+      const r = await post("forward", b, signal);
       const s = r.summary || r;
       $("forward-outcome").textContent = "Outcome: " + (s.outcomes || []).join(", ") + "; foot lift " +
         fmt(1e3 * s.foot_lift_max, 3) + " mm (airborne " + fmt(1e3 * s.foot_airborne_time, 3) + " ms), slip " +
@@ -576,6 +622,12 @@
   // ------------------------------------------------------------------------------------------
   // Exercises: the server checks the answer
 
+  // The question as the report writes it (the server's HTML of the report's markup).
+  function setQuestion(q, ex) {
+    if (!q) return;
+    if (/[<&]/.test(ex.question)) q.innerHTML = ex.question; else q.textContent = ex.question;
+  }
+
   function buildExercises(list) {
     page.exercises = list;
     const root = $("exercises");
@@ -584,9 +636,12 @@
       const box = document.createElement("div");
       box.className = "exercise";
       box.dataset.id = ex.id;
+      box.dataset.title = ex.title || "";
+      const h = document.createElement("h3");
+      h.textContent = (ex.title || ex.id).replace(/_\{([^}]*)\}/g, "$1");
       const q = document.createElement("div");
       q.className = "question";
-      if (/[<&]/.test(ex.question)) q.innerHTML = ex.question; else q.textContent = ex.question;
+      setQuestion(q, ex);
       const row = document.createElement("div");
       row.className = "answer";
       const input = document.createElement("input");
@@ -609,7 +664,9 @@
         result.className = "result";
         try {
           const r = await post("exercise", { id: ex.id, answer, mode: page.mode, set: page.set }, new AbortController().signal);
-          result.textContent = (r.correct ? "Right. " : "Wrong. ") + (r.message || "");
+          // The server's message may itself open with its verdict ("Right: ...", "Not yet: ...").
+          result.textContent = (r.correct ? "Right. " : "Wrong. ") +
+            (r.message || "").replace(/^(Right|Wrong|Not yet)[:.!]?\s*/, "");
           result.className = "result " + (r.correct ? "right" : "wrong");
         } catch (e) {
           result.textContent = e.message;
@@ -619,7 +676,7 @@
       btn.addEventListener("click", check);
       input.addEventListener("keydown", (ev) => { if (ev.key === "Enter") check(); });
       row.append(input, unit, btn, result);
-      box.append(q, row);
+      box.append(h, q, row);
       root.appendChild(box);
     }
   }

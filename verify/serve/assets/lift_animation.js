@@ -258,4 +258,17 @@
   };
 
   global.DynliftLift = { LiftAnimation, pose, geometryFrom, samplesOf };
+
+  // A static page (report.html) marks its container with data-lift-animation="ID", ID naming a
+  // <script type="application/json"> element that holds {values, samples}.
+  function mountStatic() {
+    for (const c of document.querySelectorAll("[data-lift-animation]")) {
+      const src = document.getElementById(c.dataset.liftAnimation);
+      if (src && !c.liftAnimation) c.liftAnimation = new LiftAnimation(c, JSON.parse(src.textContent));
+    }
+  }
+  if (typeof document !== "undefined") {
+    if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", mountStatic);
+    else mountStatic();
+  }
 })(typeof window !== "undefined" ? window : this);
