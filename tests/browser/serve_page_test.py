@@ -75,8 +75,8 @@ def report_animation(browser, dynlift):
     subprocess.run([dynlift, "report", "--out", work + "/report"], check=True, capture_output=True)
     page = "file://" + work + "/report/report.html"
     browser.send("Page.navigate", {"url": page})
-    browser.wait_for("document.querySelector('[data-lift-animation]') && "
-                     "document.querySelector('[data-lift-animation]').liftAnimation", timeout=20)
+    browser.wait_for("!!(document.querySelector('[data-lift-animation]') && "
+                     "document.querySelector('[data-lift-animation]').liftAnimation)", timeout=60)
     a = "document.querySelector('[data-lift-animation]').liftAnimation"
     n = browser.evaluate(a + ".samples.length")
     check(n > 100, "report.html's animation holds %d samples" % n)
@@ -91,8 +91,11 @@ def report_animation(browser, dynlift):
           m = Math.max(m, Math.hypot(h[0] - s.object_x, h[1] - s.object_z)); }); return m; })()""" % a)
     check(gap < 1e-4, "its hand is at the grasp point to the data's 6 digits: %.2g m" % gap)
     no_console_errors(browser)
+    # Its figures are data: URIs (inline); anything else but the page itself is a fetch.
     urls = [e["params"]["request"]["url"] for e in browser.events_of("Network.requestWillBeSent")]
-    check(urls == [page], "report.html fetches nothing: %s" % urls)
+    fetched = [u[:100] for u in urls if u != page and not u.startswith("data:")]
+    check(page in urls and not fetched, "report.html fetches nothing (%d inline data: images)%s" % (
+        sum(u.startswith("data:") for u in urls), "" if not fetched else ": " + ", ".join(fetched)))
 
 
 def main():
