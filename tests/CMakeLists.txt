@@ -66,6 +66,9 @@ dynlift_test(forward_claims_test dynlift_forward)
 # sections, its residual tables fold, and its exercises are dynlift's computations.
 dynlift_test(textbook_test dynlift_report)
 add_dependencies(textbook_test dynlift)
+# `dynlift serve` over HTTP, in-process on a loopback port, against the binary's own output.
+dynlift_test(serve_test dynlift_serve PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
+add_dependencies(serve_test dynlift)
 # The report's lift animation: the serve page's script, with the simulation's samples inline.
 dynlift_test(lift_animation_test dynlift_report nlohmann_json::nlohmann_json)
 # `dynlift serve`'s page and report.html's animation in headless Chromium, driven over the
