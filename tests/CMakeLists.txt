@@ -73,11 +73,14 @@ add_dependencies(serve_test dynlift)
 dynlift_test(lift_animation_test dynlift_report nlohmann_json::nlohmann_json)
 # `dynlift serve`'s page and report.html's animation in headless Chromium, driven over the
 # DevTools protocol by a client of Python's standard library (tests/browser/cdp.py).
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
-add_test(NAME browser.serve_page
-         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/browser/serve_page_test.py $<TARGET_FILE:dynlift>)
-add_test(NAME browser.report_animation
-         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/browser/serve_page_test.py $<TARGET_FILE:dynlift>
-                 --report)
-set_tests_properties(browser.serve_page browser.report_animation PROPERTIES LABELS slow TIMEOUT 120
-                     SKIP_RETURN_CODE 77)
+# python3 is a test package (scripts/deps.sh): without it the build still configures, and the
+# two tests fail saying what is missing.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  set(_browser_test Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/browser/serve_page_test.py)
+else()
+  set(_browser_test sh -c "echo 'python3 is not installed: bash scripts/test.sh installs it'; exit 1" --)
+endif()
+add_test(NAME browser.serve_page COMMAND ${_browser_test} $<TARGET_FILE:dynlift>)
+add_test(NAME browser.report_animation COMMAND ${_browser_test} $<TARGET_FILE:dynlift> --report)
+set_tests_properties(browser.serve_page browser.report_animation PROPERTIES LABELS slow TIMEOUT 180)

@@ -11,7 +11,7 @@ Starts `dynlift serve --port 0`, reads its URL, loads the page and checks:
 and prints the slider-to-redrawn time (a measurement, not asserted).
 
 Usage: serve_page_test.py DYNLIFT [--screenshot FILE.png] [--url URL (a running server)]
-Exit status 0 when every check passes, 1 otherwise, 77 (skipped) without Chromium.
+Exit status 0 when every check passes, 1 otherwise (Chromium missing included).
 """
 
 import argparse
@@ -107,8 +107,8 @@ def main():
     args = ap.parse_args()
     chromium = cdp.find_chromium()
     if not chromium:
-        print("chromium is not installed: `bash scripts/test.sh` installs the Debian package chromium")
-        return 77
+        print("FAIL  chromium is not installed: `bash scripts/test.sh` installs the Debian package chromium")
+        return 1
     if args.report:
         browser = cdp.Browser(chromium, window=(1280, 1000))
         try:
