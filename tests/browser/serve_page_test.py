@@ -15,6 +15,7 @@ Exit status 0 when every check passes, 1 otherwise (Chromium missing included).
 """
 
 import argparse
+import base64
 import json
 import os
 import re
@@ -180,6 +181,14 @@ def main():
         check(after["drawn"] >= before["drawn"] + 2 and after["frame"] > before["frame"],
               "the animation advances: frame %d -> %d, %d frames drawn" % (before["frame"], after["frame"],
                                                                            after["drawn"] - before["drawn"]))
+        if args.screenshot:  # the README's: the lift just after the impact, beside the controls
+            browser.evaluate("(() => { const a = dynliftPage.anim; a.pause(); "
+                             "a.seek(a.samples.findIndex(s => s.phase !== 'preliminary') + 60); })()")
+            data = browser.send("Page.captureScreenshot", {"format": "png", "captureBeyondViewport": True, "clip": {
+                "x": 0, "y": 0, "width": 1280, "height": 1500, "scale": 1}})["data"]
+            with open(args.screenshot, "wb") as f:
+                f.write(base64.b64decode(data))
+            print("wrote " + args.screenshot)
         # The drawn hand is at the box's grasp point: forward kinematics from q1..q7 and the
         # link lengths agrees with the simulation's own object point.
         gap = browser.evaluate("""(() => { const a = dynliftPage.anim; let m = 0;
@@ -229,17 +238,11 @@ def main():
         shot = os.path.join(work, "page.png")
         data = browser.send("Page.captureScreenshot", {"format": "png", "clip": {
             "x": 0, "y": 0, "width": 1280, "height": 1000, "scale": 0.5}})["data"]
-        import base64
         with open(shot, "wb") as f:
             f.write(base64.b64decode(data))
         w, h, colours, coloured = png_check.colour_stats(shot)
         check(w == 640 and h == 500 and colours > 50 and coloured > 0.002,
               "the screenshot is drawn: %dx%d, %d colours, %.1f%% coloured" % (w, h, colours, 100 * coloured))
-        if args.screenshot:
-            browser.evaluate("(() => { const s = document.querySelector('.lift-scrubber'); "
-                             "dynliftPage.anim.pause(); dynliftPage.anim.seek(Math.round(0.45 * s.max)); })()")
-            browser.screenshot(args.screenshot)
-            print("wrote " + args.screenshot)
 
         # No console error, no exception, no CSP violation.
         # (Chromium logs each HTTP 400 as a failed resource: the rejected mass above, on purpose.)
