@@ -6,6 +6,8 @@ Starts `dynlift serve --port 0`, reads its URL, loads the page and checks:
 - the lift animation advances frames when played;
 - an exercise answered right and wrong: the page says which;
 - no console error, no exception, no CSP violation;
+- a link with the scenario in its address reopens that case;
+- a rejected value shows its one-line message and keeps the last good view;
 - a screenshot that is not blank;
 - no request outside the server's origin (Network events);
 and prints the slider-to-redrawn time (a measurement, not asserted).
@@ -223,6 +225,17 @@ def main():
                       await new Promise(res => setTimeout(res, 25));
                     return r.textContent; })()""" % (target["id"], answer), await_promise=True)
                 check(said.startswith(word), "exercise %s answered %.6g: the page says %r" % (target["id"], answer, said))
+
+        # A link reopens its case: the scenario is in the address.
+        g = browser.evaluate("dynliftPage.generation")
+        browser.send("Page.navigate", {"url": url + "/#mode=exact&object.mass=6"})
+        browser.wait_for("window.dynliftPage && dynliftPage.generation > %d && dynliftPage.idle()" % g, timeout=60)
+        out = subprocess.run([args.dynlift, "design", "--json", "--mode", "exact", "--set", "object.mass=6"],
+                             capture_output=True, text=True, check=True).stdout
+        shown = browser.evaluate("({mode: document.getElementById('mode').value, "
+                                 "L_B: document.getElementById('L_B').dataset.value})")
+        check(shown["mode"] == "exact" and float(shown["L_B"]) == json.loads(out)["L_B"],
+              "the link #mode=exact&object.mass=6 reopens that case: mode %s, L_B %s" % (shown["mode"], shown["L_B"]))
 
         # Bad input: a 400 is shown and the last good view stays.
         g = browser.evaluate("dynliftPage.generation")
