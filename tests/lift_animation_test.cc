@@ -1,5 +1,6 @@
 // The report's lift animation: the very script of `dynlift serve`'s page (one source), and its
 // inline data the simulation's own samples, thinned evenly and rounded to 6 digits.
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -32,6 +33,11 @@ TEST(LiftAnimation, ScriptIsThePagesAsset) {
   const std::string asset = readFile(std::string(DYNLIFT_SOURCE_DIR) + "/verify/serve/assets/lift_animation.js");
   ASSERT_GT(asset.size(), 1000u);
   EXPECT_EQ(std::string(liftAnimationScript()), asset);
+  // It is inlined into report.html's <script>: a tag or comment opener inside would end it, or
+  // put the HTML parser into its escaped-script state.
+  std::string lower = asset;
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (const char* s : {"<script", "</script", "<!--"}) EXPECT_EQ(lower.find(s), std::string::npos) << s;
 }
 
 TEST(LiftAnimation, HtmlHoldsTheScriptAndItsDataInline) {

@@ -260,7 +260,8 @@
   global.DynliftLift = { LiftAnimation, pose, geometryFrom, samplesOf };
 
   // A static page (report.html) marks its container with data-lift-animation="ID", ID naming a
-  // <script type="application/json"> element that holds {values, samples}.
+  // script element of type application/json that holds {values, samples}. (This file is inlined
+  // into that page's own script element, so it never spells an HTML tag.)
   function mountStatic() {
     for (const c of document.querySelectorAll("[data-lift-animation]")) {
       const src = document.getElementById(c.dataset.liftAnimation);
