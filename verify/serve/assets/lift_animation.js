@@ -4,7 +4,7 @@
 // foot force arrows. One source for `dynlift serve`'s page and the static report.html: it uses
 // no network, no eval and no inline style, so it runs under "default-src 'self'".
 //
-// Conventions (docs/conventions.md): x forward, z up, B (the foot centre) at the origin; link
+// Conventions (the project's sign conventions): x forward, z up, B (the foot centre) at the origin; link
 // angles absolute, counter-clockwise from +x; the torso's lean is clockwise positive, so the
 // torso body turns by psi = -lean and a torso-frame point (p_x, p_z) sits at
 // D + p_x (cos lean, -sin lean) + p_z (sin lean, cos lean).
