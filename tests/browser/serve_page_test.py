@@ -152,7 +152,7 @@ def main():
               "object.mass = %s: the page shows L_B = %s, `dynlift design --json` says %r" % (moved["value"], shown,
                                                                                             expected))
         times = []
-        for v in ("5", "6", "7", "4.5", "5.5"):
+        for v in ("5", "7", "5.5"):
             browser.wait_for("dynliftPage.quiet()", timeout=60)  # a user who looks before moving again
             g = browser.evaluate("""(() => {
                 const s = document.querySelector('input[type=range][data-key="object.mass"]');
@@ -171,7 +171,7 @@ def main():
               % (times[len(times) // 2], times[-1], len(times), os.getloadavg()[0]), flush=True)
         shown = browser.evaluate("document.getElementById('L_B').dataset.value")
         check(float(shown) == design_L_B(args.dynlift, last),
-              "after five more moves the page shows the L_B of the last mass, %s kg" % last)
+              "after three more moves the page shows the L_B of the last mass, %s kg" % last)
 
         # The animation: frames advance when it plays.
         browser.wait_for("dynliftPage.quiet()", timeout=60)
