@@ -74,7 +74,7 @@ TEST(Serve, DesignAndVerifyRepliesAreTheCommandLinesBytes) {
       const Reply r = post(std::string("/api/") + route, c.body);
       const auto cli = runDynlift(std::string(route) + " --json " + c.args);
       ASSERT_EQ(r.status, 200) << route << " " << c.body << ": " << r.body;
-      EXPECT_EQ(header(r, "Content-Type"), "application/json");
+      EXPECT_EQ(header(r, "Content-Type"), "application/json; charset=utf-8");
       EXPECT_EQ(r.body, cli.out) << route << " " << c.body;
     }
   }
@@ -229,7 +229,7 @@ TEST(Serve, RoutesMethodsAndLimits) {
   EXPECT_EQ(header(index, "X-Content-Type-Options"), "nosniff");
   const Reply chart = get("/assets/chart.js");
   ASSERT_EQ(chart.status, 200);
-  EXPECT_EQ(header(chart, "Content-Type"), "text/javascript; charset=utf-8");
+  EXPECT_EQ(header(chart, "Content-Type"), "application/javascript; charset=utf-8");
   EXPECT_NE(chart.body.find("Chart.js v"), std::string::npos);
   for (const auto& [name, bytes] : dynlift::embeddedAssetBytes()) {
     const Reply a = get("/assets/" + name);
@@ -242,7 +242,7 @@ TEST(Serve, RoutesMethodsAndLimits) {
                            "/etc/passwd", "/api", "/api/", "/api/nope", "/index.htm", "/assets/chart.js/x"}) {
     const Reply r = get(path);
     EXPECT_EQ(r.status, 404) << path;
-    EXPECT_EQ(header(r, "Content-Type"), "application/json") << path;
+    EXPECT_EQ(header(r, "Content-Type"), "application/json; charset=utf-8") << path;
   }
   const Reply wrong = get("/api/design");
   EXPECT_EQ(wrong.status, 405);
@@ -261,7 +261,7 @@ TEST(Serve, RoutesMethodsAndLimits) {
   EXPECT_EQ(at_limit.status, 200);
   const Reply big = post("/api/design", "{\"set\": {\"" + std::string(70000, 'k') + "\": 1}}");
   EXPECT_EQ(big.status, 413);
-  EXPECT_EQ(header(big, "Content-Type"), "application/json");
+  EXPECT_EQ(header(big, "Content-Type"), "application/json; charset=utf-8");
   EXPECT_EQ(post("/api/design", "{}").status, 200);
 }
 

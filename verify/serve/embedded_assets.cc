@@ -6,8 +6,8 @@ namespace dynlift {
 
 std::string contentTypeFor(const std::string& name) {
   static const std::map<std::string, std::string> by_extension = {
-      {"html", "text/html; charset=utf-8"},  {"js", "text/javascript; charset=utf-8"},
-      {"css", "text/css; charset=utf-8"},    {"json", "application/json"},
+      {"html", "text/html; charset=utf-8"},  {"js", "application/javascript; charset=utf-8"},
+      {"css", "text/css; charset=utf-8"},    {"json", "application/json; charset=utf-8"},
       {"svg", "image/svg+xml"},              {"png", "image/png"},
       {"txt", "text/plain; charset=utf-8"}};
   const std::size_t dot = name.rfind('.');

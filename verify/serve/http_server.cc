@@ -23,6 +23,11 @@
 namespace dynlift {
 namespace {
 
+// With a parameter, so that Debian's cpp-httplib (built with Brotli) never compresses a reply:
+// it compresses only exact type names, and Brotli took ~1.4 s on a 0.44 MB simulate reply
+// against 36 ms uncompressed over loopback.
+constexpr const char* kJsonContentType = "application/json; charset=utf-8";
+
 using Clock = std::chrono::steady_clock;
 
 // Set while a thread answers a connection it sheds: the routing then replies 503 at once.
@@ -154,20 +159,20 @@ std::string errorBody(const std::string& message) {
 
 void setError(httplib::Response& res, int status, const std::string& message) {
   res.status = status;
-  res.set_content(errorBody(message), "application/json");
+  res.set_content(errorBody(message), kJsonContentType);
 }
 
 // Runs one API computation; every exception becomes a status and the command line's line.
 void replyJson(httplib::Response& res, const std::function<std::string()>& compute) {
   try {
-    res.set_content(compute(), "application/json");
+    res.set_content(compute(), kJsonContentType);
     res.status = 200;
   } catch (...) {
     std::string line;
     const int code = exitCodeFor(std::current_exception(), line);
     line.pop_back();
     res.status = code == kExitBadInput ? 400 : code == kExitToolOrSystem ? 503 : 422;
-    res.set_content(dumpError(line), "application/json");
+    res.set_content(dumpError(line), kJsonContentType);
   }
 }
 
@@ -306,7 +311,7 @@ HttpServer::HttpServer(const ServeApi& api, ServeOptions options) : impl_(std::m
   m.server.set_error_handler(httplib::Server::HandlerWithResponse([](const httplib::Request&, httplib::Response& res) {
     if (res.body.empty()) {
       if (res.status == 500) res.status = 503;
-      res.set_content(errorBody(statusText(res.status)), "application/json");
+      res.set_content(errorBody(statusText(res.status)), kJsonContentType);
     }
     return httplib::Server::HandlerResponse::Handled;
   }));
@@ -315,7 +320,7 @@ HttpServer::HttpServer(const ServeApi& api, ServeOptions options) : impl_(std::m
     const int code = exitCodeFor(ep, line);
     line.pop_back();
     res.status = code == kExitBadInput ? 400 : code == kExitToolOrSystem ? 503 : 422;
-    res.set_content(dumpError(line), "application/json");
+    res.set_content(dumpError(line), kJsonContentType);
   });
 }
 
