@@ -15,11 +15,15 @@ if [ "${1:-}" = "--sanitize" ]; then
 fi
 cmake -S . -B "$build" "${flags[@]}" >/dev/null
 cmake --build "$build" -j"$(nproc)"
-# The rigid whole lifts (20 µs stepper steps, ~25 s of one core each in Release) run in the
-# Release suite only: under the sanitizers they would add ~10 min, and the rigid contact and
-# impact code they use is exercised there by the short rigid tests.
+# The sanitizer pass leaves out, by name or label, what is long there and adds no code of its own:
+# - the rigid whole lifts (1-18 s each in Release, 5x that under the sanitizers); the rigid
+#   contact and impact code they use is exercised there by the short rigid tests;
+# - label `slow`: the serve load test, the browser tests (Chromium drives the same server code
+#   that serve_test exercises) and the robustness end-to-end runs (real forward lifts);
+# - label `mpi`: the binary under mpirun; MPI's runtime is not instrumented, and the layer's
+#   logic is exercised in-process by distribute_test.
 exclude=()
 if [ "${1:-}" = "--sanitize" ]; then
-  exclude=(-E '^(ForwardRigidLift\.|ForwardCli\.RigidContact|ForwardRigidFalsifier\.(SlipperyFloorSlips|AFreeFootBeyondTheStepBoundStopsTheRun))')
+  exclude=(-LE '^(slow|mpi)$' -E '^(ForwardRigidLift\.|ForwardCli\.RigidContact|ForwardRigidFalsifier\.(SlipperyFloorSlips|AFreeFootBeyondTheStepBoundStopsTheRun))')
 fi
 ctest --test-dir "$build" --output-on-failure -j"$(nproc)" "${exclude[@]}"
