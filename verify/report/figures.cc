@@ -1122,7 +1122,7 @@ const Study::ForwardRun& Study::forwardRun(DesignMode m, ContactModel c) const {
 }
 
 const std::vector<ContactModel>& forwardContactModels() {
-  static const std::vector<ContactModel> models = {ContactModel::compliant};
+  static const std::vector<ContactModel> models = {ContactModel::compliant, ContactModel::rigid};
   return models;
 }
 

@@ -907,7 +907,11 @@ void writeClaimsSection(Doc& doc, const Study& st) {
         "lift runs in *forward dynamics* (`dynlift simulate --forward`): the foot and the box are free bodies on a "
         "floor with unilateral frictional contacts (heel, toe, both box corners), a computed-torque controller tracks "
         "the plan's joint angles without seeing any contact force, and at t_{f}/2 the arms lock. Each claim is "
-        "measured on the run; FAIL means the physics says no.");
+        "measured on the run; FAIL means the physics says no. Every design runs with both floor models: compliant "
+        "(Hunt–Crossley spheres, a stiff damped arm lock, an implicit integrator) and rigid (unilateral contacts with "
+        "Coulomb friction and a projected Gauss–Seidel impulse solver, the lock one impulsive event). A rigid run whose "
+        "foot leaves the floor where the stepper's controller step cannot follow it stops, and is shown as not "
+        "simulated with its reason.");
   std::vector<std::string> head = {"claim"};
   std::vector<const Study::ForwardRun*> runs;
   for (ContactModel c : forwardContactModels())
@@ -925,7 +929,7 @@ void writeClaimsSection(Doc& doc, const Study& st) {
   for (std::size_t k = 0; k < names.size(); ++k) {
     std::vector<std::string> row = {names[k].claim};
     for (std::size_t i = 0; i < runs.size(); ++i)
-      row.push_back(verdicts[i].empty() ? "no run"
+      row.push_back(verdicts[i].empty() ? "not simulated (see outcome classes)"
                                         : (verdicts[i][k].holds ? "holds: " : "FAIL: ") + verdicts[i][k].measured);
     rows.push_back(row);
   }
@@ -959,8 +963,10 @@ void writeClaimsSection(Doc& doc, const Study& st) {
         "after the lock (a ZMP measured from contact forces is inside their hull by construction, so it fails where "
         "the foot would start to turn); it \"changes little\" when it moves less than a tenth of the foot within 50 "
         "ms of the lock. Contact (Hunt–Crossley, modulus " + num(st.scenario.contact.stiffness, "%.3g") +
-        " Pa) and control gains are *assumed* (the paper gives none). Rigid contact (Simbody's time stepper) is run "
-        "where it is validated; the columns above are every contact model the study ran.");
+        " Pa) and control gains are *assumed* (the paper gives none). The two contact models are not tuned to "
+        "agree: where a verdict differs between them, the measured value sits near its limit (the foot's slip in "
+        "mode paper) or the models differ in kind (a rigid contact does not deflect; the compliant sole rocks on its "
+        "0.35 mm penetration).");
 }
 
 // The command-line arguments that select the report's scenario (every exercise command starts
