@@ -238,7 +238,10 @@
         continue;
       }
       let j = null;
-      try { j = await r.json(); } catch (e) { j = null; }
+      try { j = await r.json(); } catch (e) {
+        if (e.name === "AbortError") throw e;  // a newer change cancelled this request mid-body
+        j = null;
+      }
       if (!r.ok) throw new HttpError(r.status, (j && j.error) || "HTTP " + r.status + " from /api/" + route);
       if (j === null) throw new HttpError(r.status, "/api/" + route + " sent no JSON");
       return j;
