@@ -9,6 +9,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -287,4 +288,30 @@ BENCHMARK(BM_RobustnessSample)->Unit(benchmark::kMillisecond)->Iterations(8);
 }  // namespace
 }  // namespace dynlift
 
-BENCHMARK_MAIN();
+// Debian's libbenchmark is compiled without NDEBUG, so its context header warns that the
+// *library* was built as DEBUG; the code timed here is dynlift's Release build. The console
+// reporter prints its context as usual, without that one line.
+class ReleaseConsoleReporter : public benchmark::ConsoleReporter {
+ public:
+  bool ReportContext(const Context& context) override {
+    std::ostream& err = GetErrorStream();
+    std::ostringstream text;
+    SetErrorStream(&text);
+    const bool ok = benchmark::ConsoleReporter::ReportContext(context);
+    SetErrorStream(&err);
+    std::istringstream lines(text.str());
+    for (std::string line; std::getline(lines, line);)
+      if (line.find("Library was built as DEBUG") == std::string::npos) err << line << "\n";
+    return ok;
+  }
+};
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  ReleaseConsoleReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  return 0;
+}
+
