@@ -67,7 +67,7 @@ add_dependencies(hostile_input_test dynlift)
 dynlift_test(output_safety_test dynlift_report dynlift_io)
 add_dependencies(output_safety_test dynlift)
 # The lift in forward dynamics: contact, control, outcome classes, falsifiers.
-dynlift_test(forward_dynamics_test dynlift_forward dynlift_output)
+dynlift_test(forward_dynamics_test dynlift_forward dynlift_output nlohmann_json::nlohmann_json)
 add_dependencies(forward_dynamics_test dynlift)
 # The paper's claims on hand-made forward runs, and the drawn forward poses.
 dynlift_test(forward_claims_test dynlift_forward)

@@ -7,8 +7,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
+#include <thread>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "model/scenario.h"
 #include "run_command.h"
@@ -652,6 +655,46 @@ TEST(StdoutSilencer, HandsBackAByteStream) {
   std::fwrite("c", 1, 1, stdout);
   std::fflush(stdout);
   EXPECT_EQ(::testing::internal::GetCapturedStdout(), "ab\nc");
+}
+
+// Silencers on several threads (a robustness study, the server) end in any order: stdout stays
+// silent until the last one ends, then reaches the terminal again.
+TEST(StdoutSilencer, OverlappingLifetimesStaySilentUntilTheLastEnds) {
+  ::testing::internal::CaptureStdout();
+  auto first = std::make_unique<StdoutSilencer>();
+  auto second = std::make_unique<StdoutSilencer>();
+  first.reset();  // not the last: still silent
+  std::printf("DBG: hidden\n");
+  std::cout << "DBG: hidden too\n";
+  second.reset();
+  std::printf("shown\n");
+  std::fflush(stdout);
+  EXPECT_EQ(::testing::internal::GetCapturedStdout(), "shown\n");
+}
+
+TEST(StdoutSilencer, TwoThreadsSilencingInTurnLeakNothing) {
+  ::testing::internal::CaptureStdout();
+  auto lifts = [] {
+    for (int i = 0; i < 2000; ++i) {
+      const StdoutSilencer quiet;
+      std::printf("DBG: %d\n", i);
+    }
+  };
+  std::thread a(lifts), b(lifts);
+  a.join();
+  b.join();
+  std::fflush(stdout);
+  EXPECT_EQ(::testing::internal::GetCapturedStdout(), "");
+}
+
+// Rigid lifts on two threads of one study: stdout holds the study's JSON and nothing else.
+TEST(ForwardCli, RigidContactStudyOnTwoThreadsPrintsOnlyItsJson) {
+  const std::string out = testing::tempDir("forward_rigid_threads");
+  const testing::CommandResult r = testing::runDynlift(
+      "robustness --samples 2 --seed 1 --contact rigid --jobs 2 --boundary-steps 0 --json --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.find("DBG"), std::string::npos) << r.out.substr(0, 400);
+  EXPECT_TRUE(nlohmann::json::accept(r.out)) << r.out.substr(0, 400);
 }
 
 TEST(ForwardCli, BadControlGainIsRejectedNamingTheKey) {

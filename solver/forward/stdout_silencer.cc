@@ -5,37 +5,62 @@
 
 #include <cstdio>
 #include <iostream>
+#include <mutex>
 
 namespace dynlift {
+namespace {
+
+// What the first silencer saved, for the last one to restore. One per process, as stdout is.
+struct SavedStdout {
+  std::mutex mutex;
+  int live = 0;  // silencers alive now
+  int fd = -1;   // descriptor 1 as it was (-1: left as is)
+  std::ios::iostate cout_state = std::ios::goodbit;
+  int mode = 0;  // stdout's orientation (glibc's FILE::_mode)
+};
+
+SavedStdout& savedStdout() {
+  static SavedStdout saved;
+  return saved;
+}
+
+}  // namespace
 
 StdoutSilencer::StdoutSilencer() {
+  SavedStdout& s = savedStdout();
+  const std::lock_guard<std::mutex> lock(s.mutex);
+  if (s.live++ > 0) return;
   std::cout.flush();
   std::fflush(stdout);
-  saved_ = ::dup(1);
+  s.fd = ::dup(1);
   const int null_fd = ::open("/dev/null", O_WRONLY);
-  if (saved_ >= 0 && null_fd >= 0) ::dup2(null_fd, 1);
+  if (s.fd >= 0 && null_fd >= 0) ::dup2(null_fd, 1);
   if (null_fd >= 0) ::close(null_fd);
   // A failed C++ stream formats nothing: the library's `cout << Vector` lines cost no time.
-  saved_state_ = std::cout.rdstate();
+  s.cout_state = std::cout.rdstate();
   std::cout.setstate(std::ios::badbit);
 #if defined(__GLIBC__)
   // glibc's printf family returns EOF on a wide-oriented stream before formatting anything: the
   // library's printf lines then cost no time either.
-  saved_mode_ = stdout->_mode;
+  s.mode = stdout->_mode;
   stdout->_mode = 1;
 #endif
 }
 
 StdoutSilencer::~StdoutSilencer() {
+  SavedStdout& s = savedStdout();
+  const std::lock_guard<std::mutex> lock(s.mutex);
+  if (--s.live > 0) return;
 #if defined(__GLIBC__)
-  stdout->_mode = saved_mode_;
+  stdout->_mode = s.mode;
 #endif
-  std::cout.clear(saved_state_);
+  std::cout.clear(s.cout_state);
   std::cout.flush();
   std::fflush(stdout);
-  if (saved_ >= 0) {
-    ::dup2(saved_, 1);
-    ::close(saved_);
+  if (s.fd >= 0) {
+    ::dup2(s.fd, 1);
+    ::close(s.fd);
+    s.fd = -1;
   }
 }
 
