@@ -169,6 +169,14 @@ def main():
         print("measured: slider-to-redrawn time (design + verify + simulate, charts and animation redrawn): "
               "median %.1f ms, max %.1f ms over %d moves (target <= 150 ms; load average %.1f)"
               % (times[len(times) // 2], times[-1], len(times), os.getloadavg()[0]), flush=True)
+        # Each redraw must leave a chart as tall as its box: a chart sized by a box that is sized by
+        # the chart grows on every redraw (to 33 million pixels, seconds per frame).
+        charts = browser.evaluate("""[...document.querySelectorAll('.chart-box canvas')].map(c =>
+            ({id: c.id, canvas: c.clientHeight, box: c.parentElement.clientHeight}))""")
+        grown = [c for c in charts if c["canvas"] > c["box"] or c["box"] > 400]
+        check(len(charts) >= 6 and not grown,
+              "after %d redraws the %d charts are as tall as their boxes (<= 400 px)%s"
+              % (browser.evaluate("dynliftPage.generation"), len(charts), "" if not grown else ": " + json.dumps(grown)))
         shown = browser.evaluate("document.getElementById('L_B').dataset.value")
         check(float(shown) == design_L_B(args.dynlift, last),
               "after three more moves the page shows the L_B of the last mass, %s kg" % last)
