@@ -626,6 +626,17 @@ TEST(ForwardRigidFalsifier, HeldStepBelowTheFreeFootStepIsRejectedNamingIt) {
   }
 }
 
+TEST(ForwardFalsifier, NegativeComputeLimitIsRejectedNamingIt) {
+  ForwardOptions o;
+  o.compute_limit = -1;
+  try {
+    simulateForward(loadScenario(""), DesignMode::paper, o);
+    FAIL() << "a negative compute limit was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("compute limit = -1 s"), std::string::npos) << e.what();
+  }
+}
+
 TEST(StdoutSilencer, SwallowsLibraryPrintsAndRestores) {
   ::testing::internal::CaptureStdout();
   {

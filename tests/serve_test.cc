@@ -28,6 +28,7 @@
 #include "model/input_error.h"
 #include "serve_client.h"
 #include "verify/serve/embedded_assets.h"
+#include "verify/serve/serve_api.h"
 
 namespace {
 
@@ -127,6 +128,39 @@ TEST(Serve, SimulateIsSummaryJsonAndMotionCsv) {
     EXPECT_EQ(j["summary"].dump(2) + "\n", cli.out);
     expectRowsMatchCsv(j["samples"], dynlift::testing::readFile(out + "/s/motion.csv"));
   }
+}
+
+// The compliant forward run: its summary is `simulate --forward`'s forward_summary.json.
+TEST(Serve, ForwardIsForwardSummaryJson) {
+  const std::string out = dynlift::testing::tempDir("serve_forward");
+  const auto cli = runDynlift("simulate --forward --set object.mass=6 --out " + out + "/f");
+  ASSERT_EQ(cli.exit_code, 0) << cli.err;
+  const Reply r = post("/api/forward", R"({"set": {"object.mass": 6}})");
+  ASSERT_EQ(r.status, 200) << r.body;
+  const Json j = Json::parse(r.body);
+  EXPECT_EQ(j["summary"], Json::parse(dynlift::testing::readFile(out + "/f/forward_summary.json")));
+  EXPECT_GT(j["samples"]["rows"].size(), 1000u);
+  EXPECT_LE(j["samples"]["rows"].size(), dynlift::kServeForwardSamples);
+}
+
+// A run past the server's wall-clock limit stops there: 422 with one line naming the limit and
+// the keys that set the cost, and the server goes on serving.
+TEST(ServeApi, AForwardRunPastTheComputeLimitStopsNamingIt) {
+  dynlift::ServeBase base;
+  base.compute_limit = 0.05;  // the default run takes ~1 s
+  const dynlift::ServeApi api(base);
+  try {
+    (void)api.forward("{}");
+    FAIL() << "a forward run ran past its compute limit";
+  } catch (const dynlift::NumericalError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("past the limit of 0.05 s of computation"), std::string::npos) << m;
+    EXPECT_NE(m.find("contact.accuracy"), std::string::npos) << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+  }
+  dynlift::ServeBase unlimited;
+  unlimited.compute_limit = 0;
+  EXPECT_NO_THROW((void)dynlift::ServeApi(unlimited).design("{}"));
 }
 
 TEST(Serve, TextIsTheReportsSections) {

@@ -1,6 +1,7 @@
 #include "solver/forward/forward_simulation.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -134,6 +135,8 @@ ForwardResult simulateForward(const Scenario& s_in, const Scenario& world_in, De
     throw InputError("lock time offset = " + fmt(o.lock_time_offset) + " s: must be below t_f/4 = " +
                          fmt(0.25 * s.preliminary.finish_time) + " s in magnitude",
                      "lock time offset");
+  if (!(o.compute_limit >= 0) || !std::isfinite(o.compute_limit))
+    throw InputError("compute limit = " + fmt(o.compute_limit) + " s: must be finite and >= 0 (0: none)", "compute limit");
   const double t_lock = r.t_impact + o.lock_time_offset;
   r.plan_final_angle = w.final_angle;
   r.plan_foot_impulse_x = w.impact.foot_impulse.x();
@@ -146,6 +149,7 @@ ForwardResult simulateForward(const Scenario& s_in, const Scenario& world_in, De
   const JointReference r0 = plan.at(0);
   SimTK::State init = model.makeState(r0.q, r0.qd);
   init.updTime() = -kSettle;
+  const auto started = std::chrono::steady_clock::now();
   std::vector<double> ticks;
   const double t_end = std::min(plan.endTime() + o.hold, o.t_stop);
   const long k0 = -static_cast<long>(std::llround(kSettle / o.dt));
@@ -300,6 +304,11 @@ ForwardResult simulateForward(const Scenario& s_in, const Scenario& world_in, De
       f = compliantForces(integ->getState());
     }
     t = tn;
+    if (o.compute_limit > 0 &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() > o.compute_limit)
+      throw NumericalError("forward simulation: stopped at t = " + fmt(t) + " s simulated, past the limit of " +
+                           fmt(o.compute_limit) + " s of computation per run (contact.accuracy, control.kp, " +
+                           "control.kd and preliminary.finish_time set its cost)");
     if (t < -1e-12) continue;
     record(current(), locked ? ForwardPhase::after_impact : ForwardPhase::preliminary, f);
     const ForwardSample& m = r.samples.back();

@@ -68,6 +68,11 @@ struct ForwardOptions {
   /// The world's arm lock engages this long after the plan's t_f/2 [s] (negative: before): an
   /// error of the impact instant, which the controller does not know of.
   double lock_time_offset = 0;
+  /// Wall-clock time the run may take [s] (0: no limit): past it the run stops with a
+  /// NumericalError, checked after every sample. A server's per-request limit; the cost a
+  /// scenario sets (contact.accuracy, the control gains, the length of the plan) is otherwise
+  /// bounded only by its ranges.
+  double compute_limit = 0;
 };
 
 /// Runs the lift forward from t = 0 (after a settling of the contacts) to the end of the hold.
@@ -79,7 +84,8 @@ struct ForwardOptions {
 ///         [arms], for dt outside (0, 0.01] s, or (rigid) for a rigid_step that is not positive
 ///         or a rigid_held_step or rigid_box_step below it.
 /// @throws NumericalError (rigid) when the foot leaves the floor while rigid_step exceeds
-///         ForwardResult::rigid_step_bound, or when the lock impact's PGS solve does not converge.
+///         ForwardResult::rigid_step_bound, when the lock impact's PGS solve does not converge,
+///         or when the run takes longer than options.compute_limit.
 /// @throws std::runtime_error when the compliant integrator stops before the end.
 ForwardResult simulateForward(const Scenario& s, DesignMode mode, const ForwardOptions& options);
 

@@ -194,6 +194,7 @@ std::string ServeApi::forward(const std::string& body) const {
   ForwardOptions o;
   o.contact = ContactModel::compliant;
   o.t_stop = kServeForwardStop;
+  o.compute_limit = base_.compute_limit;
   const ForwardResult f = simulateForward(s, mode, o);
   const nlohmann::json summary = summarize(f);
   checkFiniteJson(summary, "forward_summary.json");

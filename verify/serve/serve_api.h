@@ -31,6 +31,11 @@ constexpr std::size_t kMaxRequestBody = 64 * 1024;
 /// scenario's run ends at ~3.2 s, well inside.
 constexpr double kServeForwardStop = 8.0;
 
+/// The wall-clock time one forward run of the server may take [s]; past it the request gets 422
+/// with the run's one-line message. The default scenario's run takes ~1 s on the 2-core reference
+/// machine; the scenario's ranges allow runs of tens of seconds (contact.accuracy = 1e-12: ~7 s).
+constexpr double kServeComputeLimit = 10.0;
+
 /// The largest number of forward samples a reply carries: beyond it the samples are thinned
 /// evenly (the summary is always the whole run's).
 constexpr std::size_t kServeForwardSamples = 4000;
@@ -47,6 +52,7 @@ struct ServeBase {
   std::string origin = "built-in default";  ///< its name in messages (the --scenario path)
   std::vector<std::string> overrides;  ///< the server's --set values, KEY=VALUE
   std::string mode = "paper";          ///< the server's --mode
+  double compute_limit = kServeComputeLimit;  ///< a forward run's wall-clock limit [s] (ForwardOptions::compute_limit)
 };
 
 /// A request body, decoded.
@@ -96,7 +102,8 @@ class ServeApi {
   ///         and null where motion.csv has `nan` (a margin that does not apply).
   /// @throws InputError, NumericalError, SimTK::Exception::Base.
   std::string simulate(const std::string& body) const;
-  /// POST /api/forward: the compliant forward run, stopped at kServeForwardStop.
+  /// POST /api/forward: the compliant forward run, stopped at kServeForwardStop of simulated time
+  /// and at ServeBase::compute_limit of wall-clock time (NumericalError).
   /// @param body the request body.
   /// @return `{"summary": forward_summary.json, "samples": {"columns": [...], "rows": [...]}}`
   ///         with at most kServeForwardSamples rows (t, phase, joint angles, foot and box
