@@ -58,9 +58,9 @@ inline Reply post(const std::string& path, const std::string& body, int port = s
   return {r->status, r->body, r->headers};
 }
 
-inline Reply get(const std::string& path, int port = server().port()) {
+inline Reply get(const std::string& path, int port = server().port(), const httplib::Headers& headers = {}) {
   httplib::Client c("127.0.0.1", port);
-  const httplib::Result r = c.Get(path.c_str());
+  const httplib::Result r = c.Get(path.c_str(), headers);
   if (!r) return {};
   return {r->status, r->body, r->headers};
 }

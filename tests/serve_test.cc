@@ -28,6 +28,7 @@
 #include "model/input_error.h"
 #include "serve_client.h"
 #include "verify/serve/embedded_assets.h"
+#include "verify/serve/http_server.h"
 #include "verify/serve/serve_api.h"
 
 namespace {
@@ -252,6 +253,26 @@ TEST(Serve, BadInputIsTheExitTwoLine) {
   }
   // The server keeps serving.
   EXPECT_EQ(post("/api/design", "{}").status, 200);
+}
+
+// Bound to loopback, the server answers loopback host names only (a DNS-rebinding page's Host is
+// its own name): 403 with one line, and the server goes on serving.
+TEST(Serve, AHostOtherThanLoopbackIsRefused) {
+  const int port = server().port();
+  const std::string p = std::to_string(port);
+  for (const std::string& host : std::vector<std::string>{"evil.example", "evil.example:" + p, "127.0.0.1.evil.example",
+                                 "[::2]:" + p, "localhost.evil.example"}) {
+    const Reply r = get("/api/keys", port, {{"Host", host}});
+    EXPECT_EQ(r.status, 403) << host;
+    EXPECT_NE(errorOf(r).find("answers only loopback host names"), std::string::npos) << host << ": " << r.body;
+    EXPECT_EQ(errorOf(r).find('\n'), std::string::npos);
+  }
+  for (const std::string& host :
+       std::vector<std::string>{"127.0.0.1:" + p, "localhost:" + p, "localhost", "[::1]:" + p, "127.1.2.3"})
+    EXPECT_EQ(get("/api/keys", port, {{"Host", host}}).status, 200) << host;
+  EXPECT_FALSE(dynlift::isLoopbackHost("127.0.0.1.evil.example"));  // a name, not an address
+  EXPECT_FALSE(dynlift::isLoopbackHost("128.0.0.1"));
+  EXPECT_TRUE(dynlift::isLoopbackHost("127.255.0.9"));
 }
 
 TEST(Serve, RoutesMethodsAndLimits) {

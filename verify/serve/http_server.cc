@@ -9,6 +9,7 @@
 #include <thread>
 #include <vector>
 
+#include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 
@@ -179,6 +180,7 @@ void replyJson(httplib::Response& res, const std::function<std::string()>& compu
 const char* statusText(int status) {
   switch (status) {
     case 400: return "bad request";
+    case 403: return "forbidden";
     case 404: return "no such route";
     case 405: return "method not allowed";
     case 413: return "request body larger than 65536 bytes";
@@ -213,7 +215,14 @@ void widenBacklog(int port) {
 }  // namespace
 
 bool isLoopbackHost(const std::string& host) {
-  return host == "localhost" || host == "::1" || host == "[::1]" || host.rfind("127.", 0) == 0;
+  if (host == "localhost" || host == "::1" || host == "[::1]") return true;
+  in_addr a{};  // a dotted IPv4 address in 127.0.0.0/8, not a name that starts with "127."
+  return ::inet_pton(AF_INET, host.c_str(), &a) == 1 && (ntohl(a.s_addr) >> 24) == 127;
+}
+
+std::string hostNameOf(const std::string& host_header) {
+  if (!host_header.empty() && host_header[0] == '[') return host_header.substr(0, host_header.find(']') + 1);
+  return host_header.substr(0, host_header.find(':'));
 }
 
 // The POST routes and the computation each runs.
@@ -245,6 +254,15 @@ struct HttpServer::Impl {
       return httplib::Server::HandlerResponse::Handled;
     }
     const std::string& path = req.path;
+    // DNS rebinding: a web page elsewhere can point its own host name at 127.0.0.1 and then read
+    // this server's replies; its requests carry that name in Host. Bound to loopback, the server
+    // answers only loopback names (a request without Host comes from no browser).
+    if (isLoopbackHost(options.host) && req.has_header("Host") && !isLoopbackHost(hostNameOf(req.get_header_value("Host")))) {
+      setError(res, 403, "Host " + req.get_header_value("Host").substr(0, 100) +
+                             ": this server answers only loopback host names (localhost, 127.x.x.x, [::1]) "
+                             "while it listens on " + options.host);
+      return httplib::Server::HandlerResponse::Handled;
+    }
     const bool get = req.method == "GET" || req.method == "HEAD";
     const auto wrongMethod = [&](const char* allow) {
       res.set_header("Allow", allow);
