@@ -111,7 +111,20 @@ INSTANTIATE_TEST_SUITE_P(
         Hostile{"optimize_max_evals", "optimize --max-evals 1000000000 --out {D}", 2, "--max-evals"},
         Hostile{"optimize_starts", "optimize --starts 17 --out {D}", 2, "--starts"},
         Hostile{"optimize_algorithm", "optimize --algorithm simplex --out {D}", 2, "--algorithm"},
-        Hostile{"verify_unknown_flag", "verify --test-perturb copn.foot_impulse=nan", 2, "--test-perturb"}),
+        Hostile{"verify_unknown_flag", "verify --test-perturb copn.foot_impulse=nan", 2, "--test-perturb"},
+        // Integer flags: a value beyond the variable's type is refused as typed, not clamped to it.
+        Hostile{"robustness_seed_negative", "robustness --samples 2 --seed -1 --out {D}", 2, "--seed: -1 is negative"},
+        Hostile{"robustness_seed_overflow", "robustness --samples 2 --seed 99999999999999999999999 --out {D}", 2,
+                "--seed: 99999999999999999999999 is out of range"},
+        Hostile{"robustness_seed_hex", "robustness --samples 2 --seed 0x10 --out {D}", 2, "--seed: 0x10 is not a whole number"},
+        Hostile{"robustness_samples_overflow", "robustness --samples 99999999999999999999 --seed 1 --out {D}", 2,
+                "--samples: 99999999999999999999 is out of range"},
+        Hostile{"robustness_samples_float", "robustness --samples 1e3 --seed 1 --out {D}", 2, "--samples: 1e3 is not a whole number"},
+        Hostile{"robustness_fifo_scenario", "robustness --samples 2 --seed 1 --scenario /dev/zero --out {D}", 2,
+                "only a regular file is read"},
+        Hostile{"report_robustness_overflow", "report --robustness 99999999999999999999 --out {D}", 2,
+                "--robustness: 99999999999999999999 is out of range"},
+        Hostile{"serve_port_float", "serve --port 1e9", 2, "--port: 1e9 is not a whole number"}),
     [](const auto& info) { return info.param.name; });
 
 // A motion that asks the floor to pull is a result: exit 0, the outcome and its time in

@@ -3,17 +3,20 @@
 // failed, 4 a numerical method failed on validated input (verify/cli/exit_code.h). Every failure is
 // one line on stderr (verify/cli/error_line.h) and nothing on stdout. Only this file names flags:
 // the library names quantities (InputError::quantity()), mapped to flags here.
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 #include <pthread.h>
@@ -77,6 +80,32 @@ struct CommonOptions {
 dynlift::Scenario loadScenarioFor(const CommonOptions& o) {
   return withFlags({{dynlift::kOverrideQuantity, "--set"}},
                    [&] { return dynlift::loadScenario(o.scenario_path, o.overrides); });
+}
+
+// CLI11 turns an integer beyond its variable's range into the nearest bound (a seed of -1 or
+// 1e23 became 18446744073709551615): the text itself must be a decimal whole number that fits.
+template <class T>
+CLI::Validator wholeNumber() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        T v{};
+        const char* end = text.data() + text.size();
+        const auto [p, ec] = std::from_chars(text.data(), end, v);
+        if (ec == std::errc() && p == end) return "";
+        const std::string shown = text.substr(0, 40);
+        if (std::is_unsigned_v<T> && !text.empty() && text[0] == '-') return shown + " is negative: must be a whole number >= 0";
+        if (ec == std::errc::result_out_of_range)
+          return shown + " is out of range: must be a whole number in [" + std::to_string(std::numeric_limits<T>::min()) +
+                 ", " + std::to_string(std::numeric_limits<T>::max()) + "]";
+        return shown + " is not a whole number (decimal digits only)";
+      },
+      "INT");
+}
+
+// An integer option, held to wholeNumber().
+template <class T>
+CLI::Option* addWholeOption(CLI::App* cmd, const std::string& name, T& value, const std::string& description) {
+  return cmd->add_option(name, value, description)->check(wholeNumber<T>());
 }
 
 void addCommonOptions(CLI::App* cmd, CommonOptions& o) {
@@ -464,7 +493,7 @@ int runCommand(int argc, char** argv) {
   sweep->add_option("--x", sw.x, "KEY=FROM:TO:N (KEY dotted; [x, z] keys by component, e.g. object.grasp.x)")->required();
   sweep->add_option("--y", sw.y, "a second axis, KEY=FROM:TO:N");
   sweep->add_option("--out", sw.out_dir, "output folder (default out/sweep)");
-  sweep->add_option("--threads", sw.threads, "worker threads (default 0: every core)");
+  addWholeOption(sweep, "--threads", sw.threads, "worker threads (default 0: every core)");
   sweep->add_option("--model", sw.model, "reduced (default: the pinned impact and pendulum of verify) or articulated (simulate's whole motion, ~1000x slower)")
       ->check(CLI::IsMember({"reduced", "articulated"}));
   bool keys_json = false;
@@ -485,15 +514,15 @@ int runCommand(int argc, char** argv) {
   CLI::App* figures = app.add_subcommand("figures", "every figure as SVG and PNG with its CSV, drawn by gnuplot");
   addCommonOptions(figures, figures_opts);
   figures->add_option("--out", figures_out.out_dir, "output folder (default out/figures); its other files are kept");
-  figures->add_option("--jobs", figures_out.jobs, "gnuplot processes at a time (default: one per core)");
+  addWholeOption(figures, "--jobs", figures_out.jobs, "gnuplot processes at a time (default: one per core)");
   CommonOptions report_opts;
   OutputOptions report_out{"out/report"};
   CLI::App* report = app.add_subcommand("report", "design, verify, simulate in every mode and the figures, as report.html");
   addCommonOptions(report, report_opts);
   report->add_option("--out", report_out.out_dir, "output folder (default out/report), replaced as a whole at the end");
-  report->add_option("--jobs", report_out.jobs, "gnuplot processes at a time (default: one per core)");
+  addWholeOption(report, "--jobs", report_out.jobs, "gnuplot processes at a time (default: one per core)");
   long long report_robustness = 0;
-  report->add_option("--robustness", report_robustness,
+  addWholeOption(report, "--robustness", report_robustness,
                      "include a robustness study of N samples (seed 1, the scenario's [uncertainty] table)");
 
   CommonOptions optimize_opts;
@@ -502,11 +531,11 @@ int runCommand(int argc, char** argv) {
   CLI::App* optimize = app.add_subcommand("optimize", "posture search: the impact posture with the largest worst-case margin (NLopt)");
   addCommonOptions(optimize, optimize_opts);
   optimize->add_option("--out", opt.out_dir, "write optimized.toml, optimize.json and the motions of both designs here");
-  optimize->add_option("--max-evals", opt.search.max_evaluations, "simulations the search may run (default 400)");
-  optimize->add_option("--starts", opt.search.starts, "local searches from fixed start points (default 3)");
+  addWholeOption(optimize, "--max-evals", opt.search.max_evaluations, "simulations the search may run (default 400)");
+  addWholeOption(optimize, "--starts", opt.search.starts, "local searches from fixed start points (default 3)");
   optimize->add_flag("--independent-starts", opt.search.independent_starts,
                      "each start its own search with an equal budget, run in parallel (threads, MPI ranks)");
-  optimize->add_option("--threads", opt.search.threads, "threads for --independent-starts (default 0: every core)");
+  addWholeOption(optimize, "--threads", opt.search.threads, "threads for --independent-starts (default 0: every core)");
   optimize->add_option("--search-dt", opt.search.search_dt, "sample spacing during the search [s] (default 0.005)");
   optimize->add_option("--dt", opt.search.final_dt, "sample spacing of the final scoring [s] (default 0.001)");
   optimize->add_option("--algorithm", opt.search.algorithm, "cobyla (default) | sbplx | bobyqa | neldermead | crs2 | direct | isres");
@@ -523,20 +552,20 @@ int runCommand(int argc, char** argv) {
       ->allow_extra_args(false);
   serve->add_option("--mode", serve_opts.mode, "the base design mode: paper | printed | exact");
   serve->add_option("--host", srv.host, "address to bind (default 127.0.0.1; any other prints a warning)");
-  serve->add_option("--port", srv.port, "TCP port (default 8000; 0: any free port, printed in the URL)");
+  addWholeOption(serve, "--port", srv.port, "TCP port (default 8000; 0: any free port, printed in the URL)");
   CommonOptions robustness_opts;
   RobustnessCliOptions rob;
   CLI::App* robustness =
       app.add_subcommand("robustness", "Monte-Carlo study of model error: the nominal robot lifting in perturbed worlds");
   addCommonOptions(robustness, robustness_opts);
-  robustness->add_option("--samples", rob.samples, "number of samples N")->required();
-  robustness->add_option("--seed", rob.seed, "seed S: sample i draws from the stream (S, i)")->required();
+  addWholeOption(robustness, "--samples", rob.samples, "number of samples N")->required();
+  addWholeOption(robustness, "--seed", rob.seed, "seed S: sample i draws from the stream (S, i)")->required();
   robustness->add_option("--out", rob.out_dir, "output folder (default out/robustness); holds the checkpoint while it runs");
   robustness->add_option("--contact", rob.contact, "forward contact model: compliant (default) or rigid")
       ->check(CLI::IsMember({"compliant", "rigid"}));
   robustness->add_flag("--resume", rob.resume, "continue the checkpoint in --out");
-  robustness->add_option("--jobs", rob.jobs, "worker threads (default 0: every core)");
-  robustness->add_option("--boundary-steps", rob.boundary_steps,
+  addWholeOption(robustness, "--jobs", rob.jobs, "worker threads (default 0: every core)");
+  addWholeOption(robustness, "--boundary-steps", rob.boundary_steps,
                          "halvings per one-at-a-time failure boundary, 2 per key (default 5; 0: none)");
 
   // The one place where exceptions end: each maps to its exit status and one stderr line
