@@ -245,12 +245,21 @@ TEST(Serve, BadInputIsTheExitTwoLine) {
   }
   // What only a body can get wrong names the body.
   for (const char* body : {"{", "[]", "6", R"({"mode": 1})", R"({"set": []})", R"({"set": {"object.mass": null}})",
-                           R"({"set": {"object.mass": {"a": 1}}})", R"({"extra": 1})", "\xff\xfe"}) {
+                           R"({"set": {"object.mass": {"a": 1}}})", R"({"extra": 1})", "\xff\xfe",
+                           R"({"set": {"object.mass": 1e309}})", R"({"set": {"object.mass": 6, "object.mass": 7}})",
+                           R"({"mode": "paper", "mode": "exact"})"}) {
     const Reply r = post("/api/design", body);
     EXPECT_EQ(r.status, 400) << body;
     EXPECT_EQ(errorOf(r).rfind("dynlift: error: ", 0), 0u) << body << ": " << r.body;
     EXPECT_EQ(errorOf(r).find('\n'), std::string::npos);
   }
+  EXPECT_NE(errorOf(post("/api/design", R"({"set": {"object.mass": 6, "object.mass": 7}})")).find("'object.mass' appears twice"),
+            std::string::npos);
+  EXPECT_NE(errorOf(post("/api/design", R"({"set": {"object.mass": -1e309}})")).find("beyond the range of a double"),
+            std::string::npos);
+  // Nesting as deep as the body limit allows is parsed without recursion: 400, not a crash.
+  const std::string deep = R"({"set": {"a": )" + std::string(10000, '[') + std::string(10000, ']') + "}}";
+  EXPECT_EQ(post("/api/design", deep).status, 400);
   // The server keeps serving.
   EXPECT_EQ(post("/api/design", "{}").status, 200);
 }

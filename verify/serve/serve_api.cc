@@ -3,6 +3,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <set>
+#include <string>
+#include <vector>
 
 #include "model/input_error.h"
 #include "solver/forward/forward_simulation.h"
@@ -95,10 +98,23 @@ ApiRequest parseApiRequest(const std::string& body, bool exercise, const std::st
   if (body.find_first_not_of(" \t\r\n") == std::string::npos) {
     j = nlohmann::json::object();
   } else {
+    // A key twice in one object would be read as its last value without a word: refused, as
+    // everything else ambiguous is.
+    std::vector<std::set<std::string>> keys_seen;
+    const auto refuseDuplicates = [&keys_seen](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+      using E = nlohmann::json::parse_event_t;
+      if (event == E::object_start) keys_seen.emplace_back();
+      if (event == E::object_end && !keys_seen.empty()) keys_seen.pop_back();
+      if (event == E::key && !keys_seen.empty() && !keys_seen.back().insert(parsed.get<std::string>()).second)
+        throw InputError("request body: key '" + parsed.get<std::string>().substr(0, 200) + "' appears twice in one object");
+      return true;
+    };
     try {
-      j = nlohmann::json::parse(body);
+      j = nlohmann::json::parse(body, refuseDuplicates);
     } catch (const nlohmann::json::parse_error& e) {
       throw InputError(std::string("request body: malformed JSON (") + e.what() + ")");
+    } catch (const nlohmann::json::out_of_range& e) {
+      throw InputError(std::string("request body: a number beyond the range of a double (") + e.what() + ")");
     }
   }
   if (!j.is_object()) throw InputError(std::string("request body: a JSON ") + j.type_name() + ", expected an object");
