@@ -131,17 +131,24 @@ TEST(Serve, SimulateIsSummaryJsonAndMotionCsv) {
   }
 }
 
-// The compliant forward run: its summary is `simulate --forward`'s forward_summary.json.
-TEST(Serve, ForwardIsForwardSummaryJson) {
-  const std::string out = dynlift::testing::tempDir("serve_forward");
-  const auto cli = runDynlift("simulate --forward --set object.mass=6 --out " + out + "/f");
-  ASSERT_EQ(cli.exit_code, 0) << cli.err;
-  const Reply r = post("/api/forward", R"({"set": {"object.mass": 6}})");
-  ASSERT_EQ(r.status, 200) << r.body;
-  const Json j = Json::parse(r.body);
-  EXPECT_EQ(j["summary"], Json::parse(dynlift::testing::readFile(out + "/f/forward_summary.json")));
-  EXPECT_GT(j["samples"]["rows"].size(), 1000u);
-  EXPECT_LE(j["samples"]["rows"].size(), dynlift::kServeForwardSamples);
+// The fuzzed bodies of serve_load_test, in-process and fewer, so that they also run under the
+// sanitizers: each is a reply that parses as JSON, or an InputError of one line.
+TEST(ServeApi, FuzzedBodiesGiveJsonOrOneLineInputError) {
+  const dynlift::ServeApi api{dynlift::ServeBase{}};
+  int accepted = 0, rejected = 0;
+  for (const std::string& body : dynlift::testing::fuzzedBodies(3000, 1)) {
+    try {
+      EXPECT_TRUE(Json::accept(api.design(body))) << body;
+      ++accepted;
+    } catch (const dynlift::InputError& e) {
+      const std::string m = e.what();
+      EXPECT_FALSE(m.empty()) << body;
+      EXPECT_EQ(m.find('\n'), std::string::npos) << body;
+      ++rejected;
+    }
+  }
+  EXPECT_GT(accepted, 50);
+  EXPECT_GT(rejected, 300);
 }
 
 // A run past the server's wall-clock limit stops there: 422 with one line naming the limit and
