@@ -10,7 +10,10 @@ build=build
 flags=(-DCMAKE_BUILD_TYPE=Release)
 if [ "${1:-}" = "--sanitize" ]; then
   build=build-sanitize
-  flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DDYNLIFT_SANITIZE=ON)
+  # Line tables only (-g1): the sanitizers' stack traces keep file and line, and the build of
+  # Simbody- and Eigen-heavy sources is about a third faster than with full debug information.
+  flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DDYNLIFT_SANITIZE=ON
+         "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG")
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 fi
 cmake -S . -B "$build" "${flags[@]}" >/dev/null
@@ -21,9 +24,13 @@ cmake --build "$build" -j"$(nproc)"
 # - label `slow`: the serve load test, the browser tests (Chromium drives the same server code
 #   that serve_test exercises) and the robustness end-to-end runs (real forward lifts);
 # - label `mpi`: the binary under mpirun; MPI's runtime is not instrumented, and the layer's
-#   logic is exercised in-process by distribute_test.
+#   logic is exercised in-process by distribute_test;
+# - Readme.EveryDynliftLineRunsAsPrinted: the README's lines run commands that the command tests
+#   run there too (190 s there);
+# - ReportCommand.*: its time is Chromium's (uninstrumented) rendering and printing of the page;
+#   the report itself is built there by textbook_test (in-process) and the output-safety tests.
 exclude=()
 if [ "${1:-}" = "--sanitize" ]; then
-  exclude=(-LE '^(slow|mpi)$' -E '^(ForwardRigidLift\.|ForwardCli\.RigidContact|ForwardRigidFalsifier\.(SlipperyFloorSlips|AFreeFootBeyondTheStepBoundStopsTheRun))')
+  exclude=(-LE '^(slow|mpi)$' -E '^(ForwardRigidLift\.|ForwardCli\.RigidContact|ForwardRigidFalsifier\.(SlipperyFloorSlips|AFreeFootBeyondTheStepBoundStopsTheRun)|Readme\.EveryDynliftLineRunsAsPrinted|ReportCommand\.)')
 fi
 ctest --test-dir "$build" --output-on-failure -j"$(nproc)" "${exclude[@]}"
