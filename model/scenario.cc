@@ -264,7 +264,7 @@ void validateForward(const Scenario& s) {
     fail("control.foot_cop_target", fmt(s.control.foot_cop_target), "must lie inside the foot, robot.heel < x < robot.toe");
 }
 
-// [uncertainty]: each entry's rules, in the order validateUncertainty() checks them.
+// [uncertainty]: each entry's rules, in the order checkUncertainty() checks them.
 constexpr double kMaxPercent = 100;
 constexpr double kMaxTimeOffset = 0.1;  // s: a 100 ms error of the impact instant is no longer timing
 constexpr double kTruncation = 3;       // a normal draw beyond 3 sigma is redrawn
@@ -335,7 +335,11 @@ const Field* findScalar(const std::vector<Field>& fields, const std::string& key
   return nullptr;
 }
 
-void validateUncertainty(const Scenario& s) {
+// The rules of each entry alone, and, with `with_nominal`, those that depend on the nominal
+// value of its key: a percentage of a zero nominal, draws beyond the key's range. Only a study
+// needs the latter (the other commands ignore the table), so a key may be set to the end of its
+// range without touching the table.
+void checkUncertainty(const Scenario& s, bool with_nominal) {
   Scenario copy = s;
   const std::vector<Field> fields = bindFields(copy);
   const std::vector<UncertaintyRule>& rules = uncertaintyRules();
@@ -352,9 +356,10 @@ void validateUncertainty(const Scenario& s) {
     if (f->articulated && !s.has_articulated) continue;
     const double nominal = f->target[c];
     if (!(u.spread > 0 && std::isfinite(u.spread))) fail("uncertainty." + u.key, "\"" + u.text() + "\"", rules[kRuleText].rule);
-    if (u.percent && (!(u.spread <= kMaxPercent) || nominal == 0))
+    if (u.percent && (!(u.spread <= kMaxPercent) || (with_nominal && nominal == 0)))
       fail("uncertainty." + u.key, "\"" + u.text() + "\"",
            rules[kRulePercent].rule + " (nominal " + fmt(nominal) + (*f->unit ? std::string(" ") + f->unit : "") + ")");
+    if (!with_nominal) continue;
     const double lo = nominal - u.reach(nominal), hi = nominal + u.reach(nominal);
     if (!inRange(lo, f->range) || !inRange(hi, f->range))
       fail("uncertainty." + u.key, "\"" + u.text() + "\"",
@@ -394,6 +399,8 @@ std::string Uncertainty::text() const {
   std::snprintf(b, sizeof b, "%.17g", spread);
   return std::string(shape == Shape::normal ? "normal " : "uniform ") + b + (percent ? "%" : "");
 }
+
+void validateUncertaintyForStudy(const Scenario& s) { checkUncertainty(s, true); }
 
 const std::vector<UncertaintyRule>& uncertaintyRules() {
   static const std::vector<UncertaintyRule> rules = {
@@ -594,7 +601,7 @@ void validateScenario(const Scenario& s) {
 
   if (s.has_articulated) validateArticulated(s);
   validateForward(s);
-  validateUncertainty(s);
+  checkUncertainty(s, false);
 
   // φ_A > 0: the whole-system CoM A must be ahead of B, otherwise there is nothing to lift.
   const double m_all = s.robot.mass + s.object.mass;

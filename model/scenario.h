@@ -185,6 +185,14 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
 /// @throws InputError naming the first key that breaks its rule.
 void validateScenario(const Scenario& scenario);
 
+/// Checks the [uncertainty] rules that depend on the nominal values (validateScenario() checks
+/// each entry alone): a percentage needs a nonzero nominal, and every value an entry can draw
+/// must lie in its key's range. A robustness study calls it; the other commands ignore the
+/// table, so a key may be set to the end of its range without it.
+/// @param scenario a validated scenario.
+/// @throws InputError naming the first entry that breaks its rule.
+void validateUncertaintyForStudy(const Scenario& scenario);
+
 /// Sets one number of a scenario by its dotted key; a component of an [x, z] key is addressed
 /// as `KEY.x` or `KEY.z` (e.g. `object.grasp.x`). Does not validate (see validateScenario()).
 /// @param scenario the scenario to change.

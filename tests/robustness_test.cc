@@ -410,7 +410,7 @@ TEST(Uncertainty, BadEntriesAreOneLineErrorsNamingKeyValueAndRule) {
   };
   for (const auto& [o, rule] : bad) {
     try {
-      loadScenario("", {o});
+      validateUncertaintyForStudy(loadScenario("", {o}));
       ADD_FAILURE() << o << " was accepted";
     } catch (const InputError& e) {
       const std::string m = e.what();
@@ -423,7 +423,29 @@ TEST(Uncertainty, BadEntriesAreOneLineErrorsNamingKeyValueAndRule) {
   const std::string toml = defaultScenarioToml() + "\n";
   std::string text = toml;
   text.replace(text.find("object.mass = \"uniform 10%\""), 27, "object.mass = \"uniform 10\"");  // ±10 kg of 4.5
-  EXPECT_THROW(parseScenario(text, "test"), InputError);
+  EXPECT_THROW(validateUncertaintyForStudy(parseScenario(text, "test")), InputError);
+}
+
+// The rules that depend on a key's nominal value are a study's: a key set to the end of its range
+// (where the built-in ±10 % would reach beyond it), or a % entry's key set to 0, is a valid
+// scenario for every other command.
+TEST(Uncertainty, ANominalAtItsRangesEndIsRefusedOnlyByAStudy) {
+  for (const std::string& o : {std::string("object.mass=1000"), std::string("control.kd=0"), std::string("robot.mu_foot=10")}) {
+    const Scenario s = loadScenario("", {o});
+    try {
+      validateUncertaintyForStudy(s);
+      ADD_FAILURE() << o << ": a study accepted draws beyond the range";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("uncertainty."), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_NO_THROW(validateUncertaintyForStudy(loadScenario("")));
+  const auto design = testing::runDynlift("design --json --set object.mass=1000");
+  EXPECT_EQ(design.exit_code, 0) << design.err;
+  const auto study = testing::runDynlift("robustness --samples 2 --seed 1 --boundary-steps 0 --set object.mass=1000 --out " +
+                                         tempFolder("range_end"));
+  EXPECT_EQ(study.exit_code, 2);
+  EXPECT_NE(study.err.find("uncertainty.object.mass"), std::string::npos) << study.err;
 }
 
 // Bad input on the command line: exit 2, one stderr line naming key, value and rule, nothing on

@@ -274,6 +274,7 @@ RobustnessStudy runRobustness(const Scenario& nominal, const RobustnessSpec& spe
   if (nominal.uncertainty.empty())
     throw InputError("the scenario has no [uncertainty] table: a robustness study needs at least one uncertain key "
                      "(see docs/scenario.md, e.g. object.mass = \"uniform 10%\")");
+  validateUncertaintyForStudy(nominal);
   if (spec.boundary_steps < 0 || spec.boundary_steps > 30)
     throw InputError("boundary steps = " + std::to_string(spec.boundary_steps) + ": must be in [0, 30]", "boundary steps");
   const std::size_t K = nominal.uncertainty.size(), M = spec.measure_names.size();
