@@ -371,6 +371,23 @@ TEST(ServeApi, TheServersSetIsTheBaseAndARequestsSetComesAfter) {
   EXPECT_THROW(dynlift::ServeApi{bad}, dynlift::InputError);
 }
 
+// A port that another server listens on is an error (exit 2 on the command line), never a
+// second listener sharing its connections.
+TEST(ServeHttp, APortInUseIsRefused) {
+  const dynlift::ServeApi api{dynlift::ServeBase{}};
+  dynlift::ServeOptions o;
+  o.port = 0;
+  dynlift::HttpServer first(api, o);
+  o.port = first.bind();
+  dynlift::HttpServer second(api, o);
+  try {
+    second.bind();
+    FAIL() << "a second server bound port " << o.port;
+  } catch (const dynlift::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot listen there"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ServeHttp, StopBeforeRunMakesRunReturnAndHeadHasNoBody) {
   const dynlift::ServeApi api{dynlift::ServeBase{}};
   dynlift::ServeOptions o;

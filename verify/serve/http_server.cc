@@ -308,6 +308,13 @@ HttpServer::HttpServer(const ServeApi& api, ServeOptions options) : impl_(std::m
   const std::chrono::milliseconds wait = m.options.queue_wait;
   std::atomic<std::size_t>& shed = m.shed;
   m.server.new_task_queue = [workers, queue, wait, &shed] { return new BoundedPool(workers, queue, wait, shed); };
+  // httplib's default sets SO_REUSEPORT, with which a second server on the same port binds too
+  // and the kernel splits the connections between them: a port in use must be an error.
+  // SO_REUSEADDR alone still lets a restarted server take its port back from TIME_WAIT.
+  m.server.set_socket_options([](socket_t sock) {
+    int yes = 1;
+    ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
   m.server.set_payload_max_length(kMaxRequestBody);
   // One request per connection: an idle keep-alive client would otherwise hold a worker.
   m.server.set_keep_alive_max_count(1);
