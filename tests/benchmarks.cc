@@ -290,7 +290,8 @@ BENCHMARK(BM_RobustnessSample)->Unit(benchmark::kMillisecond)->Iterations(8);
 
 // Debian's libbenchmark is compiled without NDEBUG, so its context header warns that the
 // *library* was built as DEBUG; the code timed here is dynlift's Release build. The console
-// reporter prints its context as usual, without that one line.
+// reporter prints its context (date, CPUs, load average) without that one line, and on stdout
+// with the table rather than on stderr: a run that went well writes nothing to stderr.
 class ReleaseConsoleReporter : public benchmark::ConsoleReporter {
  public:
   bool ReportContext(const Context& context) override {
@@ -301,7 +302,7 @@ class ReleaseConsoleReporter : public benchmark::ConsoleReporter {
     SetErrorStream(&err);
     std::istringstream lines(text.str());
     for (std::string line; std::getline(lines, line);)
-      if (line.find("Library was built as DEBUG") == std::string::npos) err << line << "\n";
+      if (line.find("Library was built as DEBUG") == std::string::npos) GetOutputStream() << line << "\n";
     return ok;
   }
 };
