@@ -212,17 +212,18 @@ void widenBacklog(int port) {
   }
 }
 
+// The host part of a Host header: "[::1]:8000" -> "[::1]", "localhost:8000" -> "localhost".
+std::string hostNameOf(const std::string& host_header) {
+  if (!host_header.empty() && host_header[0] == '[') return host_header.substr(0, host_header.find(']') + 1);
+  return host_header.substr(0, host_header.find(':'));
+}
+
 }  // namespace
 
 bool isLoopbackHost(const std::string& host) {
   if (host == "localhost" || host == "::1" || host == "[::1]") return true;
   in_addr a{};  // a dotted IPv4 address in 127.0.0.0/8, not a name that starts with "127."
   return ::inet_pton(AF_INET, host.c_str(), &a) == 1 && (ntohl(a.s_addr) >> 24) == 127;
-}
-
-std::string hostNameOf(const std::string& host_header) {
-  if (!host_header.empty() && host_header[0] == '[') return host_header.substr(0, host_header.find(']') + 1);
-  return host_header.substr(0, host_header.find(':'));
 }
 
 // The POST routes and the computation each runs.
