@@ -117,12 +117,14 @@ TEST(LiftVerdict, SimulateSweepAndOptimizeAgreeInEveryMode) {
     EXPECT_DOUBLE_EQ(sim.at("box_rise").get<double>(), opt.verdict.box_rise) << m;
     EXPECT_DOUBLE_EQ(sim.at("held_angle_deg").get<double>(), opt.verdict.held_angle * 180 / M_PI) << m;
 
-    // The default design hops in every mode: the floor's impulse on the robot at the impact,
-    // the change of the robot's own linear momentum (Simbody), points down.
+    // The plan's pinned impact asks the floor and the pivot at B to pull in every mode, but
+    // the floor itself (the foot held, the legs passive) pushes in paper and exact: there the
+    // articulated lift is held short of upright, and only printed hops.
     WholeMotion w;
     evaluatePosture(s, 1e-3, &w, mode);
-    EXPECT_LT((w.impact.linear_momentum_post - w.impact.linear_momentum_pre).y(), 0) << m;
-    EXPECT_EQ(sim.at("class").get<std::string>(), "hops") << m;
+    EXPECT_LT(w.impact.plan_impulse.y(), 0) << m;
+    EXPECT_EQ(w.impact.foot_impulse.y() > 0, mode != DesignMode::printed) << m;
+    EXPECT_EQ(sim.at("class").get<std::string>(), mode == DesignMode::printed ? "hops" : "held_short") << m;
   }
 }
 

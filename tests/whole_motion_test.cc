@@ -68,8 +68,21 @@ TEST_P(LightLimbs, ImpactIsTheReducedPinnedImpact) {
   EXPECT_LE((a.linear_momentum_post - p.linear_momentum_post).norm(), 1e-4 * p_scale);
   EXPECT_LE(std::abs(a.L_B_post - p.L_B_post), 1e-4 * std::abs(p.L_B_post));
   EXPECT_LE(std::abs(a.omega_post - p.omega), 1e-4 * std::abs(p.omega));
-  EXPECT_LE((a.foot_impulse - p.foot_impulse).norm(), 1e-4 * std::max(p.foot_impulse.norm(), p_scale));
+  // The plan's pinned impact is the reduced one; with legs of 1e-4 of their mass, the pivot
+  // takes it all and the passive legs pass almost nothing to the floor.
+  EXPECT_LE((a.plan_impulse - p.foot_impulse).norm(), 1e-4 * std::max(p.foot_impulse.norm(), p_scale));
+  EXPECT_LE((a.pin_impulse - p.foot_impulse).norm(), 1e-4 * std::max(p.foot_impulse.norm(), p_scale));
+  EXPECT_LE(a.foot_impulse.norm(), 1e-4 * p_scale);
   EXPECT_LE(std::abs(a.kinetic_energy_post - p.kinetic_energy_post), 1e-4 * p.kinetic_energy_pre);
+}
+
+// The held-foot impact's free upper body: the reduced model's free impact, whose body point at B
+// moves at the foot velocity v_B (zero only in the exact design).
+TEST_P(LightLimbs, HeldFootImpactIsTheReducedFreeImpact) {
+  const WholeMotion w = simulateWholeMotion(lightLimbs(), GetParam());
+  ImpactSolver solver;
+  const FreeImpact f = solver.calcFreeImpact(makeImpactInput(w.design));
+  EXPECT_LE((w.impact.pivot_velocity_free - f.v_B).norm(), 1e-3 * f.v_A.norm());
 }
 
 INSTANTIATE_TEST_SUITE_P(AllModes, LightLimbs,
@@ -143,7 +156,7 @@ TEST(Kinematics, IkReproducesTheTorsoPoseAndGraspInSimbody) {
     const TorsoState ti = calcTorsoState(d, d.finish_time / 2);
     ASSERT_TRUE(solveArticulated(s, {{ti.position, ti.velocity, ti.acceleration}, ti.lean, -ti.omega, -ti.alpha_dot}, C, k_imp, f));
     const ArticulatedModel model(s, k_imp);
-    SimTK::State st = model.makeState(false);
+    SimTK::State st = model.makeState(ImpactConstraints::none);
     for (int i = 0; i <= 50; ++i) {
       const TorsoState ts = calcTorsoState(d, i * d.finish_time / 100);
       ArticulatedState k;
@@ -186,8 +199,40 @@ TEST(Bookkeeping, MomentumAndEnergyAcrossTheImpactAgreeWithSimbody) {
   EXPECT_LT(w.impact.kinetic_energy_post, w.impact.kinetic_energy_pre);
   EXPECT_LE(w.impact.constraint_error_post, 1e-12);
   EXPECT_LE(w.impact.kkt_max_difference, 1e-9);
-  // The foot impulse is the whole change of momentum.
-  EXPECT_LE((w.impact.foot_impulse - (w.impact.linear_momentum_post - w.impact.linear_momentum_pre)).norm(), 1e-15);
+  EXPECT_LE(w.impact.foot_constraint_error_post, 1e-12);
+  EXPECT_LE(w.impact.foot_kkt_max_difference, 1e-9);
+  // The plan's impulse is the pinned impact's whole change of momentum.
+  EXPECT_LE((w.impact.plan_impulse - (w.impact.linear_momentum_post - w.impact.linear_momentum_pre)).norm(), 1e-15);
+}
+
+// The floor acts on the robot only through the passive ankle J1 at (0, h): in the held-foot
+// impact its moment about B is r_J1 × J = −h J_x, and in the pinned impact the pivot at B adds
+// no moment about B, so ΔL_B = −h (J_plan − J_pin)_x. Both from momentum alone, independent of
+// how the impulses were solved; tolerance: 1e-12 of |p(pre)| h, rounding of the solves.
+TEST(ArticulatedImpact, TheFloorActsThroughThePassiveAnkle) {
+  for (const Scenario& s : {realistic(), lightLimbs()})
+    for (DesignMode mode : {DesignMode::paper, DesignMode::printed, DesignMode::exact}) {
+      const WholeMotion w = simulateWholeMotion(s, mode);
+      const ArticulatedImpact& a = w.impact;
+      const double h = s.legs.ankle_height, tol = 1e-12 * a.linear_momentum_pre.norm() * h;
+      EXPECT_NEAR(a.foot_moment_B, -h * a.foot_impulse.x(), tol) << toString(mode);
+      EXPECT_NEAR(a.L_B_post - a.L_B_pre, -h * (a.plan_impulse - a.pin_impulse).x(), tol) << toString(mode);
+    }
+}
+
+// An independent impact model of the same robot (same posture, pre-impact velocities and
+// masses; its own equations of motion) gives, at the exact design on the default scenario, the
+// floor's impulse (+0.095, +0.103) N s with the foot held and the legs passive, and with the pin
+// at B (−0.425, −1.863) N s: the pin supplies nearly all of the pull. Quoted to 3 digits.
+TEST(ArticulatedImpact, ExactDesignMatchesAnIndependentModel) {
+  const WholeMotion w = simulateWholeMotion(realistic(), DesignMode::exact);
+  EXPECT_NEAR(w.impact.foot_impulse.x(), 0.095, 0.0006);
+  EXPECT_NEAR(w.impact.foot_impulse.y(), 0.103, 0.0006);
+  EXPECT_NEAR(w.impact.plan_impulse.x(), -0.425, 0.0006);
+  EXPECT_NEAR(w.impact.plan_impulse.y(), -1.863, 0.0006);
+  // The floor pushes, at about 1.1 % of the momentum; its friction demand is 0.92 against μ 0.8.
+  EXPECT_GT(w.impact.foot_impulse.y(), 0);
+  EXPECT_NEAR(w.impact.foot_impulse.x() / w.impact.foot_impulse.y(), 0.92, 0.005);
 }
 
 TEST(StaticLift, LosesTheZmpOverTheToe) {

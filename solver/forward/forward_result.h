@@ -114,8 +114,8 @@ struct ForwardResult {
   double impact_residual = 0;              ///< rigid: LockImpact::residual of the PGS impact [m/s, rad/s]; compliant: 0
   // The prescribed plan (simulateWholeMotion) for comparison.
   double plan_final_angle = 0;     ///< the plan's final θ_A [rad]
-  double plan_foot_impulse_x = 0;  ///< the plan's floor impulse on the robot at the impact, x [N s]
-  double plan_foot_impulse_z = 0;  ///< the plan's floor impulse on the robot at the impact, z [N s]
+  double plan_foot_impulse_x = 0;  ///< what the plan's pinned impact asks of the floor and the pivot at B together, x [N s] (ArticulatedImpact::plan_impulse)
+  double plan_foot_impulse_z = 0;  ///< the same, z [N s]
   double plan_box_rise = 0;  ///< the plan's box CoM rise at its end [m]
   double heel = 0;  ///< S_h in the foot frame [m]
   double toe = 0;   ///< S_t in the foot frame [m]

@@ -139,8 +139,8 @@ ForwardResult simulateForward(const Scenario& s_in, const Scenario& world_in, De
     throw InputError("compute limit = " + fmt(o.compute_limit) + " s: must be finite and >= 0 (0: none)", "compute limit");
   const double t_lock = r.t_impact + o.lock_time_offset;
   r.plan_final_angle = w.final_angle;
-  r.plan_foot_impulse_x = w.impact.foot_impulse.x();
-  r.plan_foot_impulse_z = w.impact.foot_impulse.y();
+  r.plan_foot_impulse_x = w.impact.plan_impulse.x();
+  r.plan_foot_impulse_z = w.impact.plan_impulse.y();
   r.plan_outcome = toString(w.outcome);
   r.plan_box_rise = w.samples.back().object.y() - w.samples.front().object.y();
   r.heel = world.robot.heel;

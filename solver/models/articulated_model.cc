@@ -48,19 +48,37 @@ ArticulatedModel::ArticulatedModel(const Scenario& s, const ArticulatedState& k)
   impact_constraints_.push_back(SimTK::Constraint::ConstantSpeed(upper_arm_, 0.0));
   impact_constraints_.push_back(SimTK::Constraint::ConstantSpeed(forearm_, 0.0));
   // The torso's material point at B at the impact: B − D expressed in the torso frame.
-  const SimTK::Vec3 B_in_torso = ~SimTK::Rotation(k.torso.angle, SimTK::ZAxis) * v3(-k.torso.com.p);
-  impact_constraints_.push_back(SimTK::Constraint::Ball(matter_.Ground(), SimTK::Vec3(0), torso_, B_in_torso));
+  B_in_torso_ = ~SimTK::Rotation(k.torso.angle, SimTK::ZAxis) * v3(-k.torso.com.p);
+  impact_constraints_.push_back(SimTK::Constraint::Ball(matter_.Ground(), SimTK::Vec3(0), torso_, B_in_torso_));
   for (SimTK::Constraint& c : impact_constraints_) c.setDisabledByDefault(true);
   system_.realizeTopology();
 }
 
-SimTK::State ArticulatedModel::makeState(bool impact_constraints) const {
+SimTK::State ArticulatedModel::makeState(ImpactConstraints which) const {
   SimTK::State s = system_.getDefaultState();
-  for (const SimTK::Constraint& c : impact_constraints_) {
-    if (impact_constraints) c.enable(s); else c.disable(s);
+  for (std::size_t i = 0; i < impact_constraints_.size(); ++i) {
+    const bool pivot = i + 1 == impact_constraints_.size();
+    const bool on = which == ImpactConstraints::pinned || (which == ImpactConstraints::held_foot && !pivot);
+    if (on) impact_constraints_[i].enable(s); else impact_constraints_[i].disable(s);
   }
   system_.realizeModel(s);
   return s;
+}
+
+Vec2 ArticulatedModel::calcPivotImpulse(const SimTK::State& s, const SimTK::Vector& lambda) const {
+  // Only the pivot's slots of λ: its constrained-body force on the torso, negated (Simbody's
+  // constraint forces are opposite in sign to applied ones).
+  const SimTK::Constraint& pivot = impact_constraints_.back();
+  int mp = 0, mv = 0, ma = 0;
+  pivot.getNumConstraintEquationsInUse(s, mp, mv, ma);
+  SimTK::MultiplierIndex px0, vx0, ax0;
+  pivot.getIndexOfMultipliersInUse(s, px0, vx0, ax0);
+  SimTK::Vector only(lambda.size(), 0.0);
+  for (int i = 0; i < mp; ++i) only[px0 + i] = lambda[px0 + i];
+  SimTK::Vector_<SimTK::SpatialVec> body_forces;
+  SimTK::Vector mobility_forces;
+  matter_.calcConstraintForcesFromMultipliers(s, only, body_forces, mobility_forces);
+  return -v2(body_forces[torso_.getMobilizedBodyIndex()][1]);
 }
 
 void ArticulatedModel::setState(SimTK::State& s, const ArticulatedState& k, const PointMotion& box,
@@ -135,6 +153,9 @@ double ArticulatedModel::findTorsoAngle(const SimTK::State& s) const {
   return torso_.getBodyRotation(s).convertRotationToBodyFixedXYZ()[2];
 }
 double ArticulatedModel::findTorsoOmega(const SimTK::State& s) const { return torso_.getBodyAngularVelocity(s)[2]; }
+Vec2 ArticulatedModel::findPivotVelocity(const SimTK::State& s) const {
+  return v2(torso_.findStationVelocityInGround(s, B_in_torso_));
+}
 Vec2 ArticulatedModel::findHandPoint(const SimTK::State& s) const {
   return v2(forearm_.findStationLocationInGround(s, hand_in_forearm_));
 }

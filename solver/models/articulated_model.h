@@ -13,6 +13,12 @@
 /// stretched and "do not yield", paper §III-C) and the pendulum pivot (Ball holding the
 /// torso's material point at B still: the legs realise the rotation about B, §III-A). The leg
 /// joints stay free: they follow the upper body, as the IK makes them do afterwards.
+///
+/// Two impacts use them (ImpactConstraints): the *held-foot* impact is the physical one, what
+/// forward dynamics performs (the grasp and the arm locks engage, the foot stays on the floor,
+/// the leg joints are passive during the impulse), so its change of momentum is the floor's
+/// impulse on the robot; the *pinned* impact adds the pivot at B that the pendulum plan assumes,
+/// and its change of momentum is the floor's and the pivot's impulse together.
 
 #include <Simbody.h>
 
@@ -21,6 +27,13 @@
 #include "model/zmp.h"
 
 namespace dynlift {
+
+/// Which impact constraints a state enables.
+enum class ImpactConstraints {
+  none,       ///< none: the free system of the prescribed motion's inverse dynamics
+  held_foot,  ///< the grasp and the arm locks: the floor holds the foot, the legs are passive
+  pinned      ///< held_foot plus the pivot holding the torso's material point at B still
+};
 
 /// The articulated robot and the box as one Simbody system, with the impact constraints.
 class ArticulatedModel {
@@ -40,9 +53,18 @@ class ArticulatedModel {
   /// @return g [m/s²].
   double gravity() const { return g_; }
 
-  /// @param impact_constraints enable the grasp, the arm locks and the pivot at B.
+  /// @param impact_constraints which impact constraints to enable.
   /// @return a default state with the impact constraints as asked.
-  SimTK::State makeState(bool impact_constraints) const;
+  SimTK::State makeState(ImpactConstraints impact_constraints) const;
+
+  /// The impulse the pivot at B applies to the robot (the torso) in an impact whose
+  /// constraint-space impulses are λ (PlasticImpactSolve::lambda, Simbody's sign: the applied
+  /// generalized impulse is −Gᵀλ).
+  /// @param s the impact state, made by makeState(ImpactConstraints::pinned), realized through
+  ///        Stage::Position.
+  /// @param lambda the impulses of every enabled constraint.
+  /// @return the pivot's impulse on the robot, in Σ [N s].
+  Vec2 calcPivotImpulse(const SimTK::State& s, const SimTK::Vector& lambda) const;
 
   /// Sets Q and U from the kinematics and the box motion (box angle 0 until lifted).
   /// Leaves `s` realized through Stage::Velocity.
@@ -84,6 +106,10 @@ class ArticulatedModel {
   /// @param s a state realized through Stage::Velocity.
   /// @return ω of the torso, a rigid part of the upper body after the impact [rad/s].
   double findTorsoOmega(const SimTK::State& s) const;
+  /// @param s a state realized through Stage::Velocity.
+  /// @return the velocity of the torso's material point that is at B at the impact (the
+  ///         pivot's station): zero after an impact the pendulum about B can follow [m/s].
+  Vec2 findPivotVelocity(const SimTK::State& s) const;
   /// Linear momentum and angular momentum about B (Ground origin) of everything.
   /// @param s a state realized through Stage::Velocity.
   /// @param p set to the linear momentum [kg m/s].
@@ -108,7 +134,8 @@ class ArticulatedModel {
   SimTK::MobilizedBody::Pin shank_, thigh_, torso_, upper_arm_, forearm_;
   SimTK::MobilizedBody box_;
   SimTK::Vec3 hand_in_forearm_;
-  std::vector<SimTK::Constraint> impact_constraints_;
+  SimTK::Vec3 B_in_torso_;  // the torso's material point at B at the impact, in the torso frame
+  std::vector<SimTK::Constraint> impact_constraints_;  // grasp, lock J5, lock J6, pivot (last)
 };
 
 }  // namespace dynlift

@@ -236,7 +236,7 @@ void simulateInto(WholeMotion& w, const Scenario& s, DesignMode mode, double dt)
   // The pose at the impact fixes the model's grasp frame and pivot station.
   const ArticulatedState k_imp = solveOrThrow(s, preliminaryTorso(d, t_imp), C_rest, "impact", t_imp);
   const ArticulatedModel model(s, k_imp);
-  SimTK::State free_state = model.makeState(false);
+  SimTK::State free_state = model.makeState(ImpactConstraints::none);
 
   // --- Preliminary -------------------------------------------------------------------------
   std::size_t n = 0;
@@ -259,14 +259,29 @@ void simulateInto(WholeMotion& w, const Scenario& s, DesignMode mode, double dt)
 
   // --- Impact --------------------------------------------------------------------------------
   ArticulatedImpact& imp = w.impact;
-  SimTK::State st = model.makeState(true);
+  {  // The physical impact: the foot held by the floor, the legs passive.
+    SimTK::State sf = model.makeState(ImpactConstraints::held_foot);
+    model.setState(sf, k_imp, C_rest, 0, 0);
+    model.calcMomentum(sf, imp.linear_momentum_pre, imp.L_B_pre);
+    imp.kinetic_energy_pre = model.system().calcKineticEnergy(sf);
+    const PlasticImpactSolve solve = applyPlasticImpact(model.system(), sf, true);
+    Vec2 p_post;
+    double L_post = 0;
+    model.calcMomentum(sf, p_post, L_post);
+    imp.foot_impulse = p_post - imp.linear_momentum_pre;
+    imp.foot_moment_B = L_post - imp.L_B_pre;
+    imp.pivot_velocity_free = model.findPivotVelocity(sf);
+    imp.foot_kkt_max_difference = solve.kkt_max_difference;
+    imp.foot_constraint_error_post = solve.constraint_error_post;
+  }
+  // The plan's impact: the pivot at B added.
+  SimTK::State st = model.makeState(ImpactConstraints::pinned);
   model.setState(st, k_imp, C_rest, 0, 0);
-  model.calcMomentum(st, imp.linear_momentum_pre, imp.L_B_pre);
-  imp.kinetic_energy_pre = model.system().calcKineticEnergy(st);
   const PlasticImpactSolve solve = applyPlasticImpact(model.system(), st, true);
   model.calcMomentum(st, imp.linear_momentum_post, imp.L_B_post);
   imp.kinetic_energy_post = model.system().calcKineticEnergy(st);
-  imp.foot_impulse = imp.linear_momentum_post - imp.linear_momentum_pre;
+  imp.plan_impulse = imp.linear_momentum_post - imp.linear_momentum_pre;
+  imp.pin_impulse = model.calcPivotImpulse(st, solve.lambda);
   imp.omega_post = model.findTorsoOmega(st);
   imp.kkt_max_difference = solve.kkt_max_difference;
   imp.constraint_error_post = solve.constraint_error_post;
@@ -378,7 +393,7 @@ StaticLift simulateStaticLift(const Scenario& s, DesignMode mode, double dt, dou
   t0.lean_dot = t0.lean_ddot = 0;
   const ArticulatedState k = solveOrThrow(s, t0, C_rest, "static", 0);
   const ArticulatedModel model(s, k);
-  SimTK::State st = model.makeState(false);
+  SimTK::State st = model.makeState(ImpactConstraints::none);
   const Loads L = calcLoads(s, model, st, k, C_rest, 0, 0, 0);
 
   StaticLift out{};

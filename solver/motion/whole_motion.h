@@ -82,18 +82,37 @@ enum class LiftOutcome {
 /// @return its name as in summary.json, e.g. "reached_upright".
 const char* toString(LiftOutcome outcome);
 
-/// The impact on the articulated model, measured by Simbody.
+/// The impact on the articulated model, measured by Simbody: two plastic impacts from the same
+/// pre-impact state (solver/models/articulated_model.h). The *held-foot* impact is the physical
+/// one (the grasp and the arm locks engage, the floor holds the foot, the legs are passive): its
+/// change of momentum is the floor's impulse on the robot. The *pinned* impact adds the pivot at
+/// B that the pendulum plan assumes; the plan continues from its post-impact state, and the
+/// pivot's impulse is what that assumption costs, never the foot's.
 struct ArticulatedImpact {
   Vec2 linear_momentum_pre;   ///< [kg m/s]
-  Vec2 linear_momentum_post;  ///< [kg m/s]
+  Vec2 linear_momentum_post;  ///< pinned [kg m/s]
   double L_B_pre;             ///< angular momentum about B [kg m²/s]
-  double L_B_post;            ///< [kg m²/s]
+  double L_B_post;            ///< pinned [kg m²/s]
   double kinetic_energy_pre;  ///< [J]
-  double kinetic_energy_post;  ///< [J]
-  Vec2 foot_impulse;  ///< impulse of the floor on the robot: Δ of the total linear momentum [N s]
-  double omega_post;  ///< angular velocity of the upper body after the impact [rad/s]
-  double kkt_max_difference;     ///< max |u⁺(Simbody) − u⁺(dense KKT)|
-  double constraint_error_post;  ///< max |G u⁺| left in the impact constraints
+  double kinetic_energy_post;  ///< pinned [J]
+  /// The floor's impulse on the robot in the held-foot impact: its Δ of the total linear
+  /// momentum (the box leaves the floor, which cannot pull it) [N s].
+  Vec2 foot_impulse;
+  /// The floor's moment about B in the held-foot impact: its Δ L_B. The ankle is passive, so it
+  /// is the moment of foot_impulse applied at the ankle: −h_ankle J_x [N m s].
+  double foot_moment_B;
+  /// The velocity of the torso's material point at B after the held-foot impact: zero when the
+  /// physical impact leaves the upper body turning about B, as the plan assumes [m/s].
+  Vec2 pivot_velocity_free;
+  double foot_kkt_max_difference;     ///< held-foot: max |u⁺(Simbody) − u⁺(dense KKT)|
+  double foot_constraint_error_post;  ///< held-foot: max |G u⁺| left in its constraints
+  /// The pinned impact's change of the total linear momentum: the floor's and the pivot's
+  /// impulse together [N s].
+  Vec2 plan_impulse;
+  Vec2 pin_impulse;   ///< the pivot's share of plan_impulse, on the robot (the torso) [N s]
+  double omega_post;  ///< angular velocity of the upper body after the pinned impact [rad/s]
+  double kkt_max_difference;     ///< pinned: max |u⁺(Simbody) − u⁺(dense KKT)|
+  double constraint_error_post;  ///< pinned: max |G u⁺| left in the impact constraints
   double arm_stretch;  ///< |shoulder → grasp| / reach at the impact
   // The rigid upper body (torso + arms + box) after the impact, for the pendulum.
   double m_upper;   ///< its mass [kg]
