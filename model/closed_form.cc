@@ -140,6 +140,11 @@ Design calcDesign(const Scenario& sc, DesignMode mode) {
     // Linear momentum along l1 through the impact fixes v_robz, then eq. (13) fixes t_f.
     d.v_robz_pre = d.m_all * d.v_allz_post / d.m_rob;
     d.finish_time = d.path_length * d.V_c_half / (d.S_c_half * d.v_robz_pre);
+    if (!(d.finish_time >= kMinFinishTime && d.finish_time <= kMaxFinishTime))
+      throw InputError("invalid scenario: preliminary.path_length = " + fmt(d.path_length) +
+                       " m: the exact design's eq. (13) gives t_f = " + fmt(d.finish_time) +
+                       " s, outside the range [" + fmt(kMinFinishTime) + ", " + fmt(kMaxFinishTime) +
+                       "] s of preliminary.finish_time");
   } else {
     d.finish_time = sc.preliminary.finish_time;
     d.v_robz_pre = calcVRobzPre(d.path_length, d.finish_time, d.S_c_half, d.V_c_half);

@@ -85,7 +85,7 @@ std::vector<Field> bindFields(Scenario& s) {
        "the box is lifted upwards (90..180 is towards the robot)"},
       {"preliminary.path_length", &s.preliminary.path_length, 1, req, red, "m", positiveUpTo(2),
        "|r_D0D|, the torso's run-up: longer than the robot is tall is no posture"},
-      {"preliminary.finish_time", &s.preliminary.finish_time, 1, req, red, "s", closed(0.05, 30),
+      {"preliminary.finish_time", &s.preliminary.finish_time, 1, req, red, "s", closed(kMinFinishTime, kMaxFinishTime),
        "t_f; the preliminary motion (t_f/2) spans at least 25 samples at the default 1 ms, and a motion "
        "longer than 30 s is no dynamic lift"},
       {"legs.ankle_height", &s.legs.ankle_height, 1, req, art, "m", kLength, "a length"},

@@ -17,6 +17,12 @@ namespace dynlift {
 /// engages this much after the plan's t_f/2 [s] (nominal 0; absolute spreads only).
 inline constexpr const char* kImpactTimeOffsetKey = "impact.time_offset";
 
+/// The range of a preliminary motion's duration t_f [s]: of preliminary.finish_time, and of the
+/// t_f that the exact design derives from eq. (13). Below 50 ms no servo follows the cam; beyond
+/// 30 s the motion is quasi-static and builds no momentum.
+inline constexpr double kMinFinishTime = 0.05;
+inline constexpr double kMaxFinishTime = 30;
+
 /// One uncertain quantity of a robustness study: one entry of the [uncertainty] table, e.g.
 /// `object.mass = "normal 10%"` (docs/scenario.md). Each sample draws the *true* world's value;
 /// the robot keeps the nominal one.
