@@ -2,6 +2,7 @@
 // hand-made evidence, and the same verdict for the default scenario in every output that
 // states one: `simulate`'s summary.json (through the executable), a one-point `sweep` and
 // `optimize`'s evaluation, in every mode.
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -62,6 +63,117 @@ TEST(LiftVerdict, EveryShortfallIsNamedWorstFirst) {
   EXPECT_EQ(calcLiftVerdict(none).reasons.at(0), "invalid: out of reach");
 }
 
+// Forward dynamics' evidence of a clean lift: every measured quantity far inside its limit.
+LiftEvidence goodForward() {
+  LiftEvidence e = good();
+  e.impulse_scale = 0;  // forward dynamics prescribes no impulse
+  e.foot_lift = 0;
+  e.foot_slip = 0.2 * kSlipDrift;
+  e.foot_rotation = 0;
+  e.box_slide = 0;
+  e.box_corner_lift = 0;
+  e.tracking_error = 0.01;
+  return e;
+}
+
+TEST(LiftVerdict, EveryClassHasOneNameThatReadsBack) {
+  std::vector<std::string> names;
+  for (LiftVerdictClass c : allLiftVerdictClasses()) {
+    LiftVerdictClass back = LiftVerdictClass::succeeds;
+    ASSERT_TRUE(parseLiftVerdictClass(toString(c), &back)) << toString(c);
+    EXPECT_EQ(back, c);
+    EXPECT_EQ(std::count(names.begin(), names.end(), toString(c)), 0) << toString(c);
+    names.push_back(toString(c));
+  }
+  EXPECT_EQ(names.size(), 13u);
+  EXPECT_EQ(names.front(), "invalid");  // worst first
+  EXPECT_EQ(names.back(), "succeeds");
+  LiftVerdictClass c;
+  EXPECT_FALSE(parseLiftVerdictClass("lifted", &c));  // forward's old event is no verdict
+}
+
+// Each forward threshold decides its class when clearly crossed (50 % over), and is
+// borderline within kBorderlineBand either side of it (1 % over, 1 % under).
+TEST(LiftVerdict, ForwardThresholdsAreBorderlineNearTheirLimit) {
+  EXPECT_EQ(calcLiftVerdict(goodForward()).verdict, LiftVerdictClass::succeeds);
+  struct Case {
+    double LiftEvidence::*field;
+    double limit;
+    LiftVerdictClass cls;
+  };
+  const Case cases[] = {{&LiftEvidence::foot_lift, kHopLift, LiftVerdictClass::hops},
+                        {&LiftEvidence::foot_slip, kSlipDrift, LiftVerdictClass::slips},
+                        {&LiftEvidence::foot_rotation, kTumbleAngle, LiftVerdictClass::tumbles},
+                        {&LiftEvidence::box_slide, kBoxDisturbance, LiftVerdictClass::box_disturbed},
+                        {&LiftEvidence::box_corner_lift, kBoxDisturbance, LiftVerdictClass::box_disturbed},
+                        {&LiftEvidence::tracking_error, kTrackingLimit, LiftVerdictClass::tracking_lost}};
+  for (const Case& c : cases) {
+    for (double f : {0.99, 1.01}) {
+      LiftEvidence e = goodForward();
+      e.*c.field = f * c.limit;
+      const LiftVerdict v = calcLiftVerdict(e);
+      EXPECT_EQ(v.verdict, LiftVerdictClass::borderline) << toString(c.cls) << " at " << f;
+      ASSERT_EQ(v.shortfalls.size(), 1u) << toString(c.cls);
+      EXPECT_TRUE(v.shortfalls[0].borderline);
+      EXPECT_EQ(v.shortfalls[0].fails, f > 1);
+    }
+    LiftEvidence e = goodForward();
+    e.*c.field = 1.5 * c.limit;
+    EXPECT_EQ(calcLiftVerdict(e).verdict, c.cls) << toString(c.cls);
+    e.*c.field = (1 - 1.01 * kBorderlineBand) * c.limit;  // just outside the band, under the limit
+    EXPECT_EQ(calcLiftVerdict(e).verdict, LiftVerdictClass::succeeds) << toString(c.cls);
+  }
+}
+
+// Across the two contact models: 1 % over in one and 1 % under in the other is borderline
+// (both numbers and the limit in the sentence); 50 % over in both decides; a clear failure in
+// one and a clear pass in the other (they disagree) is borderline too.
+TEST(LiftVerdict, TheJudgesDisagreeingIsBorderline) {
+  const auto slip = [](double a, double b) {
+    LiftEvidence ea = goodForward(), eb = goodForward();
+    ea.foot_slip = a * kSlipDrift;
+    eb.foot_slip = b * kSlipDrift;
+    return calcDesignVerdict("Test design", {"forward (compliant)", "forward (rigid)"},
+                             {calcLiftVerdict(ea), calcLiftVerdict(eb)}, "");
+  };
+  const DesignVerdict near = slip(1.01, 0.99);
+  EXPECT_EQ(near.verdict, LiftVerdictClass::borderline);
+  ASSERT_EQ(near.shortfalls.size(), 1u);
+  EXPECT_DOUBLE_EQ(near.shortfalls[0].value, 0.99 * kSlipDrift);
+  EXPECT_DOUBLE_EQ(near.shortfalls[0].value_max, 1.01 * kSlipDrift);
+  EXPECT_NE(near.sentence.find("0.99–1.01 mm against 1 mm (borderline)"), std::string::npos) << near.sentence;
+  EXPECT_EQ(near.sentence.rfind("Test design: borderline — ", 0), 0u) << near.sentence;
+  EXPECT_EQ(slip(1.5, 1.5).verdict, LiftVerdictClass::slips);
+  EXPECT_EQ(slip(1.5, 1.5).sentence.rfind("Test design: fails (slips) — ", 0), 0u) << slip(1.5, 1.5).sentence;
+  EXPECT_EQ(slip(2.0, 0.5).verdict, LiftVerdictClass::borderline);
+  EXPECT_EQ(slip(0.5, 0.5).verdict, LiftVerdictClass::succeeds);
+  // A judge that could not run leaves the verdict to the other; none: invalid.
+  LiftEvidence failed;
+  failed.ran = false;
+  failed.failure = "diverged";
+  LiftEvidence bad = goodForward();
+  bad.foot_slip = 3 * kSlipDrift;
+  const DesignVerdict one = calcDesignVerdict("T", {"a", "b"}, {calcLiftVerdict(bad), calcLiftVerdict(failed)}, "");
+  EXPECT_EQ(one.verdict, LiftVerdictClass::slips);
+  EXPECT_NE(one.sentence.find("b could not run"), std::string::npos) << one.sentence;
+  EXPECT_EQ(calcDesignVerdict("T", {"a", "b"}, {calcLiftVerdict(failed), calcLiftVerdict(failed)}, "").verdict,
+            LiftVerdictClass::invalid);
+}
+
+// The fix, falsified: forward dynamics' old `lifted` compared the end with the plan's own end.
+// A run that ends as far short of upright as its plan is held_short by the one criterion.
+TEST(LiftVerdict, ShortOfUprightIsNeverSuccessWhateverThePlanDid) {
+  LiftEvidence e = goodForward();
+  e.final_angle = 8.7 * kPi / 180;  // the default scenario's forward runs stop about this short
+  e.box_rise = 0.013;
+  const LiftVerdict v = calcLiftVerdict(e);
+  EXPECT_EQ(v.verdict, LiftVerdictClass::held_short);
+  EXPECT_FALSE(v.success);
+  e.final_angle = 1.01 * kReachedFraction * e.phi_A;  // just beyond the upright tolerance: no band
+  e.box_rise = e.design_rise;
+  EXPECT_EQ(calcLiftVerdict(e).verdict, LiftVerdictClass::held_short);
+}
+
 TEST(LiftVerdict, TolerancesAreTheNamedFractions) {
   LiftEvidence e = good();
   e.final_angle = kReachedFraction * e.phi_A;  // at the edge: reached
@@ -97,7 +209,8 @@ TEST(LiftVerdict, SimulateSweepAndOptimizeAgreeInEveryMode) {
     const testing::CommandResult r =
         testing::runDynlift("simulate --json --mode " + m + " --out " + ::testing::TempDir() + "lift_verdict_" + m);
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    const nlohmann::json sim = nlohmann::json::parse(r.out).at("verdict");
+    // The articulated model's own verdict; `verdict` itself is the design's (forward judges).
+    const nlohmann::json sim = nlohmann::json::parse(r.out).at("models").at("articulated");
 
     const SweepAxis x{"object.mass", s.object.mass, s.object.mass, 1};
     const SweepResult sw = runSweep(s, mode, x, std::nullopt, 1, {}, SweepModel::articulated);

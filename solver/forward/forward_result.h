@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "model/closed_form.h"
+#include "model/lift_verdict.h"
 #include "solver/forward/forward_model.h"
 
 namespace dynlift {
@@ -38,9 +39,10 @@ struct ForwardSample {
   double energy;             ///< kinetic + gravity (+ contact and lock potential) [J]
 };
 
-/// Outcome thresholds: documented here, used by classifyForward(). Measured over t ≥ 0 (the
+/// Event thresholds: documented here, used by classifyForward(). The events are evidence; the
+/// verdict of a run is ForwardResult::verdict, by the one criterion (model/lift_verdict.h). Measured over t ≥ 0 (the
 /// settling before t = 0 is not part of the lift).
-/// - `lifted`: the box's CoM rose at least kLiftedFraction of the plan's final rise, both box
+/// - `followed_plan`: the box's CoM rose at least kLiftedFraction of the plan's final rise, both box
 ///   corners end above kClear, the robot ends at rest (every generalized rate below kRestRate)
 ///   with its upper-body angle θ_A within kUpright of the plan's final angle, and neither
 ///   `tumbled_*` nor `fell_back`;
@@ -55,15 +57,15 @@ struct ForwardSample {
 ///   the toe or behind the heel: it fell back towards the box or over backwards;
 /// - `tracking_failed`: a joint left its planned angle by more than kTracking.
 struct OutcomeThresholds {
-  static constexpr double kHop = 1e-3;           ///< heel or toe above the floor [m]
-  static constexpr double kSlip = 1e-3;          ///< foot horizontal drift [m]
-  static constexpr double kTumble = 5.0 * kPi / 180;  ///< foot rotation [rad]
-  static constexpr double kBoxSlide = 1e-3;      ///< box horizontal drift before the impact [m]
-  static constexpr double kBoxTip = 1e-3;        ///< a box corner above the floor before the impact [m]
+  static constexpr double kHop = kHopLift;       ///< heel or toe above the floor [m]
+  static constexpr double kSlip = kSlipDrift;    ///< foot horizontal drift [m]
+  static constexpr double kTumble = kTumbleAngle;  ///< foot rotation [rad]
+  static constexpr double kBoxSlide = kBoxDisturbance;  ///< box horizontal drift before the impact [m]
+  static constexpr double kBoxTip = kBoxDisturbance;    ///< a box corner above the floor before the impact [m]
   static constexpr double kLiftedFraction = 0.8; ///< box CoM rise against the plan's final rise
   static constexpr double kClear = 1e-3;         ///< both box corners above the floor at the end [m] (beyond a compliant penetration)
   static constexpr double kUpright = 5.0 * kPi / 180; ///< |θ_A − plan's final θ_A| at the end [rad]
-  static constexpr double kTracking = 0.1;       ///< joint tracking error [rad]
+  static constexpr double kTracking = kTrackingLimit;  ///< joint tracking error [rad]
   static constexpr double kRestRate = 0.05;      ///< every generalized rate below this at the end: at rest [rad/s, m/s]
 };
 
@@ -81,7 +83,8 @@ struct ForwardResult {
   double t_end;        ///< where the run stopped: the end of the hold, t_stop or a runaway [s]
   double box_inertia;  ///< what the model used [kg m²]
   std::vector<ForwardSample> samples;  ///< in time order, from t = 0
-  std::vector<std::string> outcomes;   ///< the classes of classifyForward()
+  std::vector<std::string> outcomes;   ///< the events of classifyForward(): evidence, not a verdict
+  LiftVerdict verdict;  ///< the one criterion on this run (calcLiftEvidence(const ForwardResult&))
   // Measures.
   double foot_lift_max = 0;  ///< the larger of heel_lift_max and toe_lift_max [m]
   double heel_lift_max = 0;  ///< the heel's greatest height above the floor [m]
@@ -117,6 +120,8 @@ struct ForwardResult {
   double plan_foot_impulse_x = 0;  ///< what the plan's pinned impact asks of the floor and the pivot at B together, x [N s] (ArticulatedImpact::plan_impulse)
   double plan_foot_impulse_z = 0;  ///< the same, z [N s]
   double plan_box_rise = 0;  ///< the plan's box CoM rise at its end [m]
+  double plan_phi_A = 0;       ///< the plan's θ_A of the upper body at the impact [rad]
+  double design_box_rise = 0;  ///< the design's z_lift − C_z [m]
   double heel = 0;  ///< S_h in the foot frame [m]
   double toe = 0;   ///< S_t in the foot frame [m]
   std::string plan_outcome;  ///< the plan's outcome class (simulateWholeMotion)

@@ -78,7 +78,7 @@ std::vector<std::string> classifyForward(const ForwardResult& r) {
   const bool fell_back = r.upper_com_x > r.toe || r.upper_com_x < r.heel;
   const bool risen = r.box_rise >= T::kLiftedFraction * r.plan_box_rise && r.box_final_height > T::kClear;
   const bool upright = std::abs(r.final_angle - r.plan_final_angle) <= T::kUpright;
-  if (risen && r.at_rest && upright && !fwd && !back && !fell_back) out.push_back("lifted");
+  if (risen && r.at_rest && upright && !fwd && !back && !fell_back) out.push_back("followed_plan");
   if (r.foot_lift_max > T::kHop) out.push_back("foot_hopped");
   if (r.foot_slip_max > T::kSlip) out.push_back("foot_slipped");
   if (fwd) out.push_back("tumbled_forward");
@@ -111,13 +111,15 @@ ForwardResult simulateForward(const Scenario& s_in, const Scenario& world_in, De
     throw InputError("rigid box-down time step = " + fmt(o.rigid_box_step) + " s: must be at least the free-foot step " +
                          fmt(o.rigid_step) + " s",
                      "rigid box-down time step");
-  // The forward box turns in the hand before the impact: it needs an inertia (forward_model.h).
-  Scenario s = s_in;
-  s.object.inertia = forwardBoxInertia(s_in);
+  // One plan: the robot runs exactly `simulate`'s, designed with the scenario's box (the paper's
+  // point mass when object.inertia is 0). The forward box turns in the hand before the impact, so
+  // the world's box, and the controller's model of it, need an inertia (forward_model.h).
+  const Scenario& s = s_in;
   const WholeMotion w = simulateWholeMotion(s, mode, o.dt);
   const JointPlan plan(w, w.design.C.x(), s.control.foot_cop_target);
   // The robot's model is the nominal one; only its servo gains are the world's.
   Scenario believed = s;
+  believed.object.inertia = forwardBoxInertia(s_in);
   believed.control = world_in.control;
   const TrackingController ctl(believed, plan);
   Scenario world = world_in;
@@ -143,6 +145,8 @@ ForwardResult simulateForward(const Scenario& s_in, const Scenario& world_in, De
   r.plan_foot_impulse_z = w.impact.plan_impulse.y();
   r.plan_outcome = toString(w.outcome);
   r.plan_box_rise = w.samples.back().object.y() - w.samples.front().object.y();
+  r.plan_phi_A = w.impact_reached ? std::atan2(w.impact.A_upper.x(), w.impact.A_upper.y()) : 0;
+  r.design_box_rise = w.design.z_lift - w.design.C.y();
   r.heel = world.robot.heel;
   r.toe = world.robot.toe;
 
@@ -375,7 +379,30 @@ ForwardResult simulateForward(const Scenario& s_in, const Scenario& world_in, De
     }
   }
   r.outcomes = classifyForward(r);
+  r.verdict = calcLiftVerdict(calcLiftEvidence(r));
   return r;
+}
+
+LiftEvidence calcLiftEvidence(const ForwardResult& r) {
+  LiftEvidence e;
+  // No impulse or force is prescribed: the foot's own motion says whether it hopped or slid.
+  e.foot_lift = r.foot_lift_max;
+  e.foot_airborne_time = r.foot_airborne_time;
+  e.foot_slip = r.foot_slip_max;
+  e.foot_rotation = std::max(-r.foot_theta_min, r.foot_theta_max);
+  e.com_beyond_foot = r.system_com_x > r.toe || r.system_com_x < r.heel;
+  e.fell_back = r.upper_com_x > r.toe || r.upper_com_x < r.heel;
+  // The contacts' centre of pressure lies between them by construction: the ZMP leaving the
+  // support shows as a hop or a tumble, which are checked.
+  e.zmp_inside_support = true;
+  e.box_slide = r.box_slide_max;
+  e.box_corner_lift = r.box_corner_lift_max;
+  e.tracking_error = r.max_tracking_error;
+  e.phi_A = r.plan_phi_A;
+  e.final_angle = r.final_angle;
+  e.box_rise = r.box_rise;
+  e.design_rise = r.design_box_rise;
+  return e;
 }
 
 }  // namespace dynlift

@@ -102,9 +102,16 @@ ForwardResult simulateForward(const Scenario& s, DesignMode mode, const ForwardO
 ///         InputError when |lock_time_offset| is not below t_f/4 of the plan.
 ForwardResult simulateForward(const Scenario& nominal, const Scenario& world, DesignMode mode, const ForwardOptions& options);
 
-/// The outcome classes of a finished run (documented thresholds in OutcomeThresholds).
+/// The events of a finished run (documented thresholds in OutcomeThresholds): evidence, not a verdict.
 /// @param r the run's measures (samples are not read).
 /// @return the class names, in OutcomeThresholds' order; empty when none applies.
 std::vector<std::string> classifyForward(const ForwardResult& r);
+
+/// What a forward run measured, as the one criterion's evidence: the foot's lift, flight, slip
+/// and tip, the box's disturbance before the impact, the final lean against the design's upright
+/// (the plan's φ_A sets the tolerance) and the box's rise against the design's z_lift − C_z.
+/// @param r a forward run.
+/// @return its evidence (LiftEvidence's prescribed-only quantities stay unmeasured).
+LiftEvidence calcLiftEvidence(const ForwardResult& r);
 
 }  // namespace dynlift

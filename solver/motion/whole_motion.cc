@@ -153,6 +153,10 @@ LiftEvidence calcLiftEvidence(const WholeMotion& w) {
     e.foot_impulse = w.impact.foot_impulse;
     e.impulse_scale = w.impact.linear_momentum_pre.norm();
     e.phi_A = std::atan2(w.impact.A_upper.x(), w.impact.A_upper.y());
+    // The held foot's impulse against μ_foot; the forces of the phases are (19)'s, in constraints_hold.
+    const Vec2 J = w.impact.foot_impulse;
+    e.mu_foot = w.mu_foot;
+    e.friction_demand = J.y() > 0 ? std::abs(J.x()) / J.y() : 0;
   }
   e.left_floor = w.outcome == LiftOutcome::left_floor;
   e.left_floor_time = w.left_floor_time;
@@ -226,6 +230,7 @@ void simulateInto(WholeMotion& w, const Scenario& s, DesignMode mode, double dt)
   w.dt = dt;
   w.heel = s.robot.heel;
   w.toe = s.robot.toe;
+  w.mu_foot = s.robot.mu_foot;
   w.support_front = s.objectFarEdgeX();
   const Design& d = w.design;
   const double g = s.world.gravity;

@@ -162,6 +162,7 @@ struct WholeMotion {
   double heel;           ///< S_h [m]
   double toe;            ///< S_t [m]
   double support_front;  ///< S_b, the box's far edge [m]
+  double mu_foot;        ///< μ_foot, foot–floor static friction
   /// outcome left_floor: when and in which phase the floor reaction fails, and the vertical
   /// floor reaction the motion asks for then [N] (≤ 0). The samples end before that instant; the
   /// impact and pendulum fields are set only if those phases were reached.

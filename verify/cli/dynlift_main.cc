@@ -28,6 +28,7 @@
 #include "model/scenario.h"
 #include "model/text_file.h"
 #include "solver/forward/forward_simulation.h"
+#include "verify/studies/design_judge.h"
 #include "verify/output/design_report.h"
 #include "verify/output/forward_report.h"
 #include "verify/cli/exit_code.h"
@@ -162,13 +163,15 @@ int runSimulate(const CommonOptions& o, const SimulateOptions& so) {
       dynlift::ForwardOptions fo;
       fo.contact = so.contact == "rigid" ? dynlift::ContactModel::rigid : dynlift::ContactModel::compliant;
       fo.dt = so.dt;
+      // The run asked for, first: a bad input fails here, before the other contact model runs.
       const dynlift::ForwardResult r = dynlift::simulateForward(s, mode, fo);
-      const std::string summary = dynlift::checkedJson(dynlift::summarize(r), "forward_summary.json");
+      const dynlift::DesignJudgement jd = dynlift::judgeDesign(s, mode, fo, dynlift::scenarioName(o.scenario_path), &r);
+      const std::string summary = dynlift::checkedJson(dynlift::summarize(r, &jd.verdict), "forward_summary.json");
       dynlift::writeResultFiles(so.out_dir, {{"forward.csv", dynlift::formatForwardCsv(r)}, {"forward_summary.json", summary}});
       if (o.json)
         std::cout << summary;
       else
-        std::cout << dynlift::formatForwardSummary(r) << "wrote " << so.out_dir << "/forward.csv, forward_summary.json\n";
+        std::cout << dynlift::formatForwardSummary(r, &jd.verdict) << "wrote " << so.out_dir << "/forward.csv, forward_summary.json\n";
       return 0;
     }
     if (so.static_lift) {
@@ -196,13 +199,19 @@ int runSimulate(const CommonOptions& o, const SimulateOptions& so) {
       return 0;
     }
     const dynlift::WholeMotion w = dynlift::simulateWholeMotion(s, mode, so.dt);
-    const std::string summary = dynlift::checkedJson(dynlift::summarize(w), "summary.json");
+    // Forward dynamics judges the design; it samples at most every 10 ms.
+    dynlift::ForwardOptions fo;
+    fo.dt = std::min(so.dt, 0.01);
+    const dynlift::DesignJudgement jd = dynlift::judgeDesign(s, mode, fo, dynlift::scenarioName(o.scenario_path));
+    nlohmann::json summary_json = dynlift::summarize(w);
+    dynlift::addDesignVerdict(summary_json, jd.verdict);
+    const std::string summary = dynlift::checkedJson(summary_json, "summary.json");
     const std::string csv = dynlift::formatMotionCsv(w.samples);
     dynlift::writeResultFiles(so.out_dir, {{"motion.csv", csv}, {"summary.json", summary}});
     if (o.json)
       std::cout << summary;
     else
-      std::cout << dynlift::formatSimulateSummary(w, s) << "wrote " << so.out_dir << "/motion.csv, summary.json\n";
+      std::cout << dynlift::formatSimulateSummary(w, s, &jd.verdict) << "wrote " << so.out_dir << "/motion.csv, summary.json\n";
     return 0;
   });
 }

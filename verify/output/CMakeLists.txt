@@ -7,6 +7,7 @@ add_library(dynlift_output STATIC
   keys_report.cc
   robustness_report.cc
   simulate_report.cc
+  verdict_json.cc
   verify_report.cc)
 target_include_directories(dynlift_output PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dynlift_output PUBLIC dynlift_verify dynlift_motion dynlift_forward nlohmann_json::nlohmann_json)

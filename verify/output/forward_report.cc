@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "verify/output/verdict_json.h"
+
 namespace dynlift {
 namespace {
 
@@ -42,12 +44,24 @@ std::string formatForwardCsv(const ForwardResult& r) {
   return o.str();
 }
 
+std::string forwardLabel(ContactModel c) { return std::string("Forward dynamics (") + toString(c) + ")"; }
+
+nlohmann::json summarize(const ForwardResult& r, const DesignVerdict* design) {
+  nlohmann::json j = summarize(r);
+  if (design != nullptr) {
+    j["run_verdict"] = j["verdict"];
+    j["verdict"] = toJson(*design);
+  }
+  return j;
+}
+
 nlohmann::json summarize(const ForwardResult& r) {
   nlohmann::json impulse = nlohmann::json::object();
   for (int i = 0; i < kNumContacts; ++i)
     impulse[kContact[i]] = {{"normal", r.impact_impulse[i].normal}, {"friction", r.impact_impulse[i].friction}};
   return {
-      {"outcomes", r.outcomes},
+      {"verdict", toJson(r.verdict, forwardLabel(r.contact))},
+      {"events", r.outcomes},
       {"contact", toString(r.contact)},
       {"foot_lift_max", r.foot_lift_max},
       {"heel_lift_max", r.heel_lift_max},
@@ -87,10 +101,13 @@ nlohmann::json summarize(const ForwardResult& r) {
   };
 }
 
-std::string formatForwardSummary(const ForwardResult& r) {
+std::string formatForwardSummary(const ForwardResult& r, const DesignVerdict* design) {
   std::ostringstream o;
-  o << "dynlift simulate --forward (" << toString(r.contact) << "): ";
-  if (r.outcomes.empty()) o << "no outcome class";
+  if (design != nullptr) o << design->sentence << "\n";
+  o << "dynlift simulate --forward (" << toString(r.contact) << "): this run: " << toString(r.verdict.verdict) << "\n";
+  for (const std::string& why : r.verdict.reasons) o << "  " << why << "\n";
+  o << "  events: ";
+  if (r.outcomes.empty()) o << "none";
   for (std::size_t i = 0; i < r.outcomes.size(); ++i) o << (i ? ", " : "") << r.outcomes[i];
   char b[512];
   std::snprintf(b, sizeof b,

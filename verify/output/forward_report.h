@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// `dynlift simulate --forward`: forward.csv (one row per sample) and forward_summary.json
-/// (fixed keys: outcomes, contact, foot_lift_max, foot_slip_max, box_slide_max,
+/// (fixed keys: verdict, events, contact, foot_lift_max, foot_slip_max, box_slide_max,
 /// box_final_height, final_angle, max_tracking_error, and the comparison with the prescribed
 /// lift under "prescribed"), SI units, Σ: x forward, z up.
 
@@ -18,13 +18,24 @@ namespace dynlift {
 /// @param r the run.
 /// @return the CSV text.
 std::string formatForwardCsv(const ForwardResult& r);
-/// forward_summary.json: the outcomes, the measures, the impact and the prescribed comparison.
+/// forward_summary.json of one run: its verdict (the one criterion), its events, the measures,
+/// the impact and the prescribed comparison.
 /// @param r the run.
 /// @return the JSON object; non-finite ranges and a box that never lifted off as null.
 nlohmann::json summarize(const ForwardResult& r);
-/// A short human-readable summary of the run (outcomes and the main measures).
+/// forward_summary.json of a judged design: as summarize(r), with `verdict` the design's (both
+/// contact models) and `run_verdict` this run's.
 /// @param r the run.
+/// @param design the design's verdict (null: as summarize(r)).
+/// @return the JSON object.
+nlohmann::json summarize(const ForwardResult& r, const DesignVerdict* design);
+/// @param c a contact model. @return the label of its verdict, "Forward dynamics (rigid)".
+std::string forwardLabel(ContactModel c);
+/// A short human-readable summary of the run: the design's sentence first (when given), then
+/// this run's verdict, its events and the main measures.
+/// @param r the run.
+/// @param design the design's verdict (null: none).
 /// @return the text, ending in a newline.
-std::string formatForwardSummary(const ForwardResult& r);
+std::string formatForwardSummary(const ForwardResult& r, const DesignVerdict* design = nullptr);
 
 }  // namespace dynlift

@@ -11,6 +11,8 @@
 namespace dynlift {
 namespace {
 
+const char* const kArticulatedLabel = "Articulated model (prescribed motion)";
+
 void appendNumber(std::string& out, double v) {
   char buf[32];
   if (std::isnan(v))
@@ -45,20 +47,6 @@ nlohmann::json minMargins(const std::vector<MotionSample>& samples) {
 }
 
 }  // namespace
-
-nlohmann::json toJson(const LiftVerdict& v) {
-  return {{"class", toString(v.verdict)},
-          {"success", v.success},
-          {"hops", v.hops},
-          {"zmp_inside_support", v.zmp_inside_support},
-          {"constraints_hold", v.constraints_hold},
-          {"reached_upright", v.reached_upright},
-          {"held_angle_deg", radToDeg(v.held_angle)},
-          {"box_rise", v.box_rise},
-          {"design_box_rise", v.design_rise},
-          {"foot_impulse", toJson(v.foot_impulse)},
-          {"reasons", v.reasons}};
-}
 
 const std::vector<std::string>& motionCsvColumns() {
   static const std::vector<std::string> c = {
@@ -110,7 +98,7 @@ nlohmann::json summarize(const WholeMotion& w) {
   j["zmp_inside_support"] = verdict.zmp_inside_support;
   j["constraints_hold"] = verdict.constraints_hold;
   j["success"] = verdict.success;
-  j["verdict"] = toJson(verdict);
+  j["verdict"] = toJson(verdict, kArticulatedLabel);
   j["rigid_during_impact"] =
       "arms (J5, J6; J4 and J7 are always fixed), the grasp, and the torso's point at B; the leg joints follow";
   // A range no sample fell in (a motion that left the floor before that phase) is left out.
@@ -170,13 +158,24 @@ nlohmann::json summarize(const StaticLift& st, const Scenario& s) {
   return j;
 }
 
-std::string formatSimulateSummary(const WholeMotion& w, const Scenario& s) {
+void addDesignVerdict(nlohmann::json& summary, const DesignVerdict& design) {
+  nlohmann::json models = nlohmann::json::object();
+  if (summary.contains("verdict")) models["articulated"] = summary["verdict"];
+  for (std::size_t i = 0; i < design.judges.size(); ++i)
+    models[design.judges[i] == "forward (rigid)" ? "forward_rigid" : "forward_compliant"] =
+        toJson(design.judge_verdicts[i], design.judges[i]);
+  summary["verdict"] = toJson(design);
+  summary["success"] = design.success;
+  summary["models"] = models;
+}
+
+std::string formatSimulateSummary(const WholeMotion& w, const Scenario& s, const DesignVerdict* design) {
   const nlohmann::json j = summarize(w);
   char buf[1024];
   const LiftVerdict verdict = calcLiftVerdict(w);
-  std::string out = std::string("dynlift simulate (mode ") + toString(w.design.mode) + "): " + toString(w.outcome) +
-                    "  -- verdict: " + toString(verdict.verdict) +
-                    (verdict.success ? " (the lift succeeds)\n" : " (THE LIFT FALLS SHORT)\n");
+  std::string out = design != nullptr ? design->sentence + "\n" : std::string();
+  out += std::string("dynlift simulate (mode ") + toString(w.design.mode) + "): articulated model (prescribed motion): " +
+         toString(verdict.verdict) + "\n";
   for (const std::string& r : verdict.reasons) out += "  " + r + "\n";
   if (w.outcome == LiftOutcome::left_floor) {
     std::snprintf(buf, sizeof buf,

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "solver/motion/whole_motion.h"
+#include "verify/output/verdict_json.h"
 
 namespace dynlift {
 
@@ -18,10 +19,6 @@ const std::vector<std::string>& motionCsvColumns();
 /// @return them as CSV text (header + one row per sample; nan where a margin does not apply).
 std::string formatMotionCsv(const std::vector<MotionSample>& samples);
 
-/// @param v a lift verdict (model/lift_verdict.h).
-/// @return it as JSON: summary.json's `verdict`, optimize.json's `verdict` (docs/cli.md).
-nlohmann::json toJson(const LiftVerdict& v);
-
 /// @param w a whole motion.
 /// @return its summary.json.
 nlohmann::json summarize(const WholeMotion& w);
@@ -30,9 +27,17 @@ nlohmann::json summarize(const WholeMotion& w);
 /// @return its static_summary.json.
 nlohmann::json summarize(const StaticLift& st, const Scenario& s);
 
+/// Makes a summary.json the design's: its `verdict` becomes the design's (forward dynamics
+/// judges), and `models` holds each model's own verdict (articulated, forward_compliant,
+/// forward_rigid).
+/// @param summary summarize(w) of the design's plan.
+/// @param design the design's verdict.
+void addDesignVerdict(nlohmann::json& summary, const DesignVerdict& design);
+
 /// @param w a whole motion.
 /// @param s its scenario.
+/// @param design the design's verdict, whose sentence opens the summary (null: none).
 /// @return the one-glance human summary.
-std::string formatSimulateSummary(const WholeMotion& w, const Scenario& s);
+std::string formatSimulateSummary(const WholeMotion& w, const Scenario& s, const DesignVerdict* design = nullptr);
 
 }  // namespace dynlift

@@ -56,6 +56,7 @@ struct Study {
     std::string error;                    ///< why, when it is
   };
   Scenario scenario;             ///< the scenario studied
+  std::string scenario_name = "hrp2_box";  ///< its name in the verdict's sentence (scenarioName())
   DesignMode mode;               ///< the design that the paper's own figures show
   std::vector<ModeRun> modes;    ///< paper, printed, exact, in that order
   StaticReachableAreas ssra;    ///< the static reachable areas (Figs. 4 and 5)

@@ -1,5 +1,7 @@
 #include "verify/report/report.h"
 
+#include "verify/studies/design_judge.h"
+
 #include "verify/output/robustness_report.h"
 
 #include "verify/report/exercises.h"
@@ -1063,48 +1065,44 @@ std::string filesOf(const std::string& name) {
 
 }  // namespace
 
-// The "Does it lift?" box: per mode, each model's verdict apart, in the one criterion's words.
+// The design's verdict of one mode from the study's runs: forward dynamics judges (design_judge.h).
+DesignVerdict studyVerdict(const Study& st, DesignMode m) {
+  const Study::ModeRun& r = st.run(m);
+  const ForwardResult* runs[2] = {nullptr, nullptr};
+  std::string errors[2] = {"not run", "not run"};
+  for (ContactModel c : st.forward.empty() ? std::vector<ContactModel>{} : forwardContactModels()) {
+    const Study::ForwardRun& f = st.forwardRun(m, c);
+    const int i = c == ContactModel::rigid ? 1 : 0;
+    runs[i] = f.result ? &*f.result : nullptr;
+    errors[i] = f.error.empty() ? "not run" : f.error;
+  }
+  return calcDesignVerdict(designLabel(m, st.scenario_name), r.reduced ? &*r.reduced : nullptr,
+                           r.motion ? &*r.motion : nullptr, runs[0], errors[0], runs[1], errors[1]);
+}
+
+// The "Does it lift?" box: per mode the design's sentence, then every model's class.
 std::vector<std::string> verdictBox(const Study& st) {
-  std::vector<std::string> items = {
-      "A lift **succeeds** when the box reaches its designed height, the floor never has to pull on the foot "
-      "(no hop), the ZMP stays in the support and (15)–(20) hold throughout (one criterion for `simulate`, "
-      "`sweep`, `optimize` and this report). Anything less is named: hops, falls_back, zmp_outside, "
-      "unsupported, held_short (stops short of upright), partial (upright, box below its height). Forward "
-      "dynamics, where nothing is prescribed, reports what happened (§7): there a required pull at the impact "
-      "shows as a foot that leaves the floor for some milliseconds, counted as a hop only above 1 mm."};
-  auto shortReasons = [](const std::vector<std::string>& reasons) {
-    std::string out;
-    for (std::size_t i = 0; i < reasons.size() && i < 2; ++i) out += (i ? "; " : "") + reasons[i];
-    return out.empty() ? std::string() : " (" + out + ")";
-  };
+  std::string names;
+  for (LiftVerdictClass c : allLiftVerdictClasses()) names += (names.empty() ? "" : ", ") + std::string(toString(c));
+  std::vector<std::string> items;
+  for (DesignMode m : kModeList) items.push_back(studyVerdict(st, m).sentence);
+  items.push_back(
+      "**How it is judged.** Forward dynamics, where nothing is prescribed, is the judge, with both contact models "
+      "(compliant and rigid); the closed form and the articulated inverse dynamics explain why. A lift succeeds when "
+      "the upper body ends upright (within 2 % of φ_{A} of the vertical through B), the box rises to its designed "
+      "height z_{lift} − C_{z}, the foot neither hops (1 mm) nor slips (1 mm) nor tips (5°), the box neither slides "
+      "nor tips before the impact, the ZMP stays in the support, and, in the prescribed models, (15)–(20) hold "
+      "throughout. A quantity within 5 % of its limit, or a check that the two contact models decide differently, "
+      "is borderline: a threshold never decides alone. The classes, worst first: " + names + ".");
   for (DesignMode m : kModeList) {
     const Study::ModeRun& r = st.run(m);
-    std::string line = std::string("**") + toString(m) + "**: reduced model: ";
-    if (r.reduced)
-      line += std::string(toString(r.reduced->verdict)) + (r.reduced->reason.empty() ? "" : " (" + r.reduced->reason.substr(0, r.reduced->reason.find(';')) + ")");
-    else
-      line += "not run";
-    line += "; articulated inverse dynamics: ";
-    if (r.motion) {
-      const LiftVerdict v = calcLiftVerdict(*r.motion);
-      line += std::string(toString(v.verdict)) + ", box raised " + num(100 * v.box_rise, "%.3g") + " of " +
-              num(100 * v.design_rise, "%.3g") + " cm" + shortReasons(v.reasons);
-    } else {
-      line += "no motion (" + (r.motion_error.empty() ? r.error : r.motion_error) + ")";
-    }
-    // A study without forward runs (StudyScope::text) gives the two models it ran.
+    std::string line = std::string("**") + toString(m) + "**: reduced model ";
+    line += r.reduced ? toString(r.reduced->verdict) : "not run";
+    line += " · articulated model ";
+    line += r.motion ? toString(calcLiftVerdict(*r.motion).verdict) : "not run";
     for (ContactModel c : st.forward.empty() ? std::vector<ContactModel>{} : forwardContactModels()) {
       const Study::ForwardRun& f = st.forwardRun(m, c);
-      line += std::string("; forward dynamics (") + toString(c) + "): ";
-      if (!f.result) {
-        line += "no run";
-        continue;
-      }
-      std::string o;
-      for (const std::string& k : f.result->outcomes) o += (o.empty() ? "" : ", ") + k;
-      line += (o.empty() ? std::string("no class") : o) + ", foot lift " + num(1e3 * f.result->foot_lift_max, "%.3g") +
-              " mm (airborne " + num(1e3 * f.result->foot_airborne_time, "%.3g") + " ms), slip " +
-              num(1e3 * f.result->foot_slip_max, "%.3g") + " mm";
+      line += std::string(" · forward (") + toString(c) + ") " + (f.result ? toString(f.result->verdict.verdict) : "invalid");
     }
     items.push_back(line + ".");
   }
@@ -1136,25 +1134,13 @@ ReportDocuments formatReport(const Study& st, const std::vector<FigureData>& fig
                    num(d.finish_time) + " s): the impact delivers L_{B}(pre) = " + num(v.pinned_impact.L_B_pre) +
                    " against L_{B} = " + num(d.L_B) + " kg m^{2}/s; the pendulum " + toString(v.pendulum.outcome) +
                    "; the foot takes an impulse of " + num(v.pinned_impact.foot_impulse.norm(), "%.3g") +
-                   " N s. The articulated lift: " + toString(w.outcome) + ".");
+                   " N s. The articulated lift: " + toString(calcLiftVerdict(w).verdict) + ".");
   if (ex.verification)
     glance.push_back("**The exact design** (φ* = " + num(ex.verification->design.lift_angle_deg) + " deg, t_{f} = " +
                      num(ex.verification->design.finish_time) + " s) puts the CoPn at B: foot impulse " +
                      num(ex.verification->pinned_impact.foot_impulse.norm(), "%.1e") + " N s.");
   for (DesignMode m : kModeList) glance.push_back(std::string("mode ") + toString(m) + ": " + modeSummary(st.run(m)));
-  for (ContactModel c : forwardContactModels()) {
-    std::string line = std::string("**In forward dynamics** (") + toString(c) + " contact, §7):";
-    for (DesignMode m : kModeList) {
-      const Study::ForwardRun& f = st.forwardRun(m, c);
-      std::string o;
-      if (f.result)
-        for (const std::string& k : f.result->outcomes) o += (o.empty() ? "" : ", ") + k;
-      line += std::string(" ") + toString(m) + ": " + (f.result ? (o.empty() ? "no class" : o) : "no run") + ";";
-    }
-    line.back() = '.';
-    glance.push_back(line);
-  }
-  doc.box("verdict", "Does it lift? One verdict per model", verdictBox(st));
+  doc.box("verdict", "Does it lift? The verdict of each design", verdictBox(st));
   doc.box("keyideas", "Key ideas",
           {"**Support and ZMP.** The zero-moment point (ZMP) is the point on the floor about which gravity and "
            "inertia of the whole system have no horizontal moment: where the floor's resultant force acts. A robot "
@@ -1248,7 +1234,7 @@ ReportSections formatReportSections(const Study& st) {
   checks.table({"verification", "paper", "printed", "exact"}, checkRows(st, ids), "checks");
   out.checks = checks.html();
   Doc verdict;
-  verdict.box("verdict", "Does it lift? One verdict per model", verdictBox(st));
+  verdict.box("verdict", "Does it lift? The verdict of each design", verdictBox(st));
   out.verdict = verdict.html();
   Doc glossary;
   writeGlossarySection(glossary);
@@ -1304,7 +1290,8 @@ void writeReport(const Scenario& scenario, DesignMode mode, const RunDescription
   StagingFolder::checkTarget(out_dir, StagingFolder::Commit::replace, kReportMarker);
   Progress say(progress, "report");
   StagingFolder stage(out_dir, StagingFolder::Commit::replace, kReportMarker);
-  const Study st = runStudy(scenario, mode, [&](const std::string& s) { say(s); });
+  Study st = runStudy(scenario, mode, [&](const std::string& s) { say(s); });
+  st.scenario_name = scenarioName(run.scenario_origin);
   for (DesignMode m : kModeList) {
     const auto& r = st.run(m);
     if (!r.verification) continue;
@@ -1359,7 +1346,7 @@ std::vector<std::string> writeFigures(const Scenario& scenario, DesignMode mode,
   StagingFolder::checkTarget(out_dir, StagingFolder::Commit::merge);
   Progress say(progress, "figures");
   StagingFolder stage(out_dir, StagingFolder::Commit::merge);
-  const Study st = runStudy(scenario, mode, [&](const std::string& s) { say(s); });
+  Study st = runStudy(scenario, mode, [&](const std::string& s) { say(s); });
   const SweepResult feasibility_map = runFeasibilityMap(scenario);
   std::vector<FigureData> figs = calcFigures(FigureSource::study, {&st, &feasibility_map});
   say("figure data (" + std::to_string(figs.size()) + " figures, the feasibility map's sweep included)");

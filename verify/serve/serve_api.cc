@@ -1,5 +1,7 @@
 #include "verify/serve/serve_api.h"
 
+#include "verify/studies/design_judge.h"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -186,7 +188,11 @@ std::string ServeApi::simulate(const std::string& body) const {
   const DesignMode mode = modeFor(r);
   const Scenario s = scenarioFor(r);
   const WholeMotion w = simulateWholeMotion(s, mode, 1e-3);
-  const nlohmann::json summary = summarize(w);
+  // The headline is the design's verdict: forward dynamics judges, both contact models.
+  ForwardOptions fo;
+  fo.compute_limit = base_.compute_limit;
+  nlohmann::json summary = summarize(w);
+  addDesignVerdict(summary, judgeDesign(s, mode, fo, scenarioName(base_.origin)).verdict);
   checkFiniteJson(summary, "summary.json");
   nlohmann::json rows = nlohmann::json::array();
   for (const MotionSample& m : w.samples) {

@@ -670,7 +670,7 @@ nlohmann::json toJson(const PostureMargins& m) {
   j["policy_infeasible_samples"] = m.policy_infeasible_samples;
   j["split_infeasible_samples"] = m.split_infeasible_samples;
   j["outcome"] = toString(m.outcome);
-  j["verdict"] = toJson(m.verdict);
+  j["verdict"] = toJson(m.verdict, "Articulated model (prescribed motion)");
   j["arm_stretch"] = m.arm_stretch;
   j["final_angle_deg"] = m.final_angle_deg;
   j["lift_angle_deg"] = m.lift_angle_deg;

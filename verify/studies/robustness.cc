@@ -255,9 +255,12 @@ OutcomeFunction forwardOutcome(const Scenario& nominal, DesignMode mode, const F
       o.classes = {kSimulationFailedClass};
       return o;
     }
-    o.classes = classifyForward(r);
-    o.success = o.classes.size() == 1 && o.classes[0] == "lifted";
-    if (o.classes.empty()) o.classes = {kNoClass};
+    // The one criterion: the verdict's class first, then every other class that falls short.
+    o.classes = {toString(r.verdict.verdict)};
+    for (const LiftCheck& c : r.verdict.shortfalls)
+      if (std::find(o.classes.begin(), o.classes.end(), toString(c.cls)) == o.classes.end())
+        o.classes.push_back(toString(c.cls));
+    o.success = r.verdict.success;
     o.measures = {r.foot_lift_max,   r.foot_slip_max,    r.foot_rotation_max, r.foot_airborne_time, r.box_slide_max,
                   r.box_corner_lift_max, r.box_liftoff_time, r.box_rise,     r.box_final_height,   r.upper_com_x,
                   r.system_com_x,    r.final_angle,      r.max_tracking_error, r.max_torque};

@@ -32,11 +32,9 @@
 namespace dynlift {
 
 /// The class of a sample whose perturbed world breaks a cross-key rule of the scenario (no run).
-inline constexpr const char* kInvalidWorldClass = "invalid_world";
-/// The class of a sample whose forward simulation stopped with a numerical failure.
-inline constexpr const char* kSimulationFailedClass = "simulation_failed";
-/// The class of a sample to which no outcome class of classifyForward() applies.
-inline constexpr const char* kNoClass = "none";
+inline constexpr const char* kInvalidWorldClass = "invalid";
+/// The class of a sample whose forward run failed numerically (the verdict's `invalid` too).
+inline constexpr const char* kSimulationFailedClass = "invalid";
 /// The file name of the checkpoint inside the output folder.
 inline constexpr const char* kCheckpointName = "robustness.checkpoint";
 
@@ -132,13 +130,14 @@ Scenario perturbedWorld(const Scenario& s, const std::vector<double>& values, do
 const std::vector<std::string>& forwardMeasureNames();
 /// @return what counts as success, in words (the summary states it).
 inline const char* successRule() {
-  return "the outcome classes are exactly {lifted}: the box lifted with no slip, hop, tumble, box slide or tip, fall "
-         "or tracking failure (the paper's 'without any slip, tumble and hop')";
+  return "the forward run's verdict is succeeds (the one criterion, docs/cli.md \"The verdict\"): upright, the box at "
+         "its designed rise, and no hop, slip, tumble, box slide or tip, fall or tracking loss (the paper's 'without "
+         "any slip, tumble and hop')";
 }
 
 /// The forward lift as an OutcomeFunction: a world that breaks a cross-key rule is
 /// kInvalidWorldClass, a run that throws NumericalError or std::runtime_error is
-/// kSimulationFailedClass; success is exactly {"lifted"}: the box lifted with no slip, hop,
+/// kSimulationFailedClass; success is the run's verdict `succeeds` (successRule()): no slip, hop,
 /// tumble or other failure class (the paper's claim).
 /// @param nominal the scenario the robot was designed for (with [uncertainty]).
 /// @param mode the design mode.
