@@ -20,8 +20,9 @@ DYNLIFT_PACKAGES=(
 # The suite also builds the API reference (doxygen; its formulas are typeset by the local
 # libjs-mathjax, so neither LaTeX nor a network is needed) and fails on any doxygen warning.
 # clang and its runtimes build the libFuzzer targets of scripts/fuzz.sh. python3 runs the
-# browser tests' DevTools client (tests/browser/, the standard library only).
-DYNLIFT_TEST_PACKAGES=(chromium doxygen libjs-mathjax clang libclang-rt-14-dev python3)
+# browser tests' DevTools client (tests/browser/, the standard library only). ccache lets
+# test.sh reuse the objects of an earlier build of the same sources, in any clone.
+DYNLIFT_TEST_PACKAGES=(chromium doxygen libjs-mathjax clang libclang-rt-14-dev python3 ccache)
 
 dynlift_install_deps() {
   local wanted=("${DYNLIFT_PACKAGES[@]}")

@@ -49,6 +49,8 @@ dynlift_test(lift_verdict_test dynlift_studies)
 add_dependencies(lift_verdict_test dynlift)
 dynlift_test(design_verdict_test dynlift_studies)
 add_dependencies(design_verdict_test dynlift)
+dynlift_test(verdict_vocabulary_test dynlift_model nlohmann_json::nlohmann_json)
+add_dependencies(verdict_vocabulary_test dynlift)
 
 # `dynlift figures` and `dynlift report`: the drawn files are decoded (libpng), parsed (expat)
 # and the page rendered by headless Chromium (scripts/deps.sh installs it for the tests).

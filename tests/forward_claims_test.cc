@@ -79,9 +79,9 @@ TEST(ForwardClaims, EachClaimFailsOnItsOwnMeasure) {
             (V{"box_no_backward_lean", "box_no_forward_lean", "box_stays_down"}));
   EXPECT_EQ(with([](ForwardResult& r) { r.foot_slip_max = 1.01 * T::kSlip; }), V{"foot_no_slip"});
   EXPECT_EQ(with([](ForwardResult& r) { r.foot_lift_max = 1.01 * T::kHop; }), V{"foot_no_hop"});
-  EXPECT_EQ(with([](ForwardResult& r) { r.outcomes = {"lifted", "tumbled_forward"}; }), V{"no_tumble"});
+  EXPECT_EQ(with([](ForwardResult& r) { r.outcomes = {"followed_plan", "tumbled_forward"}; }), V{"no_tumble"});
   EXPECT_EQ(with([](ForwardResult& r) { r.outcomes = {"fell_back"}; }), V{"no_tumble"});
-  EXPECT_EQ(with([](ForwardResult& r) { r.outcomes = {"lifted", "foot_slipped"}; }), V{});
+  EXPECT_EQ(with([](ForwardResult& r) { r.outcomes = {"followed_plan", "foot_slipped"}; }), V{});
   // The foot's CoP on the toe, or the box still loaded after the lock's window.
   EXPECT_EQ(with([](ForwardResult& r) { r.samples[70].foot_zmp_x = r.toe - 0.99 * C::kZmpEdge; }), V{"zmp_in_support"});
   EXPECT_EQ(with([](ForwardResult& r) { r.samples[70].foot_zmp_x = r.toe - 1.01 * C::kZmpEdge; }), V{});

@@ -192,7 +192,7 @@ TEST(ForwardOutcomes, EachRuleFiresOnItsOwnThreshold) {
   ok.at_rest = true, ok.final_angle = ok.plan_final_angle = 0.15;
   ok.upper_com_x = 0.05, ok.system_com_x = 0.09;
   ok.foot_lift_max = 0.9 * T::kHop, ok.foot_slip_max = 0.9 * T::kSlip;
-  EXPECT_EQ(classifyForward(ok), std::vector<std::string>{"lifted"});
+  EXPECT_EQ(classifyForward(ok), std::vector<std::string>{"followed_plan"});
   auto only = [&](auto change) {
     ForwardResult r = ok;
     change(r);
@@ -203,16 +203,16 @@ TEST(ForwardOutcomes, EachRuleFiresOnItsOwnThreshold) {
   EXPECT_EQ(only([](ForwardResult& r) { r.box_final_height = 0.9 * T::kClear; }), V{});
   EXPECT_EQ(only([](ForwardResult& r) { r.at_rest = false; }), V{});
   EXPECT_EQ(only([](ForwardResult& r) { r.final_angle += 1.01 * T::kUpright; }), V{});
-  EXPECT_EQ(only([](ForwardResult& r) { r.heel_lift_max = r.foot_lift_max = 1.01 * T::kHop; }), (V{"lifted", "foot_hopped"}));
-  EXPECT_EQ(only([](ForwardResult& r) { r.foot_slip_max = 1.01 * T::kSlip; }), (V{"lifted", "foot_slipped"}));
+  EXPECT_EQ(only([](ForwardResult& r) { r.heel_lift_max = r.foot_lift_max = 1.01 * T::kHop; }), (V{"followed_plan", "foot_hopped"}));
+  EXPECT_EQ(only([](ForwardResult& r) { r.foot_slip_max = 1.01 * T::kSlip; }), (V{"followed_plan", "foot_slipped"}));
   EXPECT_EQ(only([](ForwardResult& r) { r.foot_theta_min = -1.01 * T::kTumble; }), V{"tumbled_forward"});
   EXPECT_EQ(only([](ForwardResult& r) { r.foot_theta_max = 1.01 * T::kTumble; }), V{"tumbled_backward"});
   EXPECT_EQ(only([](ForwardResult& r) { r.system_com_x = r.toe + 1e-3; r.upper_com_x = r.toe + 2e-3; }),
             (V{"tumbled_forward", "fell_back"}));
   EXPECT_EQ(only([](ForwardResult& r) { r.upper_com_x = r.heel - 1e-3; }), V{"fell_back"});
-  EXPECT_EQ(only([](ForwardResult& r) { r.box_slide_max = 1.01 * T::kBoxSlide; }), (V{"lifted", "box_slid"}));
-  EXPECT_EQ(only([](ForwardResult& r) { r.box_corner_lift_max = 1.01 * T::kBoxTip; }), (V{"lifted", "box_tipped"}));
-  EXPECT_EQ(only([](ForwardResult& r) { r.max_tracking_error = 1.01 * T::kTracking; }), (V{"lifted", "tracking_failed"}));
+  EXPECT_EQ(only([](ForwardResult& r) { r.box_slide_max = 1.01 * T::kBoxSlide; }), (V{"followed_plan", "box_slid"}));
+  EXPECT_EQ(only([](ForwardResult& r) { r.box_corner_lift_max = 1.01 * T::kBoxTip; }), (V{"followed_plan", "box_tipped"}));
+  EXPECT_EQ(only([](ForwardResult& r) { r.max_tracking_error = 1.01 * T::kTracking; }), (V{"followed_plan", "tracking_failed"}));
 }
 
 // --- The compliant contact against the textbook block --------------------------------------
@@ -336,7 +336,7 @@ std::string outcomesOf(const ForwardResult& r) {
 // milliseconds after the lock engages).
 TEST(ForwardLift, PaperDesignLiftsTheBoxAndTheImpactNudgesTheFoot) {
   const ForwardResult& r = paperLift();
-  EXPECT_TRUE(has(r, "lifted")) << outcomesOf(r);
+  EXPECT_TRUE(has(r, "followed_plan")) << outcomesOf(r);
   EXPECT_FALSE(has(r, "foot_hopped") || has(r, "tumbled_forward") || has(r, "tumbled_backward") || has(r, "fell_back") ||
                has(r, "tracking_failed"))
       << outcomesOf(r);
@@ -397,7 +397,7 @@ TEST(ForwardLift, TighterAccuracyChangesNoOutcome) {
 TEST(ForwardLift, LightLimbsExactDesignIsLiftedWithoutSlipOrHop) {
   const ForwardResult r = simulateForward(loadScenario(std::string(DYNLIFT_SOURCE_DIR) + "/data/hrp2_box_light_limbs.toml"),
                                           DesignMode::exact, ForwardOptions{});
-  EXPECT_TRUE(has(r, "lifted")) << outcomesOf(r);
+  EXPECT_TRUE(has(r, "followed_plan")) << outcomesOf(r);
   EXPECT_EQ(r.outcomes.size(), 1u) << outcomesOf(r);
   EXPECT_LT(r.foot_lift_max, OutcomeThresholds::kHop);
   EXPECT_LT(r.foot_slip_max, OutcomeThresholds::kSlip);
@@ -420,7 +420,7 @@ TEST(ForwardLift, TenfoldStifferSoleKeepsTheExactDesignsOutcome) {
   const ForwardResult a = simulateForward(s, DesignMode::exact, ForwardOptions{});
   s.contact.stiffness *= 10;
   const ForwardResult b = simulateForward(s, DesignMode::exact, ForwardOptions{});
-  EXPECT_EQ(a.outcomes, std::vector<std::string>{"lifted"}) << outcomesOf(a);
+  EXPECT_EQ(a.outcomes, std::vector<std::string>{"followed_plan"}) << outcomesOf(a);
   EXPECT_EQ(b.outcomes, a.outcomes) << outcomesOf(b);
 }
 
@@ -444,18 +444,21 @@ TEST(ForwardFalsifier, SlipperyFloorSlips) {
   EXPECT_TRUE(has(r, "foot_slipped")) << outcomesOf(r);
 }
 
-// A heavier box (15 kg for the design's 4.5 kg; the plan itself re-designs for it, and at 30 kg
-// its preliminary pose is out of the legs' reach): the robot cannot stay on its foot.
+// A heavier box (15 or 30 kg for the design's 4.5 kg; the plan itself re-designs for it): the
+// robot cannot stay on its foot.
 TEST(ForwardFalsifier, AFarHeavierBoxEndsInAFailure) {
   Scenario s = loadScenario("");
   s.object.mass = 15;
   ForwardOptions o;
   o.hold = 0.3;
   const ForwardResult r = simulateForward(s, DesignMode::paper, o);
-  EXPECT_FALSE(has(r, "lifted")) << outcomesOf(r);
+  EXPECT_FALSE(has(r, "followed_plan")) << outcomesOf(r);
   EXPECT_TRUE(has(r, "tumbled_forward") || has(r, "fell_back") || has(r, "foot_hopped")) << outcomesOf(r);
-  s.object.mass = 30;  // no plan to follow: the lift is refused before any simulation
-  EXPECT_THROW(simulateForward(s, DesignMode::paper, o), InputError);
+  EXPECT_FALSE(r.verdict.success) << r.verdict.reasons.at(0);
+  s.object.mass = 30;  // the plan (the point-mass box of the scenario) still reaches; the robot does not stay up
+  const ForwardResult r30 = simulateForward(s, DesignMode::paper, o);
+  EXPECT_FALSE(has(r30, "followed_plan")) << outcomesOf(r30);
+  EXPECT_FALSE(r30.verdict.success);
 }
 
 // The printed design's impact needs the floor to pull the foot down (plan_foot_impulse_z < 0,
@@ -498,7 +501,7 @@ ForwardResult shortRigidLift(Scenario s, DesignMode mode, double after_impact) {
 TEST(ForwardRigidLift, PaperDesignLiftsTheBoxAndTheFootStaysPutThroughTheHold) {
   const ForwardResult& r = rigidPaperLift();
   EXPECT_EQ(r.contact, ContactModel::rigid);
-  EXPECT_TRUE(has(r, "lifted")) << outcomesOf(r);
+  EXPECT_TRUE(has(r, "followed_plan")) << outcomesOf(r);
   EXPECT_FALSE(has(r, "foot_hopped") || has(r, "tumbled_forward") || has(r, "tumbled_backward") || has(r, "fell_back") ||
                has(r, "tracking_failed"))
       << outcomesOf(r);
@@ -541,7 +544,7 @@ TEST(ForwardRigidLift, PaperDesignLiftsTheBoxAndTheFootStaysPutThroughTheHold) {
 TEST(ForwardRigidLift, LightLimbsExactDesignIsLiftedWithoutSlipOrHop) {
   const ForwardResult r = simulateForward(loadScenario(std::string(DYNLIFT_SOURCE_DIR) + "/data/hrp2_box_light_limbs.toml"),
                                           DesignMode::exact, rigidOptions());
-  EXPECT_TRUE(has(r, "lifted")) << outcomesOf(r);
+  EXPECT_TRUE(has(r, "followed_plan")) << outcomesOf(r);
   EXPECT_EQ(r.outcomes.size(), 1u) << outcomesOf(r);
   EXPECT_LT(r.foot_lift_max, OutcomeThresholds::kHop);
   EXPECT_LT(r.foot_slip_max, OutcomeThresholds::kSlip);
@@ -729,7 +732,7 @@ TEST(ForwardCli, RigidContactRunsTheDefaultScenario) {
   ASSERT_FALSE(r.out.empty());
   EXPECT_EQ(r.out.front(), '{');
   EXPECT_NE(r.out.find("\"contact\": \"rigid\""), std::string::npos) << r.out.substr(0, 400);
-  EXPECT_NE(r.out.find("\"lifted\""), std::string::npos) << r.out.substr(0, 400);
+  EXPECT_NE(r.out.find("\"followed_plan\""), std::string::npos) << r.out.substr(0, 400);
   EXPECT_TRUE(std::filesystem::exists(out / "forward.csv"));
   EXPECT_TRUE(std::filesystem::exists(out / "forward_summary.json"));
   std::filesystem::remove_all(out);

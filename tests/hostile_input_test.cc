@@ -179,7 +179,7 @@ TEST(LeftFloor, SweepClassifiesItAsInfeasible) {
                                  std::nullopt, 1);
   ASSERT_EQ(r.points.size(), 2u);
   EXPECT_EQ(r.points[0].cls, PointClass::infeasible);
-  EXPECT_NE(r.points[0].reason.find("the robot leaves the floor at t = "), std::string::npos) << r.points[0].reason;
+  EXPECT_NE(r.points[0].reason.find("the floor would have to pull from t = "), std::string::npos) << r.points[0].reason;
   EXPECT_EQ(r.points[0].verdict, LiftVerdictClass::hops);  // the floor cannot pull: a hop
   EXPECT_EQ(r.points[1].reason.find("leaves the floor"), std::string::npos) << r.points[1].reason;
 }

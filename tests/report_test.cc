@@ -196,13 +196,17 @@ void ReportCommand::ReadsLikeAWorkedExample() {
     SCOPED_TRACE(mode);
     const auto j = nlohmann::json::parse(readFile(*dir_ + "/simulate/" + mode + "/summary.json"));
     const std::string line = box.substr(box.find(std::string("**") + mode + "**"));
-    const std::string art = line.substr(line.find("articulated inverse dynamics: "));
-    std::string cls = j["verdict"]["class"].get<std::string>(), escaped;
+    const std::string art = line.substr(line.find("articulated model "));
+    std::string cls = j["models"]["articulated"]["class"].get<std::string>(), escaped;
     for (char c : cls) escaped += c == '_' ? std::string("\\_") : std::string(1, c);
-    EXPECT_EQ(art.find("articulated inverse dynamics: " + escaped), 0u) << art.substr(0, 120);
+    EXPECT_EQ(art.find("articulated model " + escaped), 0u) << art.substr(0, 120);
+    // The design's sentence opens the box, as summary.json states it.
+    std::string sentence;
+    for (char c : j["verdict"]["sentence"].get<std::string>()) sentence += c == '_' ? std::string("\\_") : std::string(1, c);
+    EXPECT_NE(box.find(sentence), std::string::npos) << sentence;
   }
-  EXPECT_NE(box.find("**exact**: reduced model: succeeds"), std::string::npos) << box;
-  EXPECT_NE(box.find("**paper**: reduced model: hops"), std::string::npos) << box;
+  EXPECT_NE(box.find("**exact**: reduced model succeeds"), std::string::npos) << box;
+  EXPECT_NE(box.find("**paper**: reduced model hops"), std::string::npos) << box;
   // The claims, measured in forward dynamics: every claim is a row, and the outcome row says what
   // each run's forward_summary.json says.
   EXPECT_NE(html.find("id=\"claims\""), std::string::npos);
@@ -210,12 +214,12 @@ void ReportCommand::ReadsLikeAWorkedExample() {
                             "the robot does not tumble", "the ZMP stays in the support", "the ZMP changes little"})
     EXPECT_NE(html.find(claim), std::string::npos) << claim;
   const auto section = md.substr(md.find("The paper's claims, tested"));
-  const std::string outcome_row = section.substr(section.find("| outcome classes |"));
+  const std::string outcome_row = section.substr(section.find("| events (evidence) |"));
   for (const char* mode : {"paper", "printed", "exact"}) {
     SCOPED_TRACE(mode);
     const auto j = nlohmann::json::parse(readFile(*dir_ + "/simulate/forward/compliant/" + mode + "/forward_summary.json"));
     EXPECT_EQ(j["contact"], "compliant");
-    for (const auto& o : j["outcomes"]) {
+    for (const auto& o : j["events"]) {
       std::string name = o.get<std::string>(), escaped;
       for (char c : name) escaped += c == '_' ? std::string("\\_") : std::string(1, c);
       EXPECT_NE(outcome_row.substr(0, outcome_row.find('\n')).find(escaped), std::string::npos) << name;

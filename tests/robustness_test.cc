@@ -125,7 +125,7 @@ constexpr double kThreshold = 4.68;
 SampleOutcome thresholdOutcome(const std::vector<double>& v) {
   SampleOutcome o;
   o.success = v[0] <= kThreshold;
-  o.classes = {o.success ? "lifted" : "foot_hopped"};
+  o.classes = {o.success ? "succeeds" : "hops"};
   o.measures = {v[0] - kThreshold};
   return o;
 }
@@ -151,7 +151,7 @@ TEST(Robustness, SyntheticStudyFindsTheKnownProbabilityAndRanksTheNoEffectKeyLas
   EXPECT_LE(j["ci95"][0].get<double>(), 0.7);
   EXPECT_GE(j["ci95"][1].get<double>(), 0.7);
   EXPECT_NEAR(p, 0.7, 0.05);
-  EXPECT_EQ(j["by_outcome"]["lifted"].get<int>() + j["by_outcome"]["foot_hopped"].get<int>(), 2000);
+  EXPECT_EQ(j["by_outcome"]["succeeds"].get<int>() + j["by_outcome"]["hops"].get<int>(), 2000);
   ASSERT_EQ(j["sensitivity"].size(), 2u);
   EXPECT_EQ(j["sensitivity"][0]["key"], "object.mass");
   EXPECT_EQ(j["sensitivity"][1]["key"], "robot.mu_foot");  // no effect: last
@@ -181,7 +181,7 @@ TEST(Robustness, SensitivityFollowsTheKeyThatMatters) {
   const OutcomeFunction by_mu = [](const std::vector<double>& v) {
     SampleOutcome o;
     o.success = v[1] > 0.8;
-    o.classes = {o.success ? "lifted" : "foot_slipped"};
+    o.classes = {o.success ? "succeeds" : "slips"};
     o.measures = {0};
     return o;
   };
@@ -217,7 +217,7 @@ TEST(Robustness, FiguresComeFromTheRegistry) {
     rows[f.name] = std::count(f.csv.begin(), f.csv.end(), '\n') - 1;
     EXPECT_FALSE(f.caption.empty());
   }
-  EXPECT_EQ(rows["robustness_success"], 3u);  // success, lifted, foot_hopped
+  EXPECT_EQ(rows["robustness_success"], 3u);  // success, succeeds, hops
   EXPECT_EQ(rows["robustness_sensitivity"], 2u);
   EXPECT_EQ(rows["robustness_scatter"], 50u);
   EXPECT_NE(figs[2].csv.find(",object.mass,robot.mu_foot\n"), std::string::npos);

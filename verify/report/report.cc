@@ -931,20 +931,23 @@ void writeClaimsSection(Doc& doc, const Study& st) {
   for (std::size_t k = 0; k < names.size(); ++k) {
     std::vector<std::string> row = {names[k].claim};
     for (std::size_t i = 0; i < runs.size(); ++i)
-      row.push_back(verdicts[i].empty() ? "not simulated (see outcome classes)"
+      row.push_back(verdicts[i].empty() ? "not simulated (see events)"
                                         : (verdicts[i][k].holds ? "holds: " : "FAIL: ") + verdicts[i][k].measured);
     rows.push_back(row);
   }
-  std::vector<std::string> outcome = {"outcome classes"};
+  std::vector<std::string> verdict_row = {"verdict (the one criterion)"}, outcome = {"events (evidence)"};
   for (const Study::ForwardRun* r : runs) {
     if (!r->result) {
+      verdict_row.push_back("invalid");
       outcome.push_back("no run: " + r->error);
       continue;
     }
+    verdict_row.push_back(toString(r->result->verdict.verdict));
     std::string o;
     for (const std::string& c : r->result->outcomes) o += (o.empty() ? "" : ", ") + c;
     outcome.push_back(o.empty() ? "none" : o);
   }
+  rows.push_back(verdict_row);
   rows.push_back(outcome);
   doc.table(head, rows, "checks");
   std::string plan_jumps;
@@ -1090,7 +1093,7 @@ std::vector<std::string> verdictBox(const Study& st) {
       "**How it is judged.** Forward dynamics, where nothing is prescribed, is the judge, with both contact models "
       "(compliant and rigid); the closed form and the articulated inverse dynamics explain why. A lift succeeds when "
       "the upper body ends upright (within 2 % of φ_{A} of the vertical through B), the box rises to its designed "
-      "height z_{lift} − C_{z}, the foot neither hops (1 mm) nor slips (1 mm) nor tips (5°), the box neither slides "
+      "height z_{lift}, the foot neither hops (1 mm) nor slips (1 mm) nor tips (5°), the box neither slides "
       "nor tips before the impact, the ZMP stays in the support, and, in the prescribed models, (15)–(20) hold "
       "throughout. A quantity within 5 % of its limit, or a check that the two contact models decide differently, "
       "is borderline: a threshold never decides alone. The classes, worst first: " + names + ".");
@@ -1301,13 +1304,16 @@ void writeReport(const Scenario& scenario, DesignMode mode, const RunDescription
     if (!r.motion) continue;
     const std::string dir = std::string("simulate/") + toString(m) + "/";
     stage.writeFile(dir + "motion.csv", formatMotionCsv(r.motion->samples));
-    stage.writeFile(dir + "summary.json", checkedJson(summarize(*r.motion), dir + "summary.json"));
+    nlohmann::json summary = summarize(*r.motion);
+    addDesignVerdict(summary, studyVerdict(st, m));
+    stage.writeFile(dir + "summary.json", checkedJson(summary, dir + "summary.json"));
   }
   for (const Study::ForwardRun& f : st.forward) {
     if (!f.result) continue;
     const std::string dir = std::string("simulate/forward/") + toString(f.contact) + "/" + toString(f.mode) + "/";
     stage.writeFile(dir + "forward.csv", formatForwardCsv(*f.result));
-    stage.writeFile(dir + "forward_summary.json", checkedJson(summarize(*f.result), dir + "forward_summary.json"));
+    const DesignVerdict design = studyVerdict(st, f.mode);
+    stage.writeFile(dir + "forward_summary.json", checkedJson(summarize(*f.result, &design), dir + "forward_summary.json"));
   }
   stage.writeFile("simulate/static/static_lift.csv", formatMotionCsv(st.static_lift->samples));
   stage.writeFile("simulate/static/static_summary.json",
