@@ -69,7 +69,7 @@ enum class LiftVerdictClass {
   borderline,     ///< every shortfall lies within kBorderlineBand of its limit, or the judges disagree
   succeeds        ///< every check holds, clear of its limit
 };
-/// Every class, worst first (the order of the enum).
+/// @return every class, worst first (the order of the enum).
 const std::vector<LiftVerdictClass>& allLiftVerdictClasses();
 /// @param c a verdict class.
 /// @return its name in every output, e.g. "held_short".

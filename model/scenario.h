@@ -17,10 +17,10 @@ namespace dynlift {
 /// engages this much after the plan's t_f/2 [s] (nominal 0; absolute spreads only).
 inline constexpr const char* kImpactTimeOffsetKey = "impact.time_offset";
 
-/// The range of a preliminary motion's duration t_f [s]: of preliminary.finish_time, and of the
-/// t_f that the exact design derives from eq. (13). Below 50 ms no servo follows the cam; beyond
-/// 30 s the motion is quasi-static and builds no momentum.
+/// The shortest preliminary motion t_f [s], of preliminary.finish_time and of the t_f that the
+/// exact design derives from eq. (13): below 50 ms no servo follows the cam.
 inline constexpr double kMinFinishTime = 0.05;
+/// The longest t_f [s]: beyond 30 s the motion is quasi-static and builds no momentum.
 inline constexpr double kMaxFinishTime = 30;
 
 /// One uncertain quantity of a robustness study: one entry of the [uncertainty] table, e.g.
