@@ -129,3 +129,16 @@ endif()
 add_test(NAME browser.serve_page COMMAND ${_browser_test} $<TARGET_FILE:dynlift>)
 add_test(NAME browser.report_animation COMMAND ${_browser_test} $<TARGET_FILE:dynlift> --report)
 set_tests_properties(browser.serve_page browser.report_animation PROPERTIES LABELS slow TIMEOUT 420)
+# Dangling links and raw Markdown (tests/docs/check_links.py, Python's standard library): the
+# README and docs/*.md (every relative file and #anchor, GitHub's heading slugs), report.html
+# (every in-page anchor, no *word* in its text), and the checker's own falsifiers.
+if(Python3_Interpreter_FOUND)
+  set(_links_test Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_links.py)
+else()
+  set(_links_test sh -c "echo 'python3 is not installed: bash scripts/test.sh installs it'; exit 1" --)
+endif()
+add_test(NAME docs.links COMMAND ${_links_test} docs ${PROJECT_SOURCE_DIR})
+add_test(NAME docs.links_falsifiers COMMAND ${_links_test} selftest)
+add_test(NAME docs.report_links_and_markup COMMAND ${_links_test} report $<TARGET_FILE:dynlift>)
+set_tests_properties(docs.links docs.links_falsifiers PROPERTIES TIMEOUT 60)
+set_tests_properties(docs.report_links_and_markup PROPERTIES LABELS slow TIMEOUT 600)
