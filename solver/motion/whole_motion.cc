@@ -314,6 +314,8 @@ void simulateInto(WholeMotion& w, const Scenario& s, DesignMode mode, double dt)
     MotionSample m = sampleLifted(s, L, t, toString(phase));
     m.t = t;
     m.phase = phase;
+    m.theta_A = theta;
+    m.theta_A_rate = thetadot;
     fillPose(m, k, hand);
     return m;
   };

@@ -7,7 +7,12 @@ Starts `dynlift serve --port 0`, reads its URL, loads the page and checks:
 - an exercise answered right and wrong: the page says which;
 - no console error, no exception, no CSP violation;
 - a link with the scenario in its address reopens that case;
-- a rejected value shows its one-line message and keeps the last good view;
+- a rejected value shows its one-line message and keeps the last good view, and the controls and
+  the address go back to it;
+- a cleared number box shows an error beside the field and sends nothing;
+- the phase portrait (paper mode) has no point at θ < 0, and its trajectory is the samples';
+- the CoPn chart samples φ* itself, where |J_B| vanishes;
+- the headline says something, and the page cites no report section (§) it does not have;
 - a screenshot that is not blank;
 - no request outside the server's origin (Network events);
 and prints the slider-to-redrawn time (a measurement, not asserted).
@@ -101,6 +106,59 @@ def report_animation(browser, dynlift):
         sum(u.startswith("data:") for u in urls), "" if not fetched else ": " + ", ".join(fetched)))
 
 
+def page_views(browser):
+    """The first scenario (the paper's default): the phase portrait, the CoPn chart, the words."""
+    browser.wait_for("dynliftPage.quiet() && dynliftPage.copn && dynliftPage.copn.length > 0", timeout=120)
+    phase = browser.evaluate("""(() => { const c = dynliftPage.charts['phase-chart'];
+        const sets = c.data.datasets.map(d => ({label: d.label, n: d.data.length,
+          xmin: Math.min(...d.data.map(p => p.x))}));
+        const i = dynliftPage.sim.samples.columns.indexOf('theta_A');
+        const rows = dynliftPage.sim.samples.rows.filter(r => r[i] !== null);
+        return {sets, samples: rows.length, mode: dynliftPage.mode,
+                title: c.options.scales.x.title.text}; })()""")
+    motion = next((d for d in phase["sets"] if d["label"].startswith("the motion")), None)
+    below = [d for d in phase["sets"] if d["n"] and d["xmin"] < 0]
+    check(phase["mode"] == "paper" and motion is not None and motion["n"] > 10 and not below,
+          "paper mode: the phase portrait draws the motion (%s points from %d samples) and no point at "
+          "theta < 0%s" % (motion and motion["n"], phase["samples"], "" if not below else ": " + json.dumps(below)))
+    check("deg" in phase["title"], "the phase portrait is in deg (%r)" % phase["title"])
+    copn = browser.evaluate("""(() => { const star = dynliftPage.copnPhiStar;
+        const pts = dynliftPage.copn; const at = pts.find(p => p.phi === star);
+        return {star, design_star: dynliftPage.design.lift_angle_exact_deg, n: pts.length,
+                at: at || null, maxJ: Math.max(...pts.map(p => p.JB)),
+                drawn: dynliftPage.charts['copn-chart'].data.datasets[1].data.some(p => p.x === star)}; })()""")
+    # At phi* with its own t_f*(phi*) the design is the exact one: |J_B| is that of the exact
+    # design (rounding), against ~10 N s elsewhere; 1e-6 of the largest leaves room.
+    ok = (copn["at"] is not None and copn["drawn"] and copn["star"] == copn["design_star"]
+          and copn["at"]["JB"] < 1e-6 * copn["maxJ"])
+    check(ok, "the CoPn chart samples phi* = %s deg itself (%d points): |J_B| there %s N s, largest %s N s"
+          % (copn["star"], copn["n"], copn["at"] and "%.3g" % copn["at"]["JB"], "%.3g" % copn["maxJ"]))
+    words = browser.evaluate("({headline: document.getElementById('headline').textContent, "
+                             "text: document.querySelector('main').innerText})")
+    check(words["headline"].strip() not in ("", "…"), "the headline says %r" % words["headline"][:160])
+    sections = sorted(set(re.findall(r"§\s*\d+", words["text"])))
+    check(not sections, "the page cites no report section it lacks%s" % ("" if not sections else ": " + ", ".join(sections)))
+
+
+def cleared_field(browser):
+    """An empty number box is an error beside the field; no request, the view and the address stay."""
+    browser.wait_for("dynliftPage.quiet()", timeout=120)  # the slow views too: they request on their own
+    before = browser.evaluate("({g: dynliftPage.generation, hash: location.hash})")
+    sent = len(browser.events_of("Network.requestWillBeSent"))
+    browser.evaluate("""(() => { const n = document.querySelector('input[type=number][data-key="impact.torso_pitch_deg"]');
+        n.value = ''; n.dispatchEvent(new Event('change', {bubbles: true})); })()""")
+    time.sleep(0.5)  # longer than the debounce (100 ms): a request would have been sent by now
+    after = browser.evaluate("""(() => { const c = document.querySelector('.control[data-key="impact.torso_pitch_deg"]');
+        return {g: dynliftPage.generation, hash: location.hash, idle: dynliftPage.idle(),
+                error: c.querySelector('.field-error').textContent, invalid: c.classList.contains('invalid')}; })()""")
+    events = browser.events_of("Network.requestWillBeSent")
+    now = len(events)
+    check(after["error"] != "" and after["invalid"] and now == sent and after["g"] == before["g"]
+          and after["hash"] == before["hash"] and after["idle"],
+          "a cleared impact.torso_pitch_deg shows %r beside the field and sends nothing (%d requests%s)"
+          % (after["error"], now - sent, "".join(" " + e["params"]["request"]["url"] for e in events[sent:])))
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("dynlift")
@@ -135,6 +193,7 @@ def main():
         browser.send("Page.navigate", {"url": url + "/"})
         browser.wait_for("window.dynliftPage && dynliftPage.generation >= 1", timeout=60)
         check(True, "the page loads and draws its first scenario")
+        page_views(browser)
 
         # The object-mass slider: the shown L_B is the CLI's.
         moved = browser.evaluate("""(() => {
@@ -245,7 +304,12 @@ def main():
         check(shown["mode"] == "exact" and float(shown["L_B"]) == json.loads(out)["L_B"],
               "the link #mode=exact&object.mass=6 reopens that case: mode %s, L_B %s" % (shown["mode"], shown["L_B"]))
 
+        # A cleared number box: an error beside it, nothing sent, nothing changed.
+        cleared_field(browser)
+
         # Bad input: a 400 is shown and the last good view stays.
+        good = browser.evaluate("({hash: location.hash, num: document.querySelector("
+                                "'input[type=number][data-key=\"object.mass\"]').value})")
         g = browser.evaluate("dynliftPage.generation")
         browser.evaluate("""(() => { const n = document.querySelector('input[type=number][data-key="object.mass"]');
             n.value = '-3'; n.dispatchEvent(new Event('change', {bubbles: true})); })()""")
@@ -253,6 +317,15 @@ def main():
                                "document.getElementById('status').textContent", timeout=10)
         check("object.mass" in msg and browser.evaluate("dynliftPage.generation") == g,
               "a rejected mass is shown (%r) and the last good view stays" % msg)
+        after = browser.evaluate("""(() => { const k = 'object.mass';
+            const c = document.querySelector('.control[data-key="' + k + '"]');
+            return {hash: location.hash, num: c.querySelector('input[type=number]').value,
+                    slider: c.querySelector('input[type=range]').value,
+                    error: c.querySelector('.field-error').textContent}; })()""")
+        check(after["hash"] == good["hash"] and after["num"] == good["num"] and "-3" not in after["hash"]
+              and "object.mass" in after["error"],
+              "after the rejection the controls and the address are the last good scenario's (mass box %s, "
+              "address %r) and the field says why (%r)" % (after["num"], after["hash"], after["error"][:80]))
 
         # The screenshot is not blank (decoded at half size: the pure-Python decoder is slow).
         work = tempfile.mkdtemp(prefix="dynlift-shot-")

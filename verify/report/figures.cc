@@ -716,7 +716,7 @@ FigureBody copnFigure(const FigureEntry& e, const FigureInputs& in) {
       "Foot velocity |v_B| after a free impact and foot impulse |J_B| of a pinned impact, both measured by "
       "Simbody, against the lifting direction phi (" + std::to_string(rows) +
       " designs of mode paper). Solid: each phi with its momentum-consistent finish time t_f*(phi), so that only "
-      "the direction is off; the signed foot velocity across l1 (v_B . *x) crosses zero, and both vanish, at "
+      "the direction is off; the signed foot velocity across l1 (v_B · x*) crosses zero, and both vanish, at "
       "phi* = atan2(A_z, A_x) + 90 deg = " + num(phi_star_deg) +
       " deg, the direction of the exact design (dotted line). Eq. (4) only cancels the foot velocity along l1: "
       "the CoPn is at B only at phi*. Dashed: with the scenario's t_f = " + num(st.scenario.preliminary.finish_time) +

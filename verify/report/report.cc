@@ -904,7 +904,7 @@ void writeClaimsSection(Doc& doc, const Study& st) {
   doc.heading(2, "claims", "7. The paper's claims, tested");
   doc.p("The paper says the robot lifts the box \"without any slip, tumble and hop of the whole system\". The "
         "prescribed `simulate` of §6 cannot show a failure: it imposes the motion and fixes the ankle. Here the same "
-        "lift runs in *forward dynamics* (`dynlift simulate --forward`): the foot and the box are free bodies on a "
+        "lift runs in **forward dynamics** (`dynlift simulate --forward`): the foot and the box are free bodies on a "
         "floor with unilateral frictional contacts (heel, toe, both box corners), a computed-torque controller tracks "
         "the plan's joint angles without seeing any contact force, and at t_{f}/2 the arms lock. Each claim is "
         "measured on the run; FAIL means the physics says no. Every design runs with both floor models: compliant "
@@ -963,7 +963,7 @@ void writeClaimsSection(Doc& doc, const Study& st) {
         "after the lock (a ZMP measured from contact forces is inside their hull by construction, so it fails where "
         "the foot would start to turn); it \"changes little\" when it moves less than a tenth of the foot within 50 "
         "ms of the lock. Contact (Hunt–Crossley, modulus " + num(st.scenario.contact.stiffness, "%.3g") +
-        " Pa) and control gains are *assumed* (the paper gives none). The two contact models are not tuned to "
+        " Pa) and control gains are **assumed** (the paper gives none). The two contact models are not tuned to "
         "agree: where a verdict differs between them, the measured value sits near its limit (the foot's slip in "
         "mode paper) or the models differ in kind (a rigid contact does not deflect; the compliant sole rocks on its "
         "0.35 mm penetration).");
@@ -1070,7 +1070,7 @@ std::vector<std::string> verdictBox(const Study& st) {
       "(no hop), the ZMP stays in the support and (15)–(20) hold throughout (one criterion for `simulate`, "
       "`sweep`, `optimize` and this report). Anything less is named: hops, falls_back, zmp_outside, "
       "unsupported, held_short (stops short of upright), partial (upright, box below its height). Forward "
-      "dynamics, where nothing is prescribed, reports what happened (§7): there a required pull at the impact "
+      "dynamics, where nothing is prescribed, reports what happened: there a required pull at the impact "
       "shows as a foot that leaves the floor for some milliseconds, counted as a hop only above 1 mm."};
   auto shortReasons = [](const std::vector<std::string>& reasons) {
     std::string out;

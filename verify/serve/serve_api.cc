@@ -197,9 +197,15 @@ std::string ServeApi::simulate(const std::string& body) const {
     nlohmann::json row = nlohmann::json::array({sampleNumber(m.t), toString(m.phase)});
     for (double x : v) row.push_back(sampleNumber(x));
     row.push_back(m.support_feasible ? 1 : 0);
+    row.push_back(sampleNumber(m.theta_A));
+    row.push_back(sampleNumber(m.theta_A_rate));
     rows.push_back(std::move(row));
   }
-  const nlohmann::json reply = {{"summary", summary}, {"samples", {{"columns", motionCsvColumns()}, {"rows", rows}}}};
+  // motion.csv's columns, and the pendulum's own state for the phase portrait.
+  nlohmann::json columns = motionCsvColumns();
+  columns.push_back("theta_A");
+  columns.push_back("theta_A_rate");
+  const nlohmann::json reply = {{"summary", summary}, {"samples", {{"columns", columns}, {"rows", rows}}}};
   return reply.dump() + "\n";
 }
 

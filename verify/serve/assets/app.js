@@ -9,7 +9,7 @@
   const DEBOUNCE_MS = 100;      // coalesce a slider drag into one request per ~100 ms
   const RETRY_503_MS = 400;     // the server sheds load with 503: try again after this
   const MAX_503_RETRIES = 8;
-  const COPN_PHIS = [95, 105, 115, 125, 135, 145, 155, 165, 175];  // deg, the CoPn sweep
+  const COPN_PHIS = [95, 105, 115, 125, 135, 145, 155, 165, 175];  // deg, the CoPn sweep, with φ* added
 
   const PRESETS = [
     { name: "The paper's default", mode: "paper", set: {} },
@@ -35,9 +35,22 @@
   // ------------------------------------------------------------------------------------------
   // Numbers and the URL
 
+  // The number policy (docs/README.md#numbers): a physical quantity at 4 significant digits, a
+  // residual as a bound ("< 1e-12"), a length below the models' resolution as 0.
+  const LENGTH_RESOLUTION_M = 1e-6;  // 1 µm: below the contact models' and the integrators' resolution
   function fmt(v, digits) {
     if (typeof v !== "number" || !Number.isFinite(v)) return String(v);
-    return Number(v.toPrecision(digits || 6)).toString();
+    return Number(v.toPrecision(digits || 4)).toString();
+  }
+  function fmtBound(r) {  // a residual: the smallest power of ten above it
+    if (typeof r !== "number" || !Number.isFinite(r)) return String(r);
+    const a = Math.abs(r);
+    if (a < 1e-12) return "< 1e-12";
+    return "< 1e" + Math.ceil(Math.log10(a * (1 + 1e-12)));
+  }
+  function fmtLengthMm(metres) {  // a length in mm, 0 below the resolution
+    if (typeof metres !== "number" || !Number.isFinite(metres)) return String(metres);
+    return Math.abs(metres) < LENGTH_RESOLUTION_M ? "0" : fmt(1e3 * metres, 3);
   }
   function sameValue(a, b) { return JSON.stringify(a) === JSON.stringify(b); }
 
@@ -136,8 +149,15 @@
       if (k.max !== null) num.max = String(k.max);
       num.dataset.key = k.key;
       const onInput = (src) => {
-        const v = Number(src.value);
-        if (!Number.isFinite(v)) return;
+        // An empty box reads as Number("") = 0 and a typed "1e" as NaN (the browser then
+        // reports value ""): both are refused beside the field, and nothing is sent.
+        const text = src.value.trim();
+        const v = Number(text);
+        if (text === "" || !Number.isFinite(v) || (src === num && num.validity && num.validity.badInput)) {
+          fieldError(k, (label ? label + ": " : "") + "enter a number (nothing was sent)");
+          return;
+        }
+        fieldError(k, "");
         (src === slider ? num : slider).value = String(v);
         setKeyPart(k, i, v);
       };
@@ -150,8 +170,21 @@
       box.appendChild(row);
       return { slider, num };
     });
+    const err = document.createElement("div");
+    err.className = "field-error";
+    err.setAttribute("role", "alert");
+    box.appendChild(err);
+    k.errorBox = err;
     return box;
   }
+
+  // The message beside a control ("" clears it).
+  function fieldError(k, text) {
+    if (!k || !k.errorBox) return;
+    k.errorBox.textContent = text;
+    k.errorBox.closest(".control").classList.toggle("invalid", text !== "");
+  }
+  function clearFieldErrors() { for (const k of page.keys) fieldError(k, ""); }
 
   function showValues() {
     for (const k of page.keys) {
@@ -268,10 +301,14 @@
           if (changeAt !== null) page.lastRedrawMs = performance.now() - changeAt;
           document.body.dataset.generation = String(page.generation);
           page.shown = b;
+          clearFieldErrors();
           status("");
         } catch (e) {
-          // A rejected scenario keeps the last good view: only the status line says why.
+          // A rejected scenario (4xx) keeps the last good view, and the controls and the URL
+          // go back to it too, so that what is shown is what the controls say; the status line
+          // and the field the server names say why.
           status(e.message, "error");
+          if (e.code >= 400 && e.code < 500 && !dirty) revertToShown(b, e.message);
           continue;
         }
       }
@@ -280,6 +317,23 @@
       document.body.classList.remove("computing");
     }
     if (page.shown) slowTimer = setTimeout(runSlow, TEXT_QUIET_MS);
+  }
+
+  function revertToShown(rejected, message) {
+    const good = page.shown || { mode: "paper", set: {} };
+    for (const key of Object.keys(rejected.set)) {
+      if (!sameValue(rejected.set[key], good.set[key]) && message.includes(key)) {
+        fieldError(page.byKey[key], "rejected: " + message.replace(/^dynlift: error: /, ""));
+      }
+    }
+    page.mode = good.mode;
+    page.set = JSON.parse(JSON.stringify(good.set));
+    showValues();
+    history.replaceState(null, "", "#" + encodeHash());
+    $("share").href = location.href;
+    page.reverted = (page.reverted || 0) + 1;
+    // Nothing good yet (a link with a rejected value): show the base scenario, once.
+    if (!page.shown && (rejected.mode !== "paper" || Object.keys(rejected.set).length)) dirty = true;
   }
 
   function cancelSlow() {
@@ -325,6 +379,7 @@
     const verdict = sim.summary.verdict || {};
     $("lift-verdict").textContent = (verdict.class || sim.summary.outcome) + (verdict.success ? " ✓" : "");
     $("lift-verdict").dataset.value = verdict.class || "";
+    showHeadline(sim);
     const t = [performance.now()];
     renderChecks(verify.checks);
     const data = { values: values(), samples: sim.samples };
@@ -334,7 +389,7 @@
     page.design = design;
     page.verify = verify;
     page.sim = sim;
-    drawPhase(design, verify);
+    drawPhase(design, sim);
     t.push(performance.now());
     drawZmp(design, sim);
     t.push(performance.now());
@@ -344,6 +399,22 @@
     t.push(performance.now());
     page.renderMs = { animation: t[1] - t[0], phase: t[2] - t[1], zmp: t[3] - t[2], forces: t[4] - t[3], copn: t[5] - t[4] };
     $("forward-section").classList.add("stale");
+  }
+
+  // The headline: the reply's verdict sentence when it has one ({class, sentence, shortfalls},
+  // at the top level or in its summary), else the articulated lift's class.
+  function showHeadline(reply) {
+    const v = (reply && (reply.verdict || (reply.summary && reply.summary.verdict))) || {};
+    const h = $("headline");
+    if (typeof v.sentence === "string" && v.sentence !== "") {
+      h.textContent = v.sentence;
+      h.dataset.source = "verdict";
+    } else {
+      const cls = v.class || (reply && reply.summary && reply.summary.outcome) || "?";
+      h.textContent = "The whole lift (articulated model, mode " + page.mode + "): " + cls + ".";
+      h.dataset.source = "class";
+    }
+    h.dataset.verdict = v.class || "";
   }
 
   function renderChecks(checks) {
@@ -361,7 +432,9 @@
       what.textContent = (c.equation ? c.equation + " " : "") + c.quantity;
       const res = document.createElement("span");
       res.className = "residual";
-      res.textContent = "residual " + fmt(c.residual, 3) + (approx ? "" : " ≤ " + fmt(c.tolerance, 2));
+      // An identity's residual is a bound; an approximation's size is a quantity (3 digits).
+      res.textContent = approx ? "size " + fmt(c.residual, 3) : "residual " + fmtBound(c.residual) +
+        " (tolerance " + fmt(c.tolerance, 2) + ")";
       row.append(badge, what, res);
       root.appendChild(row);
     }
@@ -409,40 +482,53 @@
   }
   function hline(y, x0, x1) { return [{ x: x0, y }, { x: x1, y }]; }
 
-  function drawPhase(design, verify) {
-    // Eq. (1)'s separatrix: I_allB theta'' = m_all g |r_AB| sin theta, energy m_all g |r_AB|.
-    const g = currentValue("world.gravity");
-    const k = (2 * design.m_all * g * design.r_AB) / design.I_allB;
-    const p = verify.pendulum;
-    const lim = 1.3 * Math.max(Math.abs(p.theta0), 0.05);
-    const upper = [], lower = [], level = [], levelLow = [];
-    // The design's trajectory: the level set of the pendulum's energy through CVODE's start
-    // (theta0, thetadot0), from the start to the turning point (or through upright).
-    const e0 = p.thetadot0 * p.thetadot0 - k * (1 - Math.cos(p.theta0));
-    for (let i = 0; i <= 240; ++i) {
-      const th = -lim + (2 * lim * i) / 240;
-      const s = Math.sqrt(k * (1 - Math.cos(th)));
-      upper.push({ x: th, y: s });
-      lower.push({ x: th, y: -s });
-      const w2 = e0 + k * (1 - Math.cos(th));
-      if (w2 >= 0 && Math.abs(th) <= Math.abs(p.theta0) + 1e-12) {
-        level.push({ x: th, y: -Math.sqrt(w2) });
-        levelLow.push({ x: th, y: Math.sqrt(w2) });
+  const DEG = 180 / Math.PI;
+  // The phase portrait after the impact, in deg and deg/s as in the report: the motion's own
+  // (θ_A, θ̇_A) from the simulate samples (the rigid upper body about B), eq. (1)'s separatrix
+  // and the level set of the motion's energy, both drawn only over the angles the motion
+  // spans (from upright, or from where it turns back, to past its start): no mirrored branch.
+  function drawPhase(design, sim) {
+    const ith = column(sim, "theta_A"), ird = column(sim, "theta_A_rate");
+    const rows = ith < 0 ? [] : sim.samples.rows.filter((r) => r[ith] !== null && Number.isFinite(r[ith]));
+    const traj = [];
+    const step = Math.max(1, Math.ceil(rows.length / CHART_POINTS));
+    for (let i = 0; i < rows.length; i += step) traj.push({ x: DEG * rows[i][ith], y: DEG * rows[i][ird] });
+    if (rows.length && (rows.length - 1) % step) {
+      const r = rows[rows.length - 1];
+      traj.push({ x: DEG * r[ith], y: DEG * r[ird] });
+    }
+    const sets = [];
+    if (rows.length) {
+      // The pendulum of the samples: I_uB θ'' = m_u g |r_AB| sin θ, k = 2 m_u g |r_AB| / I_uB.
+      const imp = sim.summary.impact || {};
+      const g = currentValue("world.gravity");
+      const A = imp.upper_body_com || [0, 1];
+      const k = (2 * imp.upper_body_mass * g * Math.hypot(A[0], A[1])) / imp.upper_body_I_B;
+      const th0 = rows[0][ith], w0 = rows[0][ird];
+      const thMin = Math.min(...rows.map((r) => r[ith])), thMax = Math.max(...rows.map((r) => r[ith]));
+      const hi = thMax + 0.15 * Math.max(thMax - Math.min(0, thMin), 1e-3);
+      const lo = Math.min(0, thMin);
+      const e0 = w0 * w0 - k * (1 - Math.cos(th0));  // θ̇² − k(1 − cos θ): 0 on the separatrix
+      const separatrix = [], level = [];
+      const n = 240;
+      for (let i = 0; i <= n; ++i) {
+        const th = lo + ((hi - lo) * i) / n;
+        // Both approach upright with θ̇ < 0 (θ > 0 leans forward); past upright θ̇ keeps its sign.
+        if (Number.isFinite(k)) separatrix.push({ x: DEG * th, y: -DEG * Math.sqrt(k * (1 - Math.cos(th))) });
+        const w2 = e0 + k * (1 - Math.cos(th));
+        if (Number.isFinite(w2) && w2 >= 0 && th >= thMin - 1e-12) level.push({ x: DEG * th, y: -DEG * Math.sqrt(w2) });
       }
+      sets.push(series("separatrix, eq. (1)", separatrix, "#999"));
+      sets.push(series("level set of the motion's energy", level, "#9ecae1", { borderDash: [5, 4], borderWidth: 1.5 }));
+      sets.push(series("the motion (simulate's samples)", traj, "#1f77b4"));
+      sets.push(series("start (φ_A, −ω)", [{ x: DEG * th0, y: DEG * w0 }], "#d62728", { showLine: false, pointRadius: 5 }));
     }
     const c = chart("phase-chart", {
       type: "scatter", data: { datasets: [] },
-      options: { scales: { x: { title: { display: true, text: "θ_A [rad] (0: upright)" } },
-        y: { title: { display: true, text: "dθ_A/dt [rad/s]" } } } },
+      options: { scales: { x: { title: { display: true, text: "θ_A [deg] (0: upright)" } },
+        y: { title: { display: true, text: "dθ_A/dt [deg/s]" } } } },
     });
-    c.data.datasets = [
-      series("separatrix, eq. (1)", upper, "#999"),
-      series("separatrix (lower)", lower, "#bbb"),
-      series("this design (energy through CVODE's start)", level, "#1f77b4"),
-      series("… turning back", p.outcome === "falls_back" ? levelLow : [], "#9ecae1"),
-      series("start (φ_A, −ω)", [{ x: p.theta0, y: p.thetadot0 }], "#d62728", { showLine: false, pointRadius: 5 }),
-      series("CVODE's extreme angle", [{ x: p.extreme_angle, y: 0 }], "#2ca02c", { showLine: false, pointRadius: 5 }),
-    ];
+    c.data.datasets = sets;
     c.update("none");
   }
 
@@ -499,25 +585,35 @@
     m.update("none");
   }
 
-  // The CoPn sweep: /api/verify at each phi of COPN_PHIS with this scenario's other values (mode
-  // paper, the scenario's t_f), redone only when something other than phi changed.
+  // The CoPn sweep, as the report's CoPn figure and as the exact design does it: at each φ of
+  // COPN_PHIS and at φ* itself, the paper design with that φ and its own momentum-consistent
+  // finish time t_f*(φ) (from /api/design), measured by /api/verify; so only the direction is
+  // off, and both curves reach zero at φ*. Redone only when something other than φ changed.
   async function refreshCopn(b, signal) {
     const rest = Object.assign({}, b.set);
     delete rest["impact.lift_angle_deg"];
+    delete rest["preliminary.finish_time"];  // each φ takes its own t_f*(φ)
     const key = JSON.stringify(rest);
     if (page.copnKey === key) return;
+    const base = await post("design", { mode: "paper", set: rest }, signal);
+    const phiStar = base.lift_angle_exact_deg;
+    const phis = COPN_PHIS.concat(Number.isFinite(phiStar) ? [phiStar] : []).sort((a, c) => a - c);
     const pts = [];
-    for (const phi of COPN_PHIS) {
+    for (const phi of phis) {
       if (signal.aborted) return;
-      const set = Object.assign({}, rest, { "impact.lift_angle_deg": phi });
+      const at = Object.assign({}, rest, { "impact.lift_angle_deg": phi });
       try {
+        const d = await post("design", { mode: "paper", set: at }, signal);
+        const set = Object.assign({}, at, { "preliminary.finish_time": d.finish_time_consistent });
         const v = await post("verify", { mode: "paper", set }, signal);
-        pts.push({ phi, vB: Math.hypot(...v.free_impact.v_B), JB: Math.hypot(...v.pinned_impact.foot_impulse) });
+        pts.push({ phi, tf: d.finish_time_consistent, vB: Math.hypot(...v.free_impact.v_B),
+          JB: Math.hypot(...v.pinned_impact.foot_impulse), star: phi === phiStar });
       } catch (e) {
-        if (e.name === "AbortError") return;  // a φ with no CoPn design is left out
+        if (e.name === "AbortError") return;  // a φ with no CoPn design (|r_BF| ≤ 0), or a t_f*(φ) out of range, is left out
       }
     }
     page.copn = pts;
+    page.copnPhiStar = phiStar;
     page.copnKey = key;
     drawCopn(page.design);
   }
@@ -534,8 +630,8 @@
       plugins: [phiMarker],
     });
     c.data.datasets = [
-      series("|v_B|, free impact", pts.map((p) => ({ x: p.phi, y: p.vB })), "#1f77b4", { pointRadius: 3 }),
-      series("|J_B|, pinned impact", pts.map((p) => ({ x: p.phi, y: p.JB })), "#d62728", { pointRadius: 3, yAxisID: "y2" }),
+      series("|v_B|, free impact (t_f*(φ))", pts.map((p) => ({ x: p.phi, y: p.vB })), "#1f77b4", { pointRadius: 3 }),
+      series("|J_B|, pinned impact (t_f*(φ))", pts.map((p) => ({ x: p.phi, y: p.JB })), "#d62728", { pointRadius: 3, yAxisID: "y2" }),
     ];
     c.$phi = design ? design.lift_angle_deg : null;
     c.$phiStar = design ? design.lift_angle_exact_deg : null;
@@ -599,9 +695,11 @@
     try {
       const r = await post("forward", b, signal);
       const s = r.summary || r;
-      $("forward-outcome").textContent = "Outcome: " + (s.outcomes || []).join(", ") + "; foot lift " +
-        fmt(1e3 * s.foot_lift_max, 3) + " mm (airborne " + fmt(1e3 * s.foot_airborne_time, 3) + " ms), slip " +
-        fmt(1e3 * s.foot_slip_max, 3) + " mm; box rise " + fmt(100 * s.box_rise, 3) + " cm (" + s.contact + " contact)";
+      const fv = s.verdict || r.verdict || {};
+      $("forward-outcome").textContent = (fv.sentence ? fv.sentence + " " : "") +
+        "Events: " + (s.outcomes || []).join(", ") + "; foot lift " +
+        fmtLengthMm(s.foot_lift_max) + " mm (airborne " + fmt(1e3 * s.foot_airborne_time, 3) + " ms), slip " +
+        fmtLengthMm(s.foot_slip_max) + " mm; box rise " + fmt(100 * s.box_rise, 3) + " cm (" + s.contact + " contact)";
       const sim = { samples: r.samples };
       const c = chart("forward-chart", {
         type: "scatter", data: { datasets: [] },
