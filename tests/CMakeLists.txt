@@ -116,6 +116,8 @@ add_dependencies(robustness_cli_test dynlift)
 gtest_discover_tests(robustness_cli_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "slow;mpi")
 # The report's lift animation: the serve page's script, with the simulation's samples inline.
 dynlift_test(lift_animation_test dynlift_report nlohmann_json::nlohmann_json)
+# The number policy of the report and the page.
+dynlift_test(number_format_test dynlift_report)
 # `dynlift serve`'s page and report.html's animation in headless Chromium, driven over the
 # DevTools protocol by a client of Python's standard library (tests/browser/cdp.py).
 # python3 is a test package (scripts/deps.sh): without it the build still configures, and the

@@ -39,6 +39,7 @@ add_library(dynlift_report STATIC
   glossary.cc
   gnuplot_runner.cc
   lift_animation.cc
+  number_format.cc
   report.cc
   sweep_figures.cc
   ${CMAKE_CURRENT_BINARY_DIR}/figure_scripts.cc

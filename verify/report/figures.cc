@@ -537,7 +537,7 @@ FigureBody fig14(const FigureEntry& e, const FigureInputs& in) {
       "the paper does not say which it takes. Thick: the max-margin split, the paper's curve: at each instant the "
       "hand force that maximises the smallest margin of (15)-(20) and of the foot's own CoP within [S_h, S_t], each "
       "margin divided by its natural size (m_obj g for forces on the box, m_obj g d_obj for its moments, the total "
-      "weight for the foot): the point deepest inside that instant's region in those sizes (its Chebyshev centre). "
+      "weight for the foot): the point deepest inside that instant's region in those sizes (its Chebyshev centre: the centre of the largest circle that fits inside the region). "
       "The force grows as the torso accelerates and falls back as it nears the impact, so each curve runs out "
       "and back along nearly the same line. " +
       (no_interior ? std::to_string(no_interior) + " of " + std::to_string(n) +

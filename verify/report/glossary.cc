@@ -21,10 +21,14 @@ const std::vector<GlossaryEntry>& glossary() {
       {"l_{1}", {"l_{2}", "l_{3}"}, "l_{1}, l_{2}, l_{3}",
        "l_{1}: lifting line through C at angle φ; l_{2}: its parallel through A; l_{3}: the torso's path, parallel to l_{1}",
        "", ""},
-      {"S_{h}", {}, "S_{h}", "heel: x of the foot's rear edge in Σ", "m", "robot.heel"},
-      {"S_{t}", {"S_{f}", "S_{i}"}, "S_{t}, S_{f}, S_{i}",
-       "toe: x of the foot's front edge in Σ; the paper writes S_{f} (Sec. III-A), S_{t} (Sec. IV) and S_{i} "
-       "(the text on Fig. 15) for this point",
+      {"S_{h}", {}, "S_{h} (Sec. II-C, IV); S_{f} in Sec. III-D",
+       "heel: x of the foot's rear edge in Σ. Sec. III-D writes the foot area S_{f}–S_{t}, so S_{f} names the heel "
+       "there",
+       "m", "robot.heel"},
+      {"S_{t}", {"S_{f}", "S_{i}"}, "S_{f} (Sec. II-C), S_{t} (Sec. III-D), S_{i} (Sec. IV)",
+       "toe: x of the foot's front edge in Σ. The paper writes it three ways: S_{f} in Sec. II-C (the foot area "
+       "S_{h}–S_{f}), S_{t} in Sec. III-D (the foot area S_{f}–S_{t}, where S_{f} is the heel) and S_{i} in Sec. IV "
+       "(the lines S_{b}, S_{i}, S_{h} of Fig. 15); the report writes S_{t} throughout",
        "m", "robot.toe"},
       {"S_{b}", {}, "S_{b}", "far edge of the box: the front of the support while the box is on the floor", "m", ""},
       {"S_{c}", {"V_{c}", "A_{c}"}, "S_{c}",
@@ -42,7 +46,9 @@ const std::vector<GlossaryEntry>& glossary() {
       {"x_{obj}", {"z_{obj}"}, "x_{obj}, z_{obj}", "box CoM measured from the box's near edge", "m", "object.com_from_edge"},
       {"x_{h}", {"z_{h}"}, "x_{h}, z_{h}", "handle (grasp) point measured from the box's near edge", "m", "object.handle"},
       {"μ_{obj}", {}, "μ_{obj}", "static friction box–floor", "1", "object.mu"},
-      {"μ_{foot}", {}, "–", "static friction foot–floor (the paper gives none)", "1", "robot.mu_foot"},
+      {"μ_{foot}", {}, "μ_{foot} (Sec. III-D, eq. (19))",
+       "static friction foot–floor; the paper defines it but gives no value, so dynlift's is assumed", "1",
+       "robot.mu_foot"},
       {"φ", {}, "φ", "direction of l_{1} from +x, counter-clockwise", "deg", "impact.lift_angle_deg"},
       {"r_{D0D}", {}, "|r_{D0D}|", "length of the torso's preliminary path", "m", "preliminary.path_length"},
       {"t_{f}", {}, "t_{f}", "finish time of the cam curve; the impact is at t_{f}/2", "s", "preliminary.finish_time"},
@@ -105,9 +111,28 @@ const std::vector<GlossaryEntry>& glossary() {
        "torque on the box about its near (1) and far (2) floor edge, eqs. (16), (17): their signs say whether the box "
        "would tip",
        "N m", ""},
-      {"f_{foot}", {"f_{footx}", "f_{footz}", "f_{foot,z}"}, "–",
+      {"f_{foot}", {"f_{footx}", "f_{footz}", "f_{foot,z}"}, "f_{foot} = [f_{footx}, f_{footz}] (Sec. III-D, eqs. (19), (20)), of opposite sign",
        "the floor's force on the robot's foot (x, z), the same sign as J_{B}: f_{footz} > 0 while the foot is in "
-       "contact", "N", "motion.csv f_foot_x, f_foot_z"},
+       "contact. The paper's f_{foot} is the foot's force on the floor, −f_{foot} here: its (19) "
+       "f_{footx} < −μ_{foot} f_{footz} and (20) f_{footz} < 0 read, with the sign flipped, f_{footx} > −μ_{foot} "
+       "f_{footz} (made two-sided: |f_{footx}| < μ_{foot} f_{footz}) and f_{footz} > 0: the floor can only push",
+       "N", "motion.csv f_foot_x, f_foot_z"},
+      {"ZMP", {}, "ZMP (Sec. II-C, III-D, IV; Fig. 15)",
+       "zero-moment point: the point of the floor about which gravity and the inertia forces of the whole system "
+       "(robot and box) have no horizontal moment, i.e. where the floor's resultant acts. It must stay inside the "
+       "support: [S_{h}, S_{b}] while the box is on the floor, [S_{h}, S_{t}] after the impact. The foot's own "
+       "centre of pressure (CoP) is the same point for the foot's contact alone; dynlift writes x only",
+       "m", "motion.csv zmp_x, foot_cop_x"},
+      {"CoPn", {}, "CoPn (Sec. III-B)",
+       "centre of percussion: the body point whose velocity an impact does not change, where the impulse's "
+       "translation and rotation cancel. The paper puts it at B (eqs. (4)–(6)) so that the foot feels no impulse; "
+       "dynlift measures it as |v_{B}| of a free impact and |J_{B}| of a pinned one, both zero at φ*",
+       "m", ""},
+      {"SsRA", {}, "SsRA (Sec. II-B, Figs. 4, 5)",
+       "static stable reachable area: the hand positions at which some posture keeps the whole system's CoM over "
+       "the support, so the hand can be held there statically. With the box lifted it is the hatched area of "
+       "Fig. 5; with the box on the floor, the horizontal line through the grasp point",
+       "m", ""},
       {"h", {}, "–", "height the box's CoM rises", "m", ""},
   };
   return g;

@@ -4,6 +4,7 @@
 
 #include "verify/report/exercises.h"
 #include "verify/report/glossary.h"
+#include "verify/report/number_format.h"
 #include "verify/report/lift_animation.h"
 #include "verify/report/sweep_figures.h"
 #include "verify/studies/sweep.h"
@@ -447,7 +448,7 @@ std::vector<Equation> equations() {
                "After the impact robot and box turn about B as one rigid body, an inverted pendulum. Energy "
                "conservation from θ_{A} = φ_{A} to upright gives the separatrix: with exactly L_{B} the body creeps to "
                "upright; more crosses it, less falls back. dynlift measures I_{allB} on Simbody's model and finds the "
-               "critical momentum by integrating the pendulum with CVODE (a bracket proven by run outcomes, narrowed by regula falsi), without using (1).",
+               "critical momentum by integrating the pendulum with CVODE (a bracket of two momenta, one run falling back and one crossing upright, narrowed by regula falsi: each new trial momentum is where the straight line through the two ends' event angles crosses zero), without using (1).",
                {"m_{all} = m_{rob} + m_{obj}: total mass", "A = (m_{rob} D + m_{obj} C)/m_{all}: whole-system CoM",
                 "I_{all}: inertia of robot + box about A", "|r_{AB}|: distance B–A",
                 "φ_{A}: angle of BA from the vertical at the impact", "g: gravity"},
@@ -758,7 +759,7 @@ void writeSimplificationSection(Doc& doc, const Study& st) {
     const double dL = v.pinned_impact.L_B_pre / d.L_B - 1;
     rows.push_back({toString(m), num(d.r_BF) + " vs " + num(d.r_BF_exact) + " m",
                     num(d.finish_time) + " vs " + num(d.finish_time_consistent) + " s",
-                    num(100 * dL, "%+.3g") + " % (" + toString(v.pendulum.outcome) + ")",
+                    formatQuantity(100 * dL, 100, 3) + " % (" + toString(v.pendulum.outcome) + ")",
                     num(d.lift_angle_deg) + " vs " + num(radToDeg(d.phi_star)) + " deg",
                     num(v.free_impact.v_B.norm(), "%.3g") + " m/s, " + num(v.pinned_impact.foot_impulse.norm(), "%.3g") +
                         " N s"});
@@ -846,12 +847,17 @@ void writeSimulateSection(Doc& doc, const Study& st) {
   doc.formula("(15) |f_{hx}| < μ_{obj} (m_{obj} g − f_{hz})     (16) τ_{edg1} = τ_{h} − m_{obj} g x_{obj} + f_{hz} x_{h} − f_{hx} z_{h} < 0");
   doc.formula("(17) τ_{edg2} = τ_{h} + m_{obj} g (d_{obj} − x_{obj}) − f_{hz} (d_{obj} − x_{h}) − f_{hx} z_{h} > 0     (18) m_{obj} g − f_{hz} > 0");
   doc.formula("(19) |f_{footx}| < μ_{foot} f_{footz}     (20) f_{footz} > 0");
+  doc.p("(19) and (20) are the paper's with the sign flipped: the paper writes f_{footx} < −μ_{foot} f_{footz} and "
+        "f_{footz} < 0 for the foot's force on the floor; dynlift's f_{foot} is the floor's force on the foot (the "
+        "sign of J_{B}), so (20) says the floor only pushes, and (19) is made two-sided, since the foot may slip "
+        "either way.");
   doc.p("`dynlift simulate` runs the whole lift on the articulated model (inverse dynamics on Simbody, every "
         "millisecond): preliminary motion with the box on the floor (the hand force is the smallest that keeps the "
         "foot's own CoP in the foot), the plastic impact with the arms locked, the pendulum phase from CVODE, and "
         "the hold. The ZMP must stay within [S_{h}, S_{b}] while the box is on the floor and within [S_{h}, S_{t}] "
         "after it leaves.");
   std::vector<std::vector<std::string>> rows;
+  const double weight = (st.scenario.robot.mass + st.scenario.object.mass) * st.scenario.world.gravity;
   for (DesignMode m : kModeList) {
     const auto& r = st.run(m);
     if (!r.motion) {
@@ -867,7 +873,8 @@ void writeSimulateSection(Doc& doc, const Study& st) {
     std::string margins;
     for (int c = 15; c <= 20; ++c) {
       const std::string k = std::to_string(c);
-      margins += "(" + k + ") " + (j["min_margins"].contains(k) ? num(j["min_margins"][k].get<double>(), "%.3g") : std::string("n/a")) + " ";
+      // A margin within rounding of the total weight prints 0 (the number policy).
+      margins += "(" + k + ") " + (j["min_margins"].contains(k) ? formatQuantity(j["min_margins"][k].get<double>(), weight, 3) : std::string("n/a")) + " ";
     }
     rows.push_back({toString(m),
                     std::string(toString(w.outcome)) + verdictText(w),
@@ -885,7 +892,7 @@ void writeSimulateSection(Doc& doc, const Study& st) {
         num(s.objectFarEdgeX()) + " m. The articulated model's arms and legs carry " +
         num(s.robot.mass - s.torsoMass()) + " kg of the " + num(s.robot.mass) +
         " kg that the reduced model puts on the torso, so its impact and pendulum differ from verify's; a margin of "
-        "0 means the sharing policy rides that constraint's boundary.");
+        "0 means the sharing policy (which hand force the box takes while it is on the floor: the smallest that keeps the foot's own CoP in the foot and meets (15)–(20)) rides that constraint's boundary.");
   if (st.static_lift) {
     const StaticLift& sl = *st.static_lift;
     doc.p("**The static attempt** (the paper's Fig. 1(b), `dynlift simulate --static`): in the initial posture, the "
@@ -909,7 +916,7 @@ void writeClaimsSection(Doc& doc, const Study& st) {
         "the plan's joint angles without seeing any contact force, and at t_{f}/2 the arms lock. Each claim is "
         "measured on the run; FAIL means the physics says no. Every design runs with both floor models: compliant "
         "(Hunt–Crossley spheres, a stiff damped arm lock, an implicit integrator) and rigid (unilateral contacts with "
-        "Coulomb friction and a projected Gauss–Seidel impulse solver, the lock one impulsive event). A rigid run whose "
+        "Coulomb friction and a projected Gauss–Seidel impulse solver, which resolves the contacts one at a time, clamping each impulse to its friction cone and repeating the sweep until the velocities settle; the lock is one impulsive event). A rigid run whose "
         "foot leaves the floor where the stepper's controller step cannot follow it stops, and is shown as not "
         "simulated with its reason.");
   std::vector<std::string> head = {"claim"};
@@ -1005,8 +1012,10 @@ void writeGlossarySection(Doc& doc) {
   doc.heading(2, "glossary", "11. Glossary");
   doc.p("Every symbol of this report, in its notation and the paper's. A star * marks a quantity in Σ*, the frame "
         "along and across the lifting line; \"pre\" and \"post\" mark values just before and after the impact, "
-        "marks the printed paper lost in eqs. (2) and (3). The paper calls the toe S_{f}, S_{t} and S_{i} in three "
-        "places and the hand's start C_{e}; this report writes S_{t} and C throughout. Keys are scenario keys "
+        "marks the printed paper lost in eqs. (2) and (3). The paper calls the toe S_{f} (Sec. II-C), S_{t} "
+        "(Sec. III-D, where S_{f} is the heel) and S_{i} (Sec. IV), and the hand's start C_{e}; this report writes "
+        "S_{t} and C throughout. Where a sign differs from the paper's the row says why (f_{foot}: the paper's "
+        "(19)–(20) are written for the foot's force on the floor). Keys are scenario keys "
         "(`--set KEY=VALUE`) or the JSON keys of `dynlift design --json` and `dynlift verify --json`.");
   std::vector<std::vector<std::string>> rows;
   for (const GlossaryEntry& g : glossary()) {
@@ -1102,9 +1111,9 @@ std::vector<std::string> verdictBox(const Study& st) {
       }
       std::string o;
       for (const std::string& k : f.result->outcomes) o += (o.empty() ? "" : ", ") + k;
-      line += (o.empty() ? std::string("no class") : o) + ", foot lift " + num(1e3 * f.result->foot_lift_max, "%.3g") +
+      line += (o.empty() ? std::string("no class") : o) + ", foot lift " + formatLength(f.result->foot_lift_max, 1e-3) +
               " mm (airborne " + num(1e3 * f.result->foot_airborne_time, "%.3g") + " ms), slip " +
-              num(1e3 * f.result->foot_slip_max, "%.3g") + " mm";
+              formatLength(f.result->foot_slip_max, 1e-3) + " mm";
     }
     items.push_back(line + ".");
   }
@@ -1140,8 +1149,11 @@ ReportDocuments formatReport(const Study& st, const std::vector<FigureData>& fig
   if (ex.verification)
     glance.push_back("**The exact design** (φ* = " + num(ex.verification->design.lift_angle_deg) + " deg, t_{f} = " +
                      num(ex.verification->design.finish_time) + " s) puts the CoPn at B: foot impulse " +
-                     num(ex.verification->pinned_impact.foot_impulse.norm(), "%.1e") + " N s.");
-  for (DesignMode m : kModeList) glance.push_back(std::string("mode ") + toString(m) + ": " + modeSummary(st.run(m)));
+                     formatResidual(ex.verification->pinned_impact.foot_impulse.norm()) + " N s (rounding); the pendulum " +
+                     toString(ex.verification->pendulum.outcome) + ".");
+  // The report's own mode has its bullet above; the others get one line each.
+  for (DesignMode m : kModeList)
+    if (m != st.mode && !(m == DesignMode::exact && ex.verification)) glance.push_back(std::string("mode ") + toString(m) + ": " + modeSummary(st.run(m)));
   for (ContactModel c : forwardContactModels()) {
     std::string line = std::string("**In forward dynamics** (") + toString(c) + " contact, §7):";
     for (DesignMode m : kModeList) {
@@ -1180,11 +1192,7 @@ ReportDocuments formatReport(const Study& st, const std::vector<FigureData>& fig
         "glossary (§11).");
   doc.heading(2, "glance", "At a glance");
   doc.list(glance);
-  for (std::size_t i = 0; i < figures.size(); ++i)
-    if (figures[i].name == "fig16_snapshots")
-      doc.figure("glance-fig16", figures[i].title, "The lift of mode " + std::string(toString(st.mode)) +
-                                                       " on the articulated model (details in §8).",
-                 svgs[i], "figures/" + figures[i].name + ".svg", filesOf(figures[i].name));
+  // Fig. 16 is drawn once, among the figures (§8); the animation below shows the same lift.
   doc.p("**The lift, animated** (mode " + std::string(toString(st.mode)) + ", the samples of `dynlift simulate`): the "
         "robot and the box, the ZMP (red) and the foot's CoP (green) on the floor, the floor's force on the foot "
         "and the hand's force on the box as arrows. Play, pause, drag the time or change the speed; `dynlift serve` "
