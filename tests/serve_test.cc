@@ -95,7 +95,11 @@ void expectRowsMatchCsv(const Json& samples, const std::string& csv) {
   std::getline(in, line);
   std::vector<std::string> header;
   for (std::stringstream h(line); std::getline(h, line, ',');) header.push_back(line);
-  ASSERT_EQ(samples["columns"].get<std::vector<std::string>>(), header);
+  // motion.csv's columns, then the pendulum's state that only the page draws.
+  std::vector<std::string> expected = header;
+  expected.push_back("theta_A");
+  expected.push_back("theta_A_rate");
+  ASSERT_EQ(samples["columns"].get<std::vector<std::string>>(), expected);
   std::size_t row = 0;
   for (std::string text; std::getline(in, text); ++row) {
     ASSERT_LT(row, samples["rows"].size());
@@ -116,6 +120,47 @@ void expectRowsMatchCsv(const Json& samples, const std::string& csv) {
   EXPECT_EQ(row, samples["rows"].size());
 }
 
+// theta_A after the impact, checked against the torso: the upper body turns rigidly about B,
+// so theta_A − torso_pitch stays what it was at the first pendulum sample; the rate is the
+// torso's pitch rate (central differences of 1 ms samples), and the last sample's angle is the
+// summary's final_angle.
+void expectThetaIsTheRigidUpperBodys(const Json& reply) {
+  const Json& cols = reply["samples"]["columns"];
+  const auto col = [&](const std::string& n) {
+    for (std::size_t i = 0; i < cols.size(); ++i)
+      if (cols[i] == n) return i;
+    ADD_FAILURE() << "no column " << n;
+    return std::size_t{0};
+  };
+  const std::size_t it = col("t"), ith = col("theta_A"), ird = col("theta_A_rate"), ip = col("torso_pitch");
+  std::vector<const Json*> after;
+  for (const Json& r : reply["samples"]["rows"]) {
+    if (r[1] == "preliminary") {
+      EXPECT_TRUE(r[ith].is_null());
+      continue;
+    }
+    ASSERT_TRUE(r[ith].is_number());
+    after.push_back(&r);
+  }
+  ASSERT_GT(after.size(), 10u);
+  const double offset = (*after[0])[ith].get<double>() - (*after[0])[ip].get<double>();
+  const double kRigid = 1e-9;  // rad: the pose solve's tolerance on the torso's lean
+  for (const Json* r : after) EXPECT_NEAR((*r)[ith].get<double>() - (*r)[ip].get<double>(), offset, kRigid);
+  // Rate: central differences over 1 ms err by dt²/6 times the third derivative, ~1e-6 rad/s
+  // here; 1e-3 rad/s leaves room and still sees a rate of the wrong sign or size.
+  const double kRateTolerance = 1e-3;
+  for (std::size_t i = 1; i + 1 < after.size() && (*after[i + 1])[1] == "pendulum"; ++i) {
+    const double dt = (*after[i + 1])[it].get<double>() - (*after[i - 1])[it].get<double>();
+    if (std::abs(dt - 2e-3) > 1e-9) continue;  // across a phase boundary
+    const double rate = ((*after[i + 1])[ith].get<double>() - (*after[i - 1])[ith].get<double>()) / dt;
+    EXPECT_NEAR((*after[i])[ird].get<double>(), rate, kRateTolerance) << "t = " << (*after[i])[it];
+  }
+  // A motion that turns back ends at its last 1 ms sample before the turning point, where the
+  // rate is 0: within ½ θ'' dt² ≈ 5e-6 rad of CVODE's final angle.
+  const double kLastSample = 1e-5;
+  EXPECT_NEAR((*after.back())[ith].get<double>(), reply["summary"]["final_angle"].get<double>(), kLastSample);
+}
+
 TEST(Serve, SimulateIsSummaryJsonAndMotionCsv) {
   for (const Case& c : {cases()[0], cases()[3]}) {
     const std::string out = dynlift::testing::tempDir("serve_sim");
@@ -128,6 +173,7 @@ TEST(Serve, SimulateIsSummaryJsonAndMotionCsv) {
     EXPECT_EQ(j["summary"], Json::parse(cli.out));
     EXPECT_EQ(j["summary"].dump(2) + "\n", cli.out);
     expectRowsMatchCsv(j["samples"], dynlift::testing::readFile(out + "/s/motion.csv"));
+    expectThetaIsTheRigidUpperBodys(j);
   }
 }
 
@@ -178,10 +224,10 @@ TEST(Serve, TextIsTheReportsSections) {
   for (const char* k : {"walkthrough", "checks", "verdict", "glossary"}) ASSERT_TRUE(j[k].is_string()) << k;
   for (int eq = 1; eq <= 14; ++eq)
     EXPECT_NE(j["walkthrough"].get<std::string>().find("id=\"eq" + std::to_string(eq) + "\""), std::string::npos) << eq;
-  // The numbers are this scenario's: L_B of the exact design, as the report prints it (%.6g).
+  // The numbers are this scenario's: L_B of the exact design, as the report prints it (%.4g, the number policy).
   const Json design = Json::parse(post("/api/design", R"({"mode": "exact"})").body);
   char lb[32];
-  std::snprintf(lb, sizeof lb, "%.6g", design["L_B"].get<double>());
+  std::snprintf(lb, sizeof lb, "%.4g", design["L_B"].get<double>());
   EXPECT_NE(j["walkthrough"].get<std::string>().find(lb), std::string::npos) << lb;
   EXPECT_NE(j["verdict"].get<std::string>().find("Does it lift?"), std::string::npos);
   EXPECT_NE(j["verdict"].get<std::string>().find("reduced model"), std::string::npos);

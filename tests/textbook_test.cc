@@ -204,7 +204,7 @@ TEST(Textbook, Eq8ShowsTheHeldFootsOmega) {
   const Built& b = built();
   const Verification& v = b.study.verification();
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", v.pinned_impact.omega);
+  std::snprintf(buf, sizeof buf, "%.4g", v.pinned_impact.omega);
   const std::string eq8 = b.docs.md.substr(b.docs.md.find("### Eq. (8)"));
   EXPECT_NE(eq8.substr(0, eq8.find("### Eq. (9)")).find(std::string("| paper | ") ), std::string::npos);
   EXPECT_NE(eq8.substr(0, eq8.find("### Eq. (9)")).find(buf), std::string::npos) << buf;

@@ -34,13 +34,14 @@ namespace fs = std::filesystem;
 namespace dynlift {
 namespace {
 
-std::string num(double v, const char* f = "%.6g") {
+// Prose and tables: the number policy's 4 significant digits (verify/report/number_format.h).
+std::string num(double v, const char* f = "%.4g") {
   if (std::isnan(v)) return "n/a";
   char b[64];
   std::snprintf(b, sizeof b, f, v);
   return b;
 }
-std::string vec(const Vec2& v, const char* f = "%.6g") { return "(" + num(v.x(), f) + ", " + num(v.y(), f) + ")"; }
+std::string vec(const Vec2& v, const char* f = "%.4g") { return "(" + num(v.x(), f) + ", " + num(v.y(), f) + ")"; }
 
 std::string base64(const std::string& in) {
   static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -290,7 +291,7 @@ std::string residualBase(const Check& c) {
 std::string verdict(const Check& c) {
   if (c.kind == CheckKind::approximation)
     return "approximation: off by " + num(c.residual, "%.2g") + " " + residualBase(c);
-  return std::string(c.pass ? "identity holds" : "FAIL") + ": residual " + num(c.residual, "%.1e") + " " +
+  return std::string(c.pass ? "identity holds" : "FAIL") + ": residual " + formatResidual(c.residual) + " " +
          residualBase(c) + " (tol. " + num(c.tolerance, "%.0e") + ")";
 }
 
@@ -324,7 +325,7 @@ std::string checkSummary(const Study& st, const std::vector<std::string>& ids) {
     out += failed ? std::to_string(failed) + " of " + std::to_string(identities) + " identity checks FAIL"
                   : std::to_string(identities) + (identities == 1 ? " identity check holds" : " identity checks hold") +
                         ", the largest residual " +
-                        num(worst_identity, "%.1e");
+                        formatResidual(worst_identity);
   if (approximations)
     out += (out.empty() ? "" : "; ") + std::to_string(approximations) + " approximation" +
            (approximations > 1 ? "s" : "") + ", at most " + num(worst_approx, "%.2g") + " " + approx_base;
