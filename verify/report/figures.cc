@@ -827,8 +827,11 @@ FigureBody staticFigure(const FigureEntry& e, const FigureInputs& in) {
                                  : "stays in the foot") +
       "; with the box lifted the whole-system ZMP (= the common CoM, nothing moves) is at " + num(sl.zmp_final) +
       " m, " + (sl.zmp_final > w.toe ? "ahead of the toe" : "over the foot") + ". The dynamic lift (" +
-      toString(st.mode) + " design) keeps its ZMP within the support throughout. Depends on the assumed initial "
-      "posture (D_0 from D, phi, |r_D0D|) and the estimated limb masses.";
+      toString(st.mode) + " design) keeps its ZMP within the support throughout. This is what the paper's premise "
+      "\"cannot be lifted statically\" means here: the quasi-static lift from the floor, in the initial posture, "
+      "passes a state where the foot's CoP leaves the foot. It does not say the box cannot be held at C once it "
+      "is up: some other posture may hold it there (Fig. 5's P_s inside the hatched SsRA). Depends on the assumed "
+      "initial posture (D_0 from D, phi, |r_D0D|) and the estimated limb masses.";
   return f;
 }
 
@@ -919,8 +922,11 @@ FigureBody articulatedMapFigure(const FigureEntry& e, const FigureInputs& in) {
       "foot down); fails (" + n("fails") + ": falls back, leaves the floor, the ZMP leaves the support or no hand "
       "force meets (15)-(20)); out of reach (" + n("out_of_reach") + ": some pose of the motion needs the hand "
       "beyond the arm's reach)" + (count["no_design"] ? "; no design (" + n("no_design") + ")" : std::string()) +
-      ". Where the reduced model's map is green the articulated robot may still be out of reach or hop. "
-      "Depends on everything assumed (" + kAssumedAll + ").";
+      ". Where the reduced model's map is green the articulated robot may still be out of reach or hop. " +
+      (count["lifts"] + count["held_short"] == 0
+           ? std::string("On this grid nothing within the arm's reach lifts: every reachable point fails. ")
+           : std::string()) +
+      "The legend names only the classes present. Depends on everything assumed (" + kAssumedAll + ").";
   return f;
 }
 

@@ -1139,8 +1139,9 @@ ReportDocuments formatReport(const Study& st, const std::vector<FigureData>& fig
   std::vector<std::string> glance;
   if (st.static_lift)
     glance.push_back(st.static_lift->zmp_left_foot
-                         ? "**The box cannot be lifted statically**: the foot's CoP passes the toe before the hand "
-                           "carries the box's weight (Fig. 1(b) premise)."
+                         ? "**The box cannot be lifted statically** from the floor: in the initial posture the foot's "
+                           "CoP passes the toe before the hand carries the box's weight (Fig. 1(b) premise). Once "
+                           "the box is up, holding it at C may still be statically possible (Fig. 5)."
                          : "This scenario's box could be lifted statically (the paper's premise does not hold).");
   glance.push_back("**Mode " + std::string(toString(st.mode)) + "** (φ = " + num(d.lift_angle_deg) + " deg, t_{f} = " +
                    num(d.finish_time) + " s): the impact delivers L_{B}(pre) = " + num(v.pinned_impact.L_B_pre) +
