@@ -44,7 +44,9 @@ const SweepResult& sweepOf(const FigureInputs& in) {
   return *in.sweep;
 }
 
-std::string num(double v, const char* f = "%.6g") {
+// Captions: the number policy's 4 significant digits (verify/report/number_format.h); the CSVs
+// keep 15.
+std::string num(double v, const char* f = "%.4g") {
   char b[48];
   std::snprintf(b, sizeof b, f, v);
   return b;
