@@ -129,11 +129,12 @@ def page_views(browser):
                 drawn: dynliftPage.charts['copn-chart'].data.datasets[1].data.some(p => p.x === star)}; })()""")
     # At phi* with its own t_f*(phi*) the design is the exact one: |J_B| is that of the exact
     # design (rounding), against ~10 N s elsewhere; 1e-6 of the largest leaves room.
-    ok = (copn["at"] is not None and copn["drawn"] and copn["star"] == copn["design_star"]
-          and copn["at"]["JB"] < 1e-6 * copn["maxJ"])
+    at = copn.get("at")
+    ok = (at is not None and copn.get("drawn") and copn.get("star") == copn.get("design_star")
+          and at["JB"] < 1e-6 * copn["maxJ"])
     check(ok, "the CoPn chart samples phi* = %s deg itself (%d points): |J_B| there %s N s, largest %s N s"
-          % (copn["star"], copn["n"], copn["at"] and "%.3g" % copn["at"]["JB"], "%.3g" % copn["maxJ"]))
-    words = browser.evaluate("({headline: document.getElementById('headline').textContent, "
+          % (copn.get("star"), copn.get("n", 0), at and "%.3g" % at["JB"], "%.3g" % copn.get("maxJ", 0)))
+    words = browser.evaluate("({headline: document.getElementById('headline')?.textContent || '', "
                              "text: document.querySelector('main').innerText})")
     check(words["headline"].strip() not in ("", "…"), "the headline says %r" % words["headline"][:160])
     sections = sorted(set(re.findall(r"§\s*\d+", words["text"])))
@@ -150,7 +151,7 @@ def cleared_field(browser):
     time.sleep(0.5)  # longer than the debounce (100 ms): a request would have been sent by now
     after = browser.evaluate("""(() => { const c = document.querySelector('.control[data-key="impact.torso_pitch_deg"]');
         return {g: dynliftPage.generation, hash: location.hash, idle: dynliftPage.idle(),
-                error: c.querySelector('.field-error').textContent, invalid: c.classList.contains('invalid')}; })()""")
+                error: c.querySelector('.field-error')?.textContent || '', invalid: c.classList.contains('invalid')}; })()""")
     events = browser.events_of("Network.requestWillBeSent")
     now = len(events)
     check(after["error"] != "" and after["invalid"] and now == sent and after["g"] == before["g"]
@@ -321,7 +322,7 @@ def main():
             const c = document.querySelector('.control[data-key="' + k + '"]');
             return {hash: location.hash, num: c.querySelector('input[type=number]').value,
                     slider: c.querySelector('input[type=range]').value,
-                    error: c.querySelector('.field-error').textContent}; })()""")
+                    error: c.querySelector('.field-error')?.textContent || ''}; })()""")
         check(after["hash"] == good["hash"] and after["num"] == good["num"] and "-3" not in after["hash"]
               and "object.mass" in after["error"],
               "after the rejection the controls and the address are the last good scenario's (mass box %s, "
