@@ -184,7 +184,12 @@
     k.errorBox.textContent = text;
     k.errorBox.closest(".control").classList.toggle("invalid", text !== "");
   }
-  function clearFieldErrors() { for (const k of page.keys) fieldError(k, ""); }
+  // After a drawn scenario: the server's rejections are over, but a box still empty keeps its error.
+  function clearFieldErrors() {
+    for (const k of page.keys) {
+      if (!k.inputs.some((inp) => inp.num.value.trim() === "" || (inp.num.validity && inp.num.validity.badInput))) fieldError(k, "");
+    }
+  }
 
   function showValues() {
     for (const k of page.keys) {
