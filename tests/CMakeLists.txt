@@ -120,6 +120,8 @@ add_dependencies(robustness_cli_test dynlift)
 gtest_discover_tests(robustness_cli_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "slow;mpi")
 # The report's lift animation: the serve page's script, with the simulation's samples inline.
 dynlift_test(lift_animation_test dynlift_report nlohmann_json::nlohmann_json)
+# The number policy of the report and the page.
+dynlift_test(number_format_test dynlift_report)
 # `dynlift serve`'s page and report.html's animation in headless Chromium, driven over the
 # DevTools protocol by a client of Python's standard library (tests/browser/cdp.py).
 # python3 is a test package (scripts/deps.sh): without it the build still configures, and the
@@ -133,3 +135,16 @@ endif()
 add_test(NAME browser.serve_page COMMAND ${_browser_test} $<TARGET_FILE:dynlift>)
 add_test(NAME browser.report_animation COMMAND ${_browser_test} $<TARGET_FILE:dynlift> --report)
 set_tests_properties(browser.serve_page browser.report_animation PROPERTIES LABELS slow TIMEOUT 420)
+# Dangling links and raw Markdown (tests/docs/check_links.py, Python's standard library): the
+# README and docs/*.md (every relative file and #anchor, GitHub's heading slugs), report.html
+# (every in-page anchor, no *word* in its text), and the checker's own falsifiers.
+if(Python3_Interpreter_FOUND)
+  set(_links_test Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_links.py)
+else()
+  set(_links_test sh -c "echo 'python3 is not installed: bash scripts/test.sh installs it'; exit 1" --)
+endif()
+add_test(NAME docs.links COMMAND ${_links_test} docs ${PROJECT_SOURCE_DIR})
+add_test(NAME docs.links_falsifiers COMMAND ${_links_test} selftest)
+add_test(NAME docs.report_links_and_markup COMMAND ${_links_test} report $<TARGET_FILE:dynlift>)
+set_tests_properties(docs.links docs.links_falsifiers PROPERTIES TIMEOUT 60)
+set_tests_properties(docs.report_links_and_markup PROPERTIES LABELS slow TIMEOUT 600)

@@ -44,7 +44,9 @@ const SweepResult& sweepOf(const FigureInputs& in) {
   return *in.sweep;
 }
 
-std::string num(double v, const char* f = "%.6g") {
+// Captions: the number policy's 4 significant digits (verify/report/number_format.h); the CSVs
+// keep 15.
+std::string num(double v, const char* f = "%.4g") {
   char b[48];
   std::snprintf(b, sizeof b, f, v);
   return b;
@@ -537,7 +539,7 @@ FigureBody fig14(const FigureEntry& e, const FigureInputs& in) {
       "the paper does not say which it takes. Thick: the max-margin split, the paper's curve: at each instant the "
       "hand force that maximises the smallest margin of (15)-(20) and of the foot's own CoP within [S_h, S_t], each "
       "margin divided by its natural size (m_obj g for forces on the box, m_obj g d_obj for its moments, the total "
-      "weight for the foot): the point deepest inside that instant's region in those sizes (its Chebyshev centre). "
+      "weight for the foot): the point deepest inside that instant's region in those sizes (its Chebyshev centre: the centre of the largest circle that fits inside the region). "
       "The force grows as the torso accelerates and falls back as it nears the impact, so each curve runs out "
       "and back along nearly the same line. " +
       (no_interior ? std::to_string(no_interior) + " of " + std::to_string(n) +
@@ -716,7 +718,7 @@ FigureBody copnFigure(const FigureEntry& e, const FigureInputs& in) {
       "Foot velocity |v_B| after a free impact and foot impulse |J_B| of a pinned impact, both measured by "
       "Simbody, against the lifting direction phi (" + std::to_string(rows) +
       " designs of mode paper). Solid: each phi with its momentum-consistent finish time t_f*(phi), so that only "
-      "the direction is off; the signed foot velocity across l1 (v_B . *x) crosses zero, and both vanish, at "
+      "the direction is off; the signed foot velocity across l1 (v_B · x*) crosses zero, and both vanish, at "
       "phi* = atan2(A_z, A_x) + 90 deg = " + num(phi_star_deg) +
       " deg, the direction of the exact design (dotted line). Eq. (4) only cancels the foot velocity along l1: "
       "the CoPn is at B only at phi*. Dashed: with the scenario's t_f = " + num(st.scenario.preliminary.finish_time) +
@@ -827,8 +829,11 @@ FigureBody staticFigure(const FigureEntry& e, const FigureInputs& in) {
                                  : "stays in the foot") +
       "; with the box lifted the whole-system ZMP (= the common CoM, nothing moves) is at " + num(sl.zmp_final) +
       " m, " + (sl.zmp_final > w.toe ? "ahead of the toe" : "over the foot") + ". The dynamic lift (" +
-      toString(st.mode) + " design) keeps its ZMP within the support throughout. Depends on the assumed initial "
-      "posture (D_0 from D, phi, |r_D0D|) and the estimated limb masses.";
+      toString(st.mode) + " design) keeps its ZMP within the support throughout. This is what the paper's premise "
+      "\"cannot be lifted statically\" means here: the quasi-static lift from the floor, in the initial posture, "
+      "passes a state where the foot's CoP leaves the foot. It does not say the box cannot be held at C once it "
+      "is up: some other posture may hold it there (Fig. 5's P_s inside the hatched SsRA). Depends on the assumed "
+      "initial posture (D_0 from D, phi, |r_D0D|) and the estimated limb masses.";
   return f;
 }
 
@@ -919,8 +924,11 @@ FigureBody articulatedMapFigure(const FigureEntry& e, const FigureInputs& in) {
       "foot down); fails (" + n("fails") + ": falls back, leaves the floor, the ZMP leaves the support or no hand "
       "force meets (15)-(20)); out of reach (" + n("out_of_reach") + ": some pose of the motion needs the hand "
       "beyond the arm's reach)" + (count["no_design"] ? "; no design (" + n("no_design") + ")" : std::string()) +
-      ". Where the reduced model's map is green the articulated robot may still be out of reach or hop. "
-      "Depends on everything assumed (" + kAssumedAll + ").";
+      ". Where the reduced model's map is green the articulated robot may still be out of reach or hop. " +
+      (count["lifts"] + count["held_short"] == 0
+           ? std::string("On this grid nothing within the arm's reach lifts: every reachable point fails. ")
+           : std::string()) +
+      "The legend names only the classes present. Depends on everything assumed (" + kAssumedAll + ").";
   return f;
 }
 
