@@ -36,7 +36,13 @@ TEST(Serve, ForwardIsForwardSummaryJson) {
   const Reply r = post("/api/forward", "{}");
   ASSERT_EQ(r.status, 200) << r.body;
   const Json j = Json::parse(r.body);
-  EXPECT_EQ(j["summary"].dump(2) + "\n", cli.out);
+  // The command line judges the design with both contact models (`verdict`) and states this
+  // run's own verdict apart (`run_verdict`); the route runs one model and states its own.
+  Json local = Json::parse(cli.out);
+  EXPECT_EQ(j["summary"]["verdict"], local["run_verdict"]);
+  local["verdict"] = local["run_verdict"];
+  local.erase("run_verdict");
+  EXPECT_EQ(j["summary"].dump(2), local.dump(2));
   const std::string csv = dynlift::testing::readFile(out + "/f/forward.csv");
   const std::size_t lines = std::count(csv.begin(), csv.end(), '\n') - 1;
   EXPECT_EQ(j["samples"]["rows"].size(), std::min(lines, dynlift::kServeForwardSamples));
