@@ -13,6 +13,7 @@ Starts `dynlift serve --port 0`, reads its URL, loads the page and checks:
 - the phase portrait (paper mode) has no point at θ < 0, and its trajectory is the samples';
 - the CoPn chart samples φ* itself, where |J_B| vanishes;
 - the headline says something, and the page cites no report section (§) it does not have;
+- for three presets the headline is the design's verdict sentence that `dynlift simulate` prints first;
 - a screenshot that is not blank;
 - no request outside the server's origin (Network events);
 and prints the slider-to-redrawn time (a measurement, not asserted).
@@ -141,6 +142,29 @@ def page_views(browser):
     check(not sections, "the page cites no report section it lacks%s" % ("" if not sections else ": " + ", ".join(sections)))
 
 
+def simulate_sentence(dynlift, mode, sets):
+    """The first line of `dynlift simulate`: the design's verdict sentence, as the report opens with it."""
+    args = [dynlift, "simulate", "--mode", mode, "--out", tempfile.mkdtemp(prefix="dynlift_headline_")]
+    for k, v in sets.items():
+        args += ["--set", "%s=%s" % (k, json.dumps(v))]
+    out = subprocess.run(args, capture_output=True, text=True, timeout=300)
+    return out.stdout.split("\n", 1)[0] if out.returncode == 0 else "exit %d: %s" % (out.returncode, out.stderr)
+
+
+def preset_headlines(browser, dynlift):
+    """For three presets the headline is the design's verdict sentence, the command line's."""
+    for i in (0, 1, 3):
+        browser.wait_for("dynliftPage.quiet()", timeout=120)
+        g = browser.evaluate("""(() => { const s = document.getElementById('preset'); const g = dynliftPage.generation;
+            s.value = '%d'; s.dispatchEvent(new Event('change', {bubbles: true})); return g; })()""" % i)
+        browser.wait_for("dynliftPage.generation > %d && dynliftPage.idle()" % g, timeout=120)
+        preset = browser.evaluate("({mode: dynliftPage.mode, set: dynliftPage.set, "
+                                  "headline: document.getElementById('headline').textContent})")
+        expected = simulate_sentence(dynlift, preset["mode"], preset["set"])
+        check(preset["headline"] == expected, "preset %d (%s): the headline is the verdict sentence %r (page: %r)"
+              % (i, preset["mode"], expected[:120], preset["headline"][:120]))
+
+
 def cleared_field(browser):
     """An empty number box is an error beside the field; no request, the view and the address stay."""
     browser.wait_for("dynliftPage.quiet()", timeout=120)  # the slow views too: they request on their own
@@ -195,6 +219,7 @@ def main():
         browser.wait_for("window.dynliftPage && dynliftPage.generation >= 1", timeout=60)
         check(True, "the page loads and draws its first scenario")
         page_views(browser)
+        preset_headlines(browser, args.dynlift)
 
         # The object-mass slider: the shown L_B is the CLI's.
         moved = browser.evaluate("""(() => {
