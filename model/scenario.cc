@@ -312,16 +312,28 @@ void putUncertainty(Scenario& s, const Uncertainty& u) {
   s.uncertainty.push_back(u);
 }
 
-void collectUncertainty(Scenario& s, const toml::table& t, const std::string& prefix, const std::string& where) {
+// The file's [uncertainty] entries. TOML keeps `object.mass` (a table object holding mass) and
+// `"object.mass"` (one quoted key) apart, but both name the key object.mass: a key given twice
+// is refused, never one of them silently dropped. `spelled` holds how each key was written.
+void collectUncertainty(Scenario& s, const toml::table& t, const std::string& prefix, const std::string& where,
+                        std::map<std::string, std::string>& spelled, const std::string& spelled_prefix = "") {
   for (auto&& [name, node] : t) {
-    const std::string key = prefix + std::string(name.str());
+    const std::string part(name.str());
+    const std::string key = prefix + part;
+    // How the user wrote it: a part holding a dot was a quoted key.
+    const std::string as_written =
+        spelled_prefix + (part.find('.') != std::string::npos || part.empty() ? "\"" + part + "\"" : part);
     if (const toml::table* sub = node.as_table()) {
-      collectUncertainty(s, *sub, key + ".", where);
+      collectUncertainty(s, *sub, key + ".", where, spelled, as_written + ".");
       continue;
     }
     if (!node.is_string())
       throw InputError(where + "invalid scenario: uncertainty." + key + " = " + typeName(node) + ": " +
                        uncertaintyRules()[kRuleText].rule);
+    const auto [it, fresh] = spelled.emplace(key, as_written);
+    if (!fresh)
+      throw InputError(where + "invalid scenario: uncertainty." + key + " is given twice (as " + it->second + " and as " +
+                       as_written + " in [uncertainty]): each key once");
     putUncertainty(s, parseUncertainty(key, *node.value<std::string>(), where));
   }
 }
@@ -478,7 +490,8 @@ Scenario parseScenario(const std::string& toml_text, const std::string& origin,
     const toml::table* t = node.as_table();
     if (t == nullptr) throw InputError(unknownKeyMessage(where, sec, fields));
     if (sec == "uncertainty") {
-      collectUncertainty(s, *t, "", where);
+      std::map<std::string, std::string> spelled;
+      collectUncertainty(s, *t, "", where, spelled);
       continue;
     }
     for (auto&& [name, value] : *t) {

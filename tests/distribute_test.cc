@@ -2,6 +2,7 @@
 // delivered exactly once, results independent of the thread count, failures propagated, and
 // results carried bit for bit by the byte codec. tests/mpi_test.cc runs it under mpirun.
 #include <gtest/gtest.h>
+#include <tbb/info.h>
 
 #include <algorithm>
 #include <cmath>
@@ -123,7 +124,9 @@ TEST(Distribute, CheckOnRootWithoutMpiIsTheCheckItself) {
 }
 
 TEST(Distribute, WorkThreadsIsTheOptionOrTheCores) {
-  EXPECT_EQ(dynlift::workThreads(dynlift::WorkOptions{3}), 3);
+  // An explicit count, clamped to what TBB may run (a larger arena makes TBB warn on stderr).
+  EXPECT_EQ(dynlift::workThreads(dynlift::WorkOptions{3}), std::min(3, tbb::info::default_concurrency()));
+  EXPECT_EQ(dynlift::workThreads(dynlift::WorkOptions{1024}), tbb::info::default_concurrency());
   EXPECT_GE(dynlift::workThreads(dynlift::WorkOptions{}), 1);
 }
 

@@ -4,7 +4,11 @@
 // The exit-4 mapping is tested on the mapping function itself (verify/cli/exit_code.h), and a seeded
 // random test drives values across and far outside every key's range through the library.
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <new>
 #include <random>
 #include <string>
@@ -20,6 +24,7 @@
 #include "verify/cli/error_line.h"
 #include "verify/cli/exit_code.h"
 #include "verify/output/json_output.h"
+#include "verify/studies/robustness.h"
 #include "verify/studies/sweep.h"
 
 namespace dynlift {
@@ -124,7 +129,41 @@ INSTANTIATE_TEST_SUITE_P(
                 "only a regular file is read"},
         Hostile{"report_robustness_overflow", "report --robustness 99999999999999999999 --out {D}", 2,
                 "--robustness: 99999999999999999999 is out of range"},
-        Hostile{"serve_port_float", "serve --port 1e9", 2, "--port: 1e9 is not a whole number"}),
+        Hostile{"serve_port_float", "serve --port 1e9", 2, "--port: 1e9 is not a whole number"},
+        // A study that cannot start creates nothing: the nominal lift runs before the folder.
+        Hostile{"robustness_unreachable_box", "robustness --samples 2 --seed 1 --boundary-steps 0 --out {D} --set object.mass=30",
+                2, "object.mass"},
+        Hostile{"robustness_unreachable_box_nested",
+                "robustness --samples 1 --seed 3 --boundary-steps 0 --out {D}/a/b --set object.mass=40", 2, "object.mass"},
+        // An empty path is bad input, not an I/O failure.
+        Hostile{"empty_out_simulate", "simulate --out ''", 2, "--out: '' is an empty path"},
+        Hostile{"empty_out_robustness", "robustness --samples 1 --seed 1 --out ''", 2, "--out: '' is an empty path"},
+        Hostile{"empty_out_sweep", "sweep --x object.mass=1:10:2 --out ''", 2, "--out: '' is an empty path"},
+        Hostile{"empty_out_figures", "figures --out ''", 2, "--out: '' is an empty path"},
+        Hostile{"empty_out_report", "report --out ''", 2, "--out: '' is an empty path"},
+        Hostile{"empty_out_optimize", "optimize --out ''", 2, "--out: '' is an empty path"},
+        Hostile{"empty_scenario_design", "design --scenario ''", 2, "--scenario: '' is an empty path"},
+        Hostile{"empty_scenario_simulate", "simulate --scenario '' --out {D}", 2, "--scenario: '' is an empty path"},
+        Hostile{"empty_scenario_serve", "serve --scenario '' --port 0", 2, "--scenario: '' is an empty path"},
+        // Grid ends whose span overflows a double: the flag, the spec and the rule.
+        Hostile{"sweep_span_overflow", "sweep --x object.mass=-1e308:1e308:3 --out {D}", 2, "--x: sweep axis 'object.mass=-1e308:1e308:3'"},
+        Hostile{"sweep_step_overflow", "sweep --x object.mass=0:1.7e308:3 --out {D}", 2, "overflows"},
+        Hostile{"sweep_step_overflow_many", "sweep --x object.mass=1e308:1.7976931348623157e308:1000000 --out {D}", 2,
+                "overflows"},
+        Hostile{"sweep_y_span_overflow",
+                "sweep --x object.mass=1:10:2 --y object.grasp.x=-1.7e308:1.7e308:2 --out {D}", 2, "--y: sweep axis"},
+        // --search-dt is held to --dt's rules.
+        Hostile{"optimize_search_dt_tiny", "optimize --search-dt 1e-300 --out {D}", 2, "--search-dt"},
+        Hostile{"optimize_search_dt_row_cap", "optimize --search-dt 1e-9 --out {D}", 2, "cap of 1000000 samples"},
+        Hostile{"optimize_search_dt_negative", "optimize --search-dt -0.001 --out {D}", 2, "--search-dt"},
+        // One key, one --set.
+        Hostile{"set_twice", "design --set object.mass=5 --set object.mass=6", 2, "the key object.mass is already set"},
+        Hostile{"set_twice_same_value", "simulate --set robot.mu_foot=0.5 --set robot.mu_foot=0.5 --out {D}", 2,
+                "give each key once"},
+        Hostile{"set_uncertainty_twice",
+                "robustness --samples 1 --seed 1 --out {D} --set 'uncertainty.object.mass=\"uniform 1%\"' --set "
+                "'uncertainty.object.mass=\"normal 1%\"'",
+                2, "the key uncertainty.object.mass is already set"}),
     [](const auto& info) { return info.param.name; });
 
 // A motion that asks the floor to pull is a result: exit 0, the outcome and its time in
@@ -334,5 +373,256 @@ TEST(RandomOverrides, AreRejectedOrGiveAFiniteDesign) {
   EXPECT_GT(accepted, 200);
 }
 
+
+// ---- Checked stdout ---------------------------------------------------------------------------
+
+// A command whose stdout cannot be written (a full device, a closed descriptor) fails with
+// exit 3 and one line; the same command with a good stdout succeeds (the falsifier).
+TEST(Stdout, AFailedWriteExitsThreeWithOneLine) {
+  const std::string parent = testing::tempDir("stdout");
+  const std::string bin = DYNLIFT_BINARY;
+  const std::vector<std::string> commands = {
+      "design --json", "keys", "keys --json", "verify", "design --help",
+      "sweep --x object.mass=4:5:2 --threads 1 --out " + parent + "/sweep",
+      "simulate --out " + parent + "/simulate"};
+  for (const std::string& c : commands)
+    for (const char* redirect : {" >/dev/full", " >&-"}) {
+      SCOPED_TRACE(c + redirect);
+      const CommandResult r = testing::runShellTimed(bin + " " + c + redirect, kTimeoutSeconds);
+      EXPECT_EQ(r.exit_code, 3) << r.err;
+      EXPECT_EQ(r.errLines(), 1) << r.err;
+      EXPECT_EQ(r.err.rfind("dynlift: error: cannot write the standard output", 0), 0u) << r.err;
+    }
+  const CommandResult ok = runDynlift("design --json", kTimeoutSeconds);
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_EQ(ok.err, "");
+  EXPECT_NO_THROW((void)nlohmann::json::parse(ok.out));
+  std::error_code ec;
+  fs::remove_all(parent, ec);
+}
+
+// ---- TBB's thread count ------------------------------------------------------------------------
+
+// More threads than cores: clamped before TBB sees them, so stderr stays empty on success.
+TEST(Threads, ARequestAboveTheCoresIsClampedWithoutAWarning) {
+  for (const char* threads : {"1024", "3"}) {
+    const CommandResult r =
+        runDynlift(std::string("optimize --threads ") + threads + " --independent-starts --max-evals 3 --json", 300);
+    EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << threads << ": " << r.err;  // 1: the optimum fails verify
+    EXPECT_EQ(r.err, "") << threads;
+    EXPECT_EQ(r.err.find("TBB"), std::string::npos) << r.err;
+  }
+}
+
+// ---- Duplicate keys ----------------------------------------------------------------------------
+
+// The built-in scenario ends with its [uncertainty] table: text appended lands in it.
+void expectDuplicateRefused(const std::string& appended, const std::string& key) {
+  SCOPED_TRACE(appended);
+  const std::string path = testing::writeTempFile(defaultScenarioToml() + "\n" + appended);
+  for (const std::string& cmd : {std::string("design"), std::string("robustness --samples 1 --seed 1 --out /nonexistent/x")}) {
+    const CommandResult r = runDynlift(cmd + " --scenario " + path, kTimeoutSeconds);
+    EXPECT_EQ(r.exit_code, 2) << cmd << ": " << r.err;
+    EXPECT_EQ(r.errLines(), 1) << r.err;
+    EXPECT_NE(r.err.find("uncertainty." + key + " is given twice"), std::string::npos) << r.err;
+    EXPECT_EQ(r.out, "");
+  }
+  EXPECT_THROW(parseScenario(defaultScenarioToml() + "\n" + appended, "t"), InputError);
+  std::remove(path.c_str());
+}
+
+TEST(DuplicateKeys, AnUncertaintyKeyGivenTwiceIsRefused) {
+  // A dotted and a quoted spelling of one key.
+  expectDuplicateRefused("\"object.mass\" = \"normal 1%\"\n", "object.mass");
+  // A component key, quoted as a whole and in part.
+  expectDuplicateRefused("\"object.grasp.x\" = \"uniform 0.01\"\nobject.\"grasp.x\" = \"uniform 0.02\"\n",
+                         "object.grasp.x");
+  // A sub-table holding a key the table names again, quoted.
+  expectDuplicateRefused("\"legs.shank_mass\" = \"uniform 1%\"\n", "legs.shank_mass");
+  // The falsifier: a new key, once, is accepted; --set replaces a file's entry (it is not a
+  // second key of the file).
+  EXPECT_NO_THROW(parseScenario(defaultScenarioToml() + "\n\"robot.mass\" = \"uniform 1%\"\n", "t"));
+  EXPECT_NO_THROW(parseScenario(defaultScenarioToml(), "t", {"uncertainty.object.mass=\"normal 1%\""}));
+}
+
+// ---- The robustness checkpoint as a file ---------------------------------------------------------
+
+// Whatever sits at the checkpoint's path is read as a scenario is: never a FIFO (it would
+// block), a device (endless), a folder or an oversized file. Refused at once, exit 2, in bounded
+// time, with or without --resume, and the thing is left as it was.
+TEST(CheckpointFile, OnlyARegularFileOfBoundedSizeIsRead) {
+  const std::string parent = testing::tempDir("checkpoint_kind");
+  struct Kind {
+    std::string name, make, fragment;
+  };
+  const std::vector<Kind> kinds = {
+      {"fifo", "mkfifo {C}", "is a FIFO: only a regular file is read"},
+      {"dev_zero", "ln -s /dev/zero {C}", "is a character device"},
+      {"dev_null", "ln -s /dev/null {C}", "is a character device"},
+      {"folder", "mkdir {C}", "is a folder"},
+      {"dangling_link", "ln -s {C}.gone {C}", "cannot read the file"},
+      {"huge_sparse", "truncate -s 3G {C}", "too large for a robustness checkpoint"},
+  };
+  for (const Kind& k : kinds)
+    for (const char* resume : {" --resume", ""}) {
+      SCOPED_TRACE(k.name + resume);
+      const std::string dir = parent + "/" + k.name + (*resume ? "_r" : "");
+      const std::string cp = dir + "/robustness.checkpoint";
+      fs::create_directories(dir);
+      std::string make = k.make;
+      for (std::size_t p; (p = make.find("{C}")) != std::string::npos;) make.replace(p, 3, cp);
+      ASSERT_EQ(std::system(make.c_str()), 0) << make;
+      const CommandResult r =
+          runDynlift("robustness --samples 2 --seed 1 --boundary-steps 0 --out " + dir + resume, kTimeoutSeconds);
+      EXPECT_EQ(r.exit_code, 2) << r.err;
+      EXPECT_EQ(r.errLines(), 1) << r.err;
+      EXPECT_NE(r.err.find(k.fragment), std::string::npos) << r.err;
+      EXPECT_EQ(r.out, "");
+      EXPECT_LT(r.seconds, 20) << "read without blocking, before any lift";
+      EXPECT_FALSE(fs::exists(dir + "/robustness.csv"));
+      std::error_code ec;
+      EXPECT_TRUE(fs::exists(fs::symlink_status(cp, ec))) << "left as it was";
+    }
+  std::error_code ec;
+  fs::remove_all(parent, ec);
+}
+
+// ---- The robustness checkpoint's records ---------------------------------------------------------
+
+// A synthetic study (no forward lift): fails above 4.68 kg, one measure.
+Scenario syntheticStudyScenario() {
+  Scenario s = loadScenario("");
+  Uncertainty m;
+  m.key = "object.mass";
+  m.shape = Uncertainty::Shape::uniform;
+  m.percent = true;
+  m.spread = 10;
+  s.uncertainty = {m};
+  return s;
+}
+
+SampleOutcome syntheticOutcome(const std::vector<double>& v) {
+  SampleOutcome o;
+  o.success = v[0] <= 4.68;
+  o.classes = {o.success ? "lifted" : "foot_hopped"};
+  o.measures = {v[0] - 4.68};
+  return o;
+}
+
+RobustnessSpec syntheticSpec(std::uint64_t seed, const std::string& dir) {
+  RobustnessSpec sp;
+  sp.samples = 6;
+  sp.seed = seed;
+  sp.boundary_steps = 0;
+  sp.binding_text = "synthetic";
+  sp.measure_names = {"excess_mass"};
+  sp.out_dir = dir;
+  return sp;
+}
+
+// A checkpoint of `kept` finished samples, as a kill leaves it.
+std::string killedCheckpoint(std::uint64_t seed, const std::string& dir, std::uint64_t kept) {
+  RobustnessSpec sp = syntheticSpec(seed, dir);
+  sp.progress = [kept](std::uint64_t done, std::uint64_t) {
+    if (done >= kept) throw std::runtime_error("killed");
+  };
+  EXPECT_THROW(runRobustness(syntheticStudyScenario(), sp, syntheticOutcome, serialRunner()), std::runtime_error);
+  return testing::readFile(dir + "/" + kCheckpointName);
+}
+
+std::vector<std::string> linesOf(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) out.push_back(l + "\n");
+  return out;
+}
+
+// A record with a valid checksum, as a forger (or another tool) would write it.
+std::string forgedRecord(const std::string& payload_with_study) {
+  char check[20];
+  std::snprintf(check, sizeof check, "%016llx", static_cast<unsigned long long>(fnv1a64(payload_with_study)));
+  return payload_with_study + " check=" + check + "\n";
+}
+
+std::string resumeErrorOf(std::uint64_t seed, const std::string& dir) {
+  RobustnessSpec sp = syntheticSpec(seed, dir);
+  sp.resume = true;
+  try {
+    runRobustness(syntheticStudyScenario(), sp, syntheticOutcome, serialRunner());
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(CheckpointRecords, ARecordOfAnotherStudyOrAnUnphysicalRecordIsRefused) {
+  const std::string parent = testing::tempDir("checkpoint_records");
+  const std::vector<std::string> seven = linesOf(killedCheckpoint(7, parent + "/seven", 2));
+  const std::vector<std::string> eight = linesOf(killedCheckpoint(8, parent + "/eight", 2));
+  ASSERT_EQ(seven.size(), 3u);
+  ASSERT_EQ(eight.size(), 3u);
+  const std::string dir = parent + "/spliced", path = dir + "/" + kCheckpointName;
+  fs::create_directories(dir);
+  const auto write = [&](const std::string& text) { std::ofstream(path, std::ios::binary) << text; };
+  const std::string study = seven[1].substr(seven[1].find(" study="), 7 + 16);
+  const std::string payload7 = seven[1].substr(0, seven[1].find(" study="));  // "0 1 lifted 4.4 -0.2"
+
+  // A seed-8 record (its own checksum intact) under the seed-7 header.
+  write(seven[0] + seven[1] + eight[2]);
+  std::string e = resumeErrorOf(7, dir);
+  EXPECT_NE(e.find("checkpoint record at line 3 belongs to another study"), std::string::npos) << e;
+  // A record without the study field (the earlier format), with a valid checksum.
+  write(seven[0] + forgedRecord(payload7));
+  e = resumeErrorOf(7, dir);
+  EXPECT_NE(e.find("record at line 2 belongs to another study (no study field"), std::string::npos) << e;
+
+  // Forged records of this study that are not physical.
+  const std::vector<std::pair<std::string, std::string>> forged = {
+      {"0 1 foot_hopped 4.5 nan", "success = 1 next to the classes foot_hopped"},
+      {"0 1 lifted 4.5 nan", "a success without measure 1"},
+      {"0 0 lifted 4.5 -0.1", "success = 0 next to the classes lifted"},
+      {"0 0 foot_hopped 4.5 inf", "measure 1 = inf"},
+      {"0 0 foot_hopped nan -0.1", "uncertain value 1 = nan is not finite"},
+      {"0 0 invalid_world,foot_hopped 4.5 nan", "invalid_world next to other classes"},
+      {"0 0 simulation_failed 4.5 0.3", "simulation_failed with a measure"},
+      {"0 0 Lifted! 4.5 0.3", "is not a class name"},
+  };
+  for (const auto& [payload, why] : forged) {
+    SCOPED_TRACE(payload);
+    write(seven[0] + forgedRecord(payload + study));
+    e = resumeErrorOf(7, dir);
+    EXPECT_NE(e.find("record at line 2 is not a physical record (" + why), std::string::npos) << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos);
+  }
+  // The falsifier: this study's own records resume, and a forged but physical one is merged.
+  write(seven[0] + seven[1] + seven[2]);
+  EXPECT_EQ(resumeErrorOf(7, dir), "");
+  write(seven[0] + forgedRecord(payload7 + study));
+  EXPECT_EQ(resumeErrorOf(7, dir), "");
+  std::error_code ec;
+  fs::remove_all(parent, ec);
+}
+
+// A study that fails before its first record leaves no checkpoint and no folder behind.
+TEST(CheckpointRecords, AStudyThatFailsBeforeItsFirstRecordLeavesNothing) {
+  const std::string parent = testing::tempDir("checkpoint_fresh");
+  const std::string dir = parent + "/a/b";
+  RobustnessSpec sp = syntheticSpec(1, dir);
+  const auto failing = [](const std::vector<double>& v) -> SampleOutcome {
+    if (v[0] != 4.5) throw InputError("a sample world the lift refuses");  // the nominal (4.5 kg) runs
+    return syntheticOutcome(v);
+  };
+  EXPECT_THROW(runRobustness(syntheticStudyScenario(), sp, failing, serialRunner()), InputError);
+  EXPECT_FALSE(fs::exists(parent + "/a"));
+  // A nominal world the lift refuses: nothing is created at all.
+  const auto refused = [](const std::vector<double>&) -> SampleOutcome { throw InputError("beyond the arms' reach"); };
+  EXPECT_THROW(runRobustness(syntheticStudyScenario(), sp, refused, serialRunner()), InputError);
+  EXPECT_FALSE(fs::exists(parent + "/a"));
+  // The falsifier: a study that records a sample keeps its checkpoint when it is killed.
+  killedCheckpoint(1, dir, 1);
+  EXPECT_TRUE(fs::exists(dir + "/" + kCheckpointName));
+  std::error_code ec;
+  fs::remove_all(parent, ec);
+}
 }  // namespace
 }  // namespace dynlift

@@ -4,8 +4,13 @@
 // run as root unless told: the variables are set on each mpirun's command line, never globally.
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -70,5 +75,101 @@ TEST(RobustnessCli, ResumeAfterSigkillAndMpiRanksGiveThePlainRunsBytes) {
   fs::remove_all(base);
 }
 
+
+// FNV-1a 64, written out here: the checkpoint's checksum and study hash, computed independently.
+std::string fnvHex(const std::string& text) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : text) h = (h ^ c) * 0x100000001b3ULL;
+  char b[20];
+  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
+  return b;
+}
+
+std::vector<std::string> linesOf(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) out.push_back(l + "\n");
+  return out;
+}
+
+// A study killed once its checkpoint holds one record: the checkpoint's lines.
+std::vector<std::string> killedAfterOneRecord(const std::string& study, const std::string& dir) {
+  const testing::CommandResult killed = testing::runShellTimed(
+      std::string(DYNLIFT_BINARY) + " " + study + " --jobs 1 --out " + dir + " & p=$!; " +
+          "while [ \"$(cat " + dir + "/robustness.checkpoint 2>/dev/null | wc -l)\" -lt 2 ]; do sleep 0.05; done; " +
+          "kill -9 $p; wait $p; exit 0",
+      kTimeout);
+  EXPECT_EQ(killed.exit_code, 0) << killed.err;
+  return linesOf(testing::readFile(dir + "/robustness.checkpoint"));
+}
+
+// A record of another study (another seed) or a record that is not physical is refused on
+// --resume with one line, exit 2, and the checkpoint left as it is; the study's own records
+// resume (the falsifier).
+TEST(RobustnessCli, ResumeRefusesAForeignOrUnphysicalRecord) {
+  const std::string base = testing::tempDir("robustness_records");
+  const std::string study7 = "robustness --samples 2 --seed 7 --boundary-steps 0";
+  const std::vector<std::string> seven = killedAfterOneRecord(study7, base + "/seven");
+  const std::vector<std::string> eight =
+      killedAfterOneRecord("robustness --samples 2 --seed 8 --boundary-steps 0", base + "/eight");
+  ASSERT_GE(seven.size(), 2u);
+  ASSERT_GE(eight.size(), 2u);
+  const std::string dir = base + "/spliced", path = dir + "/robustness.checkpoint";
+  fs::create_directories(dir);
+  const auto resumeWith = [&](const std::string& text) {
+    { std::ofstream(path, std::ios::binary) << text; }
+    const testing::CommandResult r = testing::runDynliftTimed(study7 + " --resume --out " + dir, kTimeout);
+    EXPECT_EQ(testing::readFile(path), text) << "a refused checkpoint is left as it is";
+    return r;
+  };
+  testing::CommandResult r = resumeWith(seven[0] + eight[1]);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.errLines(), 1) << r.err;
+  EXPECT_NE(r.err.find("record at line 2 belongs to another study"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
+
+  // The header's hash is the record's study field: a forger who knows the format can write a
+  // record with a valid checksum, and it is still held to the physical rules.
+  const std::string study_field = " study=" + fnvHex(seven[0]);
+  ASSERT_NE(seven[1].find(study_field), std::string::npos) << seven[1];
+  std::string payload = seven[1].substr(0, seven[1].find(study_field));
+  // index success classes values... measures...: success=1 next to foot_hopped, a NaN measure.
+  std::istringstream fields(payload);
+  std::vector<std::string> t;
+  for (std::string f; fields >> f;) t.push_back(f);
+  ASSERT_GT(t.size(), 4u);
+  t[1] = "1";
+  t[2] = "foot_hopped";
+  t.back() = "nan";
+  std::string forged;
+  for (const std::string& f : t) forged += (forged.empty() ? "" : " ") + f;
+  forged += study_field;
+  r = resumeWith(seven[0] + forged + " check=" + fnvHex(forged) + "\n");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.errLines(), 1) << r.err;
+  EXPECT_NE(r.err.find("record at line 2 is not a physical record"), std::string::npos) << r.err;
+
+  // The falsifier: the study's own record resumes and the study completes.
+  r = resumeWith(seven[0] + seven[1]);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("(1 resumed)"), std::string::npos) << r.out;
+  fs::remove_all(base);
+}
+
+// Bad input leaves no folder and no checkpoint: the same command run again gives the same
+// error, not "holds the checkpoint of an unfinished study".
+TEST(RobustnessCli, ARefusedStudyLeavesNothingBehind) {
+  const std::string base = testing::tempDir("robustness_refused");
+  for (const char* mass : {"30", "30", "45"}) {
+    const testing::CommandResult r = testing::runDynliftTimed(
+        std::string("robustness --samples 2 --seed 1 --boundary-steps 0 --set object.mass=") + mass + " --out " + base + "/x",
+        kTimeout);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(r.errLines(), 1) << r.err;
+    EXPECT_EQ(r.err.find("unfinished study"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(base + "/x")) << mass;
+  }
+  fs::remove_all(base);
+}
 }  // namespace
 }  // namespace dynlift

@@ -5,8 +5,10 @@
 // the library names quantities (InputError::quantity()), mapped to flags here.
 #include <charconv>
 #include <chrono>
+#include <cerrno>
 #include <cmath>
 #include <csignal>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -19,6 +21,7 @@
 #include <type_traits>
 #include <vector>
 
+#include <fcntl.h>
 #include <pthread.h>
 #include <unistd.h>
 
@@ -57,6 +60,18 @@ std::ostream& progressStream() {
   return isatty(2) ? std::cerr : discard;
 }
 
+// Every write of stdout is checked once, at the end of a command: its buffer flushed, then the
+// stream's state (a full disk, /dev/full, a closed stdout). A failure is an I/O failure, exit 3.
+void checkStdout() {
+  errno = 0;
+  std::cout.flush();
+  const bool cpp_failed = !std::cout.good();
+  const bool c_failed = std::fflush(stdout) != 0 || std::ferror(stdout) != 0;
+  if (cpp_failed || c_failed)
+    throw dynlift::ToolError(std::string("cannot write the standard output") +
+                             (errno != 0 ? std::string(": ") + std::strerror(errno) : std::string()));
+}
+
 // Runs `body`; an InputError about a quantity that came from a flag is re-raised naming the flag.
 template <typename Body>
 auto withFlags(const std::map<std::string, std::string>& flag_of, Body body) -> decltype(body()) {
@@ -78,6 +93,16 @@ struct CommonOptions {
 
 // The scenario of a command: the library names an override's quantity, this names its flag.
 dynlift::Scenario loadScenarioFor(const CommonOptions& o) {
+  // One key, one --set: with two, which one the user meant is unknown (the later one would win).
+  std::map<std::string, std::string> first;
+  for (const std::string& kv : o.overrides) {
+    const std::size_t eq = kv.find('=');
+    if (eq == std::string::npos) continue;  // malformed: the parser says so
+    const auto [it, fresh] = first.emplace(kv.substr(0, eq), kv);
+    if (!fresh)
+      throw dynlift::InputError("--set " + kv + ": the key " + it->first + " is already set (--set " + it->second +
+                                "): give each key once");
+  }
   return withFlags({{dynlift::kOverrideQuantity, "--set"}},
                    [&] { return dynlift::loadScenario(o.scenario_path, o.overrides); });
 }
@@ -102,6 +127,16 @@ CLI::Validator wholeNumber() {
       "INT");
 }
 
+// A path flag: an empty value names nothing. It is bad input (exit 2), not a file-system failure.
+CLI::Validator nonEmptyPath(const std::string& what, const std::string& hint) {
+  return CLI::Validator(
+      [what, hint](std::string& text) -> std::string {
+        return text.empty() ? "'' is an empty path: it names no " + what + "; " + hint : "";
+      },
+      "PATH");
+}
+CLI::Validator outFolder() { return nonEmptyPath("folder", "give a folder, e.g. out/run1"); }
+
 // An integer option, held to wholeNumber().
 template <class T>
 CLI::Option* addWholeOption(CLI::App* cmd, const std::string& name, T& value, const std::string& description) {
@@ -109,7 +144,8 @@ CLI::Option* addWholeOption(CLI::App* cmd, const std::string& name, T& value, co
 }
 
 void addCommonOptions(CLI::App* cmd, CommonOptions& o) {
-  cmd->add_option("--scenario", o.scenario_path, "scenario TOML file (default: built-in HRP-2 box)");
+  cmd->add_option("--scenario", o.scenario_path, "scenario TOML file (default: built-in HRP-2 box)")
+      ->check(nonEmptyPath("file", "give a scenario file, or leave --scenario out for the built-in one"));
   cmd->add_option("--set", o.overrides, "override one value, KEY=VALUE (dotted key), repeatable; `dynlift keys` lists every key")
       ->take_all()
       ->allow_extra_args(false);
@@ -269,9 +305,16 @@ int runSweepCommand(const CommonOptions& o, const SweepOptions& so) {
   if (so.threads < 0 || so.threads > max_threads)
     throw dynlift::InputError("--threads = " + std::to_string(so.threads) + ": must be in [0, " + std::to_string(max_threads) +
                               "], the cores of this machine (0: every core)");
-  const dynlift::SweepAxis x = dynlift::parseSweepAxis(so.x, s);
+  const auto axis = [&](const std::string& flag, const std::string& spec) {
+    try {
+      return dynlift::parseSweepAxis(spec, s);
+    } catch (const dynlift::InputError& e) {
+      throw dynlift::InputError(flag + ": " + e.what());
+    }
+  };
+  const dynlift::SweepAxis x = axis("--x", so.x);
   std::optional<dynlift::SweepAxis> y;
-  if (!so.y.empty()) y = dynlift::parseSweepAxis(so.y, s);
+  if (!so.y.empty()) y = axis("--y", so.y);
   if (y && y->key == x.key) throw dynlift::InputError("--y " + so.y + ": the same key as --x");
   dynlift::checkSweepGrid(x, y);
   // Only rank 0 looks at the output folder; a refusal there ends every rank.
@@ -475,6 +518,18 @@ int runRobustnessCommand(const CommonOptions& o, const RobustnessCliOptions& ro)
   });
 }
 
+// --help: printed on stdout, checked like any result.
+int helpExit(CLI::App& app, const CLI::Error& e) {
+  const int code = app.exit(e);
+  try {
+    checkStdout();
+  } catch (const dynlift::ToolError& t) {
+    std::cerr << dynlift::errorLine(t.what()) << std::flush;
+    return dynlift::kExitToolOrSystem;
+  }
+  return code;
+}
+
 // The command line on this process; under MPI only rank 0 prints (help, errors, results).
 int runCommand(int argc, char** argv) {
   const bool root = dynlift::isRootRank();
@@ -492,7 +547,8 @@ int runCommand(int argc, char** argv) {
   addCommonOptions(sweep, sweep_opts);
   sweep->add_option("--x", sw.x, "KEY=FROM:TO:N (KEY dotted; [x, z] keys by component, e.g. object.grasp.x)")->required();
   sweep->add_option("--y", sw.y, "a second axis, KEY=FROM:TO:N");
-  sweep->add_option("--out", sw.out_dir, "output folder (default out/sweep)");
+  sweep->add_option("--out", sw.out_dir, "output folder (default out/sweep)")
+      ->check(outFolder());
   addWholeOption(sweep, "--threads", sw.threads, "worker threads (default 0: every core)");
   sweep->add_option("--model", sw.model, "reduced (default: the pinned impact and pendulum of verify) or articulated (simulate's whole motion, ~1000x slower)")
       ->check(CLI::IsMember({"reduced", "articulated"}));
@@ -503,7 +559,8 @@ int runCommand(int argc, char** argv) {
   SimulateOptions sim;
   CLI::App* simulate = app.add_subcommand("simulate", "the whole lift on the articulated Simbody model");
   addCommonOptions(simulate, simulate_opts);
-  simulate->add_option("--out", sim.out_dir, "output folder (default out/simulate)");
+  simulate->add_option("--out", sim.out_dir, "output folder (default out/simulate)")
+      ->check(outFolder());
   simulate->add_option("--dt", sim.dt, "sample spacing [s] (default 0.001)");
   simulate->add_flag("--static", sim.static_lift, "the static lift of Fig. 1(b) instead");
   simulate->add_flag("--forward", sim.forward, "the lift in forward dynamics (free foot and box on the floor)");
@@ -513,13 +570,15 @@ int runCommand(int argc, char** argv) {
   OutputOptions figures_out{"out/figures"};
   CLI::App* figures = app.add_subcommand("figures", "every figure as SVG and PNG with its CSV, drawn by gnuplot");
   addCommonOptions(figures, figures_opts);
-  figures->add_option("--out", figures_out.out_dir, "output folder (default out/figures); its other files are kept");
+  figures->add_option("--out", figures_out.out_dir, "output folder (default out/figures); its other files are kept")
+      ->check(outFolder());
   addWholeOption(figures, "--jobs", figures_out.jobs, "gnuplot processes at a time (default: one per core)");
   CommonOptions report_opts;
   OutputOptions report_out{"out/report"};
   CLI::App* report = app.add_subcommand("report", "design, verify, simulate in every mode and the figures, as report.html");
   addCommonOptions(report, report_opts);
-  report->add_option("--out", report_out.out_dir, "output folder (default out/report), replaced as a whole at the end");
+  report->add_option("--out", report_out.out_dir, "output folder (default out/report), replaced as a whole at the end")
+      ->check(outFolder());
   addWholeOption(report, "--jobs", report_out.jobs, "gnuplot processes at a time (default: one per core)");
   long long report_robustness = 0;
   addWholeOption(report, "--robustness", report_robustness,
@@ -530,7 +589,8 @@ int runCommand(int argc, char** argv) {
   OptimizeCliOptions opt;
   CLI::App* optimize = app.add_subcommand("optimize", "posture search: the impact posture with the largest worst-case margin (NLopt)");
   addCommonOptions(optimize, optimize_opts);
-  optimize->add_option("--out", opt.out_dir, "write optimized.toml, optimize.json and the motions of both designs here");
+  optimize->add_option("--out", opt.out_dir, "write optimized.toml, optimize.json and the motions of both designs here")
+      ->check(outFolder());
   addWholeOption(optimize, "--max-evals", opt.search.max_evaluations, "simulations the search may run (default 400)");
   addWholeOption(optimize, "--starts", opt.search.starts, "local searches from fixed start points (default 3)");
   optimize->add_flag("--independent-starts", opt.search.independent_starts,
@@ -546,7 +606,8 @@ int runCommand(int argc, char** argv) {
   CommonOptions serve_opts;
   ServeCliOptions srv;
   CLI::App* serve = app.add_subcommand("serve", "a local web server: the interactive page and its JSON API (docs/serve.md)");
-  serve->add_option("--scenario", serve_opts.scenario_path, "the base scenario TOML file (default: built-in HRP-2 box)");
+  serve->add_option("--scenario", serve_opts.scenario_path, "the base scenario TOML file (default: built-in HRP-2 box)")
+      ->check(nonEmptyPath("file", "give a scenario file, or leave --scenario out for the built-in one"));
   serve->add_option("--set", serve_opts.overrides, "override one value of the base, KEY=VALUE, repeatable")
       ->take_all()
       ->allow_extra_args(false);
@@ -560,7 +621,8 @@ int runCommand(int argc, char** argv) {
   addCommonOptions(robustness, robustness_opts);
   addWholeOption(robustness, "--samples", rob.samples, "number of samples N")->required();
   addWholeOption(robustness, "--seed", rob.seed, "seed S: sample i draws from the stream (S, i)")->required();
-  robustness->add_option("--out", rob.out_dir, "output folder (default out/robustness); holds the checkpoint while it runs");
+  robustness->add_option("--out", rob.out_dir, "output folder (default out/robustness); holds the checkpoint while it runs")
+      ->check(outFolder());
   robustness->add_option("--contact", rob.contact, "forward contact model: compliant (default) or rigid")
       ->check(CLI::IsMember({"compliant", "rigid"}));
   robustness->add_flag("--resume", rob.resume, "continue the checkpoint in --out");
@@ -574,9 +636,9 @@ int runCommand(int argc, char** argv) {
     try {
       app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
-      return root ? app.exit(e) : 0;
+      return root ? helpExit(app, e) : 0;
     } catch (const CLI::CallForAllHelp& e) {
-      return root ? app.exit(e) : 0;
+      return root ? helpExit(app, e) : 0;
     } catch (const CLI::ParseError& e) {
       if (root) std::cerr << dynlift::errorLine(std::string(e.what()) + " (see dynlift --help)");
       return dynlift::kExitBadInput;
@@ -589,22 +651,27 @@ int runCommand(int argc, char** argv) {
       dynlift::runOnRootAlone();
       if (!root) return 0;
     }
-    if (keys->parsed()) return runKeys(keys_json);
-    if (design->parsed()) return runDesign(design_opts);
-    if (verify->parsed()) return runVerify(verify_opts);
-    if (simulate->parsed()) return runSimulate(simulate_opts, sim);
-    if (sweep->parsed()) return runSweepCommand(sweep_opts, sw);
-    if (figures->parsed()) return runFigures(figures_opts, figures_out);
-    if (report->parsed()) {
-      if (report_robustness < 0 || static_cast<unsigned long long>(report_robustness) > dynlift::kMaxRobustnessSamples)
-        throw dynlift::InputError("--robustness = " + std::to_string(report_robustness) + ": must be in [0, " +
-                                  std::to_string(dynlift::kMaxRobustnessSamples) + "] (0: no robustness study)");
-      report_out.robustness_samples = static_cast<std::uint64_t>(report_robustness);
-      return runReport(report_opts, report_out);
-    }
-    if (optimize->parsed()) return runOptimize(optimize_opts, opt);
-    if (serve->parsed()) return runServe(serve_opts, srv);
-    if (robustness->parsed()) return runRobustnessCommand(robustness_opts, rob);
+    const int code = [&] {
+      if (keys->parsed()) return runKeys(keys_json);
+      if (design->parsed()) return runDesign(design_opts);
+      if (verify->parsed()) return runVerify(verify_opts);
+      if (simulate->parsed()) return runSimulate(simulate_opts, sim);
+      if (sweep->parsed()) return runSweepCommand(sweep_opts, sw);
+      if (figures->parsed()) return runFigures(figures_opts, figures_out);
+      if (report->parsed()) {
+        if (report_robustness < 0 || static_cast<unsigned long long>(report_robustness) > dynlift::kMaxRobustnessSamples)
+          throw dynlift::InputError("--robustness = " + std::to_string(report_robustness) + ": must be in [0, " +
+                                    std::to_string(dynlift::kMaxRobustnessSamples) + "] (0: no robustness study)");
+        report_out.robustness_samples = static_cast<std::uint64_t>(report_robustness);
+        return runReport(report_opts, report_out);
+      }
+      if (optimize->parsed()) return runOptimize(optimize_opts, opt);
+      if (serve->parsed()) return runServe(serve_opts, srv);
+      if (robustness->parsed()) return runRobustnessCommand(robustness_opts, rob);
+      return dynlift::kExitBadInput;
+    }();
+    checkStdout();
+    return code;
   } catch (...) {
     std::string line;
     const int code = dynlift::exitCodeFor(std::current_exception(), line);
@@ -618,6 +685,11 @@ int runCommand(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A closed stdin, stdout or stderr gets a stand-in, so that no file this run opens becomes
+  // fd 1 and takes the results. The stand-in of stdout is read-only: writing it fails, and
+  // checkStdout() reports that, as for any stdout that cannot be written.
+  for (int fd = 0; fd <= 2; ++fd)
+    if (::fcntl(fd, F_GETFD) == -1 && errno == EBADF) ::open("/dev/null", fd == 2 ? O_WRONLY : O_RDONLY);
   // A file-size limit (RLIMIT_FSIZE) then fails the write with EFBIG, reported as exit 3 with
   // everything staged removed, instead of killing the process mid-write.
   std::signal(SIGXFSZ, SIG_IGN);

@@ -323,7 +323,9 @@ bool runWorker(const WorkFunction& work, int threads) {
 }  // namespace
 
 int workThreads(const WorkOptions& options) {
-  if (options.threads > 0) return options.threads;
+  // TBB warns on stderr when an arena asks for more threads than it may run (its default
+  // concurrency: the cores this process may use): a larger request is clamped before TBB sees it.
+  if (options.threads > 0) return std::min(options.threads, std::max(1, tbb::info::default_concurrency()));
   // The node's cores shared among its ranks, and no more than this process may run on: a
   // launcher that binds each rank to its cores (mpirun binds to a core by default) limits TBB's
   // own default_concurrency() to them.

@@ -73,7 +73,9 @@ bool runDistributed(const std::vector<std::size_t>& todo, const WorkFunction& wo
 void checkOnRoot(const std::function<void()>& check);
 
 /// @param options as for runDistributed().
-/// @return the TBB threads runDistributed() uses on this rank for those options (≥ 1).
+/// @return the TBB threads runDistributed() uses on this rank for those options (≥ 1): an
+///         explicit count clamped to tbb::info::default_concurrency() (the cores this process
+///         may use), since TBB warns on stderr at a larger arena.
 int workThreads(const WorkOptions& options);
 
 /// A failure of some rank, seen identically by every rank: the exit status and the one stderr

@@ -117,6 +117,8 @@ void writeResultFiles(const std::string& target, const std::vector<ResultFile>& 
 }
 
 void StagingFolder::checkTarget(const std::string& target, Commit commit, const std::string& owner_marker) {
+  if (target.empty())
+    throw InputError("output folder '': an empty path names no folder: give a folder, e.g. out/run1", "output folder");
   const fs::path t = normalTarget(target);
   const std::string shown = "output folder " + target;
   struct stat st;

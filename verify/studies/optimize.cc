@@ -514,6 +514,10 @@ OptimizeResult optimizePosture(const Scenario& s, const OptimizeOptions& o) {
   if (!r.start_margins.simulated)
     throw InputError("optimize: the starting design cannot be simulated, so there is nothing to search around: " +
                      r.start_margins.failure);
+  // The search samples its motions at search_dt: held to the same row cap as dt, on the start's
+  // motion, so that a spacing no motion could be sampled at is bad input, not a failed search.
+  checkSampleSpacing(o.search_dt, r.start_motion.samples.back().t - r.start_motion.samples.front().t,
+                     "search sample spacing dt");
   r.bounds = defaultPostureBounds(s);
   const Point u0 = toUnit(r.bounds, r.start_x);
 

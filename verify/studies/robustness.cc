@@ -19,6 +19,7 @@
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
+#include "model/text_file.h"
 #include "verify/distribute/work_distribution.h"
 #include "verify/io/atomic_file.h"
 #include "verify/io/tool_error.h"
@@ -28,9 +29,11 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr const char* kHeaderTag = "dynlift-robustness-checkpoint";
-constexpr int kFormatVersion = 1;
+constexpr int kFormatVersion = 2;
 // A normal draw beyond this many sigma is redrawn: the support the [uncertainty] rules check.
 constexpr double kTruncationSigma = 3;
+// The longest class list of one record [bytes]: a dozen class names of ~20 characters.
+constexpr std::size_t kMaxClassesBytes = 1024;
 
 std::string num(double v) {
   char b[40];
@@ -106,6 +109,17 @@ bool decodeSample(const std::string& payload, std::size_t keys, std::size_t meas
 
 std::string withCheck(const std::string& payload) { return payload + " check=" + hex(fnv1a64(payload)) + "\n"; }
 
+// A record's study field: " study=HEX", the hash of the header line it was written under.
+std::string studyField(const std::string& header) { return " study=" + hex(fnv1a64(header)); }
+
+// The largest checkpoint a study of N samples can write [bytes]: the header and N records, each
+// of its index, flag, classes and K + M numbers in %.17g (at most 24 characters each), with
+// room to spare; a larger file is not this study's and is refused unread.
+std::size_t checkpointCap(std::uint64_t samples, std::size_t numbers) {
+  const std::size_t record = 256 + kMaxClassesBytes + 26 * numbers;
+  return 4096 + static_cast<std::size_t>(samples) * record;
+}
+
 // Splits "PAYLOAD check=HEX" and verifies the checksum.
 bool checkedPayload(const std::string& line, std::string& payload) {
   const std::size_t p = line.rfind(" check=");
@@ -133,12 +147,81 @@ struct Fd {
   }
 };
 
+// A checkpoint this run created: removed again, with the folders made for it, when the study
+// ends by an error before its first record, so that a study that could not run leaves nothing.
+class FreshCheckpoint {
+ public:
+  void arm(const std::string& dir, const std::string& path) {
+    path_ = path;
+    // The folders that do not exist yet, innermost first.
+    for (std::string d = dir; !d.empty() && d != "/" && d != "."; d = parentOf(d)) {
+      struct stat st;
+      if (::stat(d.c_str(), &st) == 0 || errno != ENOENT) break;
+      made_.push_back(d);
+    }
+    armed_ = true;
+  }
+  void disarm() { armed_ = false; }
+  ~FreshCheckpoint() {
+    if (!armed_) return;
+    ::unlink(path_.c_str());
+    for (const std::string& d : made_) ::rmdir(d.c_str());  // only if empty
+  }
+
+ private:
+  static std::string parentOf(const std::string& d) {
+    std::string t = d;
+    while (t.size() > 1 && t.back() == '/') t.pop_back();
+    const std::size_t p = t.rfind('/');
+    return p == std::string::npos ? "" : p == 0 ? "/" : t.substr(0, p);
+  }
+  std::string path_;
+  std::vector<std::string> made_;
+  bool armed_ = false;
+};
+
 }  // namespace
 
 std::uint64_t fnv1a64(const std::string& text) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
   for (unsigned char c : text) h = (h ^ c) * 0x100000001b3ULL;
   return h;
+}
+
+bool successOf(const std::vector<std::string>& classes) { return classes.size() == 1 && classes[0] == "lifted"; }
+
+std::string sampleInconsistency(const RobustnessSample& s) {
+  const SampleOutcome& o = s.outcome;
+  for (std::size_t j = 0; j < s.values.size(); ++j)
+    if (!std::isfinite(s.values[j])) return "uncertain value " + std::to_string(j + 1) + " = " + num(s.values[j]) + " is not finite";
+  for (std::size_t j = 0; j < o.measures.size(); ++j)
+    if (std::isinf(o.measures[j]))
+      return "measure " + std::to_string(j + 1) + " = " + num(o.measures[j]) + ": a measure is finite, or NaN where the run gave none";
+  if (o.classes.empty()) return "no outcome class";
+  std::size_t bytes = 0;
+  for (const std::string& c : o.classes) {
+    bytes += c.size() + 1;
+    if (c.empty() || c.find_first_not_of("abcdefghijklmnopqrstuvwxyz_") != std::string::npos)
+      return "outcome class '" + c.substr(0, 40) + "' is not a class name (a-z and _)";
+  }
+  if (bytes > kMaxClassesBytes) return "the outcome classes are longer than " + std::to_string(kMaxClassesBytes) + " bytes";
+  // A world that could not run has no measures and is no success; it is the record's only class.
+  for (const char* c : {kInvalidWorldClass, kSimulationFailedClass})
+    if (std::find(o.classes.begin(), o.classes.end(), c) != o.classes.end()) {
+      if (o.classes.size() != 1) return std::string(c) + " next to other classes";
+      for (double m : o.measures)
+        if (!std::isnan(m)) return std::string(c) + " with a measure";
+    }
+  if (o.success != successOf(o.classes))
+    return std::string("success = ") + (o.success ? "1" : "0") + " next to the classes " + [&] {
+      std::string t;
+      for (const std::string& c : o.classes) t += (t.empty() ? "" : ",") + c;
+      return t;
+    }() + " (success is exactly {lifted})";
+  if (o.success)
+    for (std::size_t j = 0; j < o.measures.size(); ++j)
+      if (std::isnan(o.measures[j])) return "a success without measure " + std::to_string(j + 1);
+  return "";
 }
 
 std::string encodeSample(const RobustnessSample& s) {
@@ -163,7 +246,10 @@ SampleRunner threadRunner(int threads) {
   return [threads](const std::vector<std::size_t>& todo, const std::function<std::string(std::size_t)>& work,
                    const std::function<void(std::size_t, const std::string&)>& on_result) {
     std::unique_ptr<tbb::global_control> limit;
-    if (threads > 0) limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
+    // Clamped as runDistributed() clamps (workThreads()): TBB warns on a larger request.
+    if (threads > 0)
+      limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                    workThreads(WorkOptions{threads}));
     std::mutex m;
     tbb::parallel_for(std::size_t{0}, todo.size(), std::size_t{1}, [&](std::size_t k) {
       const std::string r = work(todo[k]);
@@ -256,7 +342,7 @@ OutcomeFunction forwardOutcome(const Scenario& nominal, DesignMode mode, const F
       return o;
     }
     o.classes = classifyForward(r);
-    o.success = o.classes.size() == 1 && o.classes[0] == "lifted";
+    o.success = successOf(o.classes);
     if (o.classes.empty()) o.classes = {kNoClass};
     o.measures = {r.foot_lift_max,   r.foot_slip_max,    r.foot_rotation_max, r.foot_airborne_time, r.box_slide_max,
                   r.box_corner_lift_max, r.box_liftoff_time, r.box_rise,     r.box_final_height,   r.upper_com_x,
@@ -300,17 +386,17 @@ RobustnessStudy runRobustness(const Scenario& nominal, const RobustnessSpec& spe
   std::vector<RobustnessSample> by_index(N);
   std::vector<char> done(N, 0);
   const std::string path = spec.out_dir.empty() ? "" : spec.out_dir + "/" + kCheckpointName;
+  // Every record carries the hash of the header it was written under: a record of another
+  // study (another seed, scenario, N...) is refused even under a matching header.
+  const std::string study = studyField(header);
   Fd cp;
+  FreshCheckpoint fresh;
+  // Reads and checks an existing checkpoint: (whether it exists, the length of its valid prefix).
   const auto load = [&] {
-    std::string text;
-    bool exists = false;
-    if (FILE* f = std::fopen(path.c_str(), "rb")) {
-      exists = true;
-      char buf[1 << 16];
-      std::size_t n;
-      while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
-      std::fclose(f);
-    }
+    struct stat lst;
+    const bool exists = ::lstat(path.c_str(), &lst) == 0 || errno != ENOENT;
+    // Read as the scenario is: a regular file only (never a FIFO or a device), size-capped.
+    const std::string text = exists ? readTextFile(path, checkpointCap(N, K + M), "robustness checkpoint") : "";
     if (exists && !spec.resume)
       throw InputError("output folder " + spec.out_dir + " holds the checkpoint of an unfinished study (" + kCheckpointName +
                            "): resume it, or remove the file to start anew",
@@ -324,45 +410,83 @@ RobustnessStudy runRobustness(const Scenario& nominal, const RobustnessSpec& spe
       if (!checkedPayload(first.substr(0, first.size() - 1), payload))
         throw InputError(path + ": corrupted checkpoint header (its checksum does not match): refused, not merged; "
                          "remove the file to start anew");
-      if (first != header)
-        throw InputError(path + ": the checkpoint belongs to another study (" + payload.substr(payload.find("binding=")) +
+      if (first != header) {
+        const std::size_t b = payload.find("binding=");
+        throw InputError(path + ": the checkpoint belongs to another study (" +
+                         (b == std::string::npos ? payload.substr(0, 80) : payload.substr(b)) +
                          "; this study: " + header_payload.substr(header_payload.find("binding=")) +
                          "): scenario, uncertainty, mode, contact, seed or samples differ; refused, not merged");
+      }
       valid = first_nl + 1;
       std::size_t line_no = 1;
       while (true) {
         const std::size_t nl = text.find('\n', valid);
         if (nl == std::string::npos) break;
         ++line_no;
+        const std::string at = path + ": checkpoint record at line " + std::to_string(line_no);
         std::string payload_r;
-        RobustnessSample s;
-        if (!checkedPayload(text.substr(valid, nl - valid), payload_r) || !decodeSample(payload_r, K, M, N, s) ||
-            done[s.index])
+        if (!checkedPayload(text.substr(valid, nl - valid), payload_r))
           throw InputError(path + ": corrupted checkpoint record at line " + std::to_string(line_no) +
-                           " (checksum, fields or a repeated index): refused, not merged; remove the file to start anew");
+                           " (its checksum does not match): refused, not merged; remove the file to start anew");
+        const std::size_t sp = payload_r.rfind(" study=");
+        if (sp == std::string::npos || payload_r.compare(sp, std::string::npos, study) != 0)
+          throw InputError(at + " belongs to another study (" +
+                           (sp == std::string::npos ? std::string("no study field") : payload_r.substr(sp + 1)) +
+                           "; this study: " + study.substr(1) + "): refused, not merged; remove the file to start anew");
+        RobustnessSample s;
+        if (!decodeSample(payload_r.substr(0, sp), K, M, N, s) || done[s.index])
+          throw InputError(path + ": corrupted checkpoint record at line " + std::to_string(line_no) +
+                           " (fields or a repeated index): refused, not merged; remove the file to start anew");
+        const std::string why = sampleInconsistency(s);
+        if (!why.empty())
+          throw InputError(at + " is not a physical record (" + why + "): refused, not merged; remove the file to start anew");
         done[s.index] = 1;
         ++st.resumed;
         by_index[s.index] = std::move(s);
         valid = nl + 1;
       }
     }
-    if (spec.writer) {
-      createFolders(spec.out_dir);
-      cp.fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
-      if (cp.fd < 0) throw ToolError("cannot write " + path + ": " + std::strerror(errno));
-      // Cut a record that a kill left half-written; the prefix stays.
-      if (::ftruncate(cp.fd, static_cast<off_t>(valid)) != 0 || ::lseek(cp.fd, 0, SEEK_END) < 0)
-        throw ToolError("cannot write " + path + ": " + std::strerror(errno));
-      if (valid == 0) writeAll(cp.fd, header, path);
-    }
+    return std::make_pair(exists, valid);
   };
-  // Only the writer reads the checkpoint: the other ranks get their indices from it.
-  if (!path.empty() && spec.writer) {
-    if (spec.on_root)
-      spec.on_root(load);
-    else
-      load();
-  }
+  // Creates (or cuts back to its valid prefix) and opens the checkpoint for appending.
+  const auto openForAppend = [&](bool exists, std::size_t valid) {
+    if (!exists) fresh.arm(spec.out_dir, path);
+    createFolders(spec.out_dir);
+    // O_NONBLOCK and fstat: a FIFO put in its place meanwhile fails here instead of blocking.
+    cp.fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_NONBLOCK | O_CLOEXEC, 0644);
+    if (cp.fd < 0) throw ToolError("cannot write " + path + ": " + std::strerror(errno));
+    struct stat wst;
+    if (::fstat(cp.fd, &wst) != 0 || !S_ISREG(wst.st_mode))
+      throw InputError("robustness checkpoint " + path + ": not a regular file: only a regular file is written");
+    // Cut a record that a kill left half-written; the prefix stays.
+    if (::ftruncate(cp.fd, static_cast<off_t>(valid)) != 0 || ::lseek(cp.fd, 0, SEEK_END) < 0)
+      throw ToolError("cannot write " + path + ": " + std::strerror(errno));
+    if (valid == 0) writeAll(cp.fd, header, path);
+  };
+
+  // The nominal world once per process, shared by the boundary searches of its threads.
+  struct NominalCache {
+    std::once_flag once;
+    SampleOutcome outcome;
+  };
+  auto cache = std::make_shared<NominalCache>();
+  const auto nominalOutcome = [&]() -> const SampleOutcome& {
+    std::call_once(cache->once, [&] { cache->outcome = outcome(st.nominal); });
+    return cache->outcome;
+  };
+  // Before anything is created: the checkpoint is read and checked, and the nominal lift (which
+  // the study reports anyway) refuses an input that cannot start (a box beyond the arms'
+  // reach...). Only the writer does either; on_root shares its failure with every process.
+  const auto prepare = [&] {
+    if (!spec.writer) return;
+    const auto [exists, valid] = path.empty() ? std::make_pair(false, std::size_t{0}) : load();
+    nominalOutcome();
+    if (!path.empty()) openForAppend(exists, valid);
+  };
+  if (spec.on_root)
+    spec.on_root(prepare);
+  else
+    prepare();
 
   std::vector<std::size_t> todo;
   for (std::uint64_t i = 0; i < N; ++i)
@@ -379,7 +503,11 @@ RobustnessStudy runRobustness(const Scenario& nominal, const RobustnessSpec& spe
     RobustnessSample s;
     if (!decodeSample(payload, K, M, N, s) || s.index != i || done[i])
       throw std::runtime_error("robustness: sample " + std::to_string(i) + " came back malformed");
-    if (cp.fd >= 0) writeAll(cp.fd, withCheck(payload), path);
+    // The rule a resume holds the record to, held at writing too: what is written can be read back.
+    const std::string why = sampleInconsistency(s);
+    if (!why.empty()) throw std::runtime_error("robustness: sample " + std::to_string(i) + " is not a physical record: " + why);
+    if (cp.fd >= 0) writeAll(cp.fd, withCheck(payload + study), path);
+    fresh.disarm();  // a record is in: the checkpoint is worth keeping
     done[i] = 1;
     by_index[i] = std::move(s);
     ++finished;
@@ -387,16 +515,6 @@ RobustnessStudy runRobustness(const Scenario& nominal, const RobustnessSpec& spe
   };
   const bool writes = runner(todo, work, on_result);
 
-  // The nominal world once per process, shared by the boundary searches of its threads.
-  struct NominalCache {
-    std::once_flag once;
-    SampleOutcome outcome;
-  };
-  auto cache = std::make_shared<NominalCache>();
-  const auto nominalOutcome = [&]() -> const SampleOutcome& {
-    std::call_once(cache->once, [&] { cache->outcome = outcome(st.nominal); });
-    return cache->outcome;
-  };
   // One-at-a-time boundaries: item 2j is key j below its nominal value, 2j + 1 above.
   std::vector<KeyBoundary> boundaries(spec.boundary_steps > 0 ? 2 * K : 0);
   if (spec.boundary_steps > 0) {

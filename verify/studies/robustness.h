@@ -13,11 +13,17 @@
 /// Checkpoint (`robustness.checkpoint` in the output folder): an append-only text file. Its
 /// first line binds it to one study (a hash of the nominal scenario with its uncertainty, the
 /// mode, contact, sample spacing, hold, seed and N); each further line is one finished sample
-/// with its own checksum, appended (and synced) as the sample finishes. Reading it back:
+/// carrying the hash of that header (`study=`) and its own checksum, appended (and synced) as
+/// the sample finishes. It is read as the scenario is (readTextFile(): a regular file only,
+/// never a FIFO or a device, and at most a size that N records can take). Reading it back:
 /// - a last line without its newline is a write cut short by a kill: it is dropped, the valid
 ///   prefix kept (and the file cut back to it before appending);
-/// - a complete line whose checksum, fields or index do not check is corruption, and a header
-///   of another study is foreign: both are refused (InputError), never merged.
+/// - a complete line whose checksum, fields or index do not check is corruption, a header or a
+///   record of another study is foreign, and a record that is not physical
+///   (sampleInconsistency()) is inconsistent: all are refused (InputError), never merged.
+/// A study that ends by an error before its first record removes the checkpoint it created
+/// (and the folders made for it); the nominal lift runs before anything is created, so an
+/// input the lift refuses leaves nothing behind.
 
 #include <cstdint>
 #include <functional>
@@ -135,6 +141,20 @@ inline const char* successRule() {
   return "the outcome classes are exactly {lifted}: the box lifted with no slip, hop, tumble, box slide or tip, fall "
          "or tracking failure (the paper's 'without any slip, tumble and hop')";
 }
+
+/// The success rule of successRule(), on a sample's outcome classes.
+/// @param classes the outcome classes.
+/// @return true when they are exactly {"lifted"}.
+bool successOf(const std::vector<std::string>& classes);
+
+/// Whether a sample is a physical record: the one consistency rule for a checkpoint record
+/// (on resume) and for a sample as it is written. Every uncertain value finite; no measure
+/// infinite (NaN: the run gave none); at least one class, each a name of a-z and _;
+/// kInvalidWorldClass and kSimulationFailedClass only alone and without measures; the success
+/// flag equal to successOf(classes), and a success with every measure.
+/// @param sample the sample.
+/// @return "" when it is consistent, else why not (one phrase, for the error line).
+std::string sampleInconsistency(const RobustnessSample& sample);
 
 /// The forward lift as an OutcomeFunction: a world that breaks a cross-key rule is
 /// kInvalidWorldClass, a run that throws NumericalError or std::runtime_error is

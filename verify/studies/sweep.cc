@@ -135,6 +135,12 @@ SweepAxis parseSweepAxis(const std::string& spec, const Scenario& base) {
   if (a.n > 1 && !(a.from < a.to))
     throw InputError("sweep axis '" + spec + "': FROM = " + fmt(a.from) + " > TO = " + fmt(a.to) +
                      ": must be FROM < TO when N > 1");
+  // The grid's values are FROM + (TO - FROM) i / (N - 1) (SweepAxis::value()): the span and its
+  // product with N - 1 must be finite doubles, or a value is inf or NaN.
+  if (a.n > 1 && !std::isfinite((a.to - a.from) * (a.n - 1)))
+    throw InputError("sweep axis '" + spec + "': (TO - FROM) x (N - 1) = (" + fmt(a.to) + " - " + fmt(a.from) + ") x " +
+                     std::to_string(a.n - 1) + " overflows: the span times N - 1 must be a finite number (at most " +
+                     fmt(std::numeric_limits<double>::max()) + ")");
   Scenario probe = base;
   setScenarioValue(probe, a.key, a.from);  // throws for an unknown key
   return a;

@@ -51,7 +51,7 @@ constexpr std::size_t kMaxSweepPoints = 1000000;
 /// @param base the scenario the key must exist in.
 /// @return the axis.
 /// @throws InputError naming the spec and the rule (unknown key, N < 1, N > kMaxSweepPoints,
-///         FROM > TO, not finite).
+///         FROM > TO, not finite, (TO − FROM)·(N − 1) not a finite double).
 SweepAxis parseSweepAxis(const std::string& spec, const Scenario& base);
 
 /// @param x the first axis.
