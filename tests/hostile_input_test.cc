@@ -132,9 +132,9 @@ INSTANTIATE_TEST_SUITE_P(
         Hostile{"serve_port_float", "serve --port 1e9", 2, "--port: 1e9 is not a whole number"},
         // A study that cannot start creates nothing: the nominal lift runs before the folder.
         Hostile{"robustness_unreachable_box", "robustness --samples 2 --seed 1 --boundary-steps 0 --out {D} --set object.mass=30",
-                2, "object.mass"},
+                2, "out of reach"},
         Hostile{"robustness_unreachable_box_nested",
-                "robustness --samples 1 --seed 3 --boundary-steps 0 --out {D}/a/b --set object.mass=40", 2, "object.mass"},
+                "robustness --samples 1 --seed 3 --boundary-steps 0 --out {D}/a/b --set object.mass=40", 2, "out of reach"},
         // An empty path is bad input, not an I/O failure.
         Hostile{"empty_out_simulate", "simulate --out ''", 2, "--out: '' is an empty path"},
         Hostile{"empty_out_robustness", "robustness --samples 1 --seed 1 --out ''", 2, "--out: '' is an empty path"},
@@ -585,7 +585,7 @@ TEST(CheckpointRecords, ARecordOfAnotherStudyOrAnUnphysicalRecordIsRefused) {
       {"0 0 foot_hopped nan -0.1", "uncertain value 1 = nan is not finite"},
       {"0 0 invalid_world,foot_hopped 4.5 nan", "invalid_world next to other classes"},
       {"0 0 simulation_failed 4.5 0.3", "simulation_failed with a measure"},
-      {"0 0 Lifted! 4.5 0.3", "is not a class name"},
+      {"0 0 Lifted! 4.5 0.3", "outcome class 'Lifted!' is not a class name"},
   };
   for (const auto& [payload, why] : forged) {
     SCOPED_TRACE(payload);
