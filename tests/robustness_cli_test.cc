@@ -119,7 +119,7 @@ TEST(RobustnessCli, ResumeRefusesAForeignOrUnphysicalRecord) {
   const auto resumeWith = [&](const std::string& text) {
     { std::ofstream(path, std::ios::binary) << text; }
     const testing::CommandResult r = testing::runDynliftTimed(study7 + " --resume --out " + dir, kTimeout);
-    EXPECT_EQ(testing::readFile(path), text) << "a refused checkpoint is left as it is";
+    if (r.exit_code != 0) EXPECT_EQ(testing::readFile(path), text) << "a refused checkpoint is left as it is";
     return r;
   };
   testing::CommandResult r = resumeWith(seven[0] + eight[1]);

@@ -16,6 +16,7 @@
 #include "model/cam_curve.h"
 #include "model/constraints.h"
 #include "model/static_balance.h"
+#include "model/text_file.h"
 #include "model/torso_trajectory.h"
 #include "solver/impact/impact.h"
 #include "solver/cvode/pendulum_cvode.h"
@@ -1352,11 +1353,12 @@ std::vector<FigureData> calcFigures(FigureSource source, const FigureInputs& in)
 std::string figureScript(const std::string& name) {
   if (const char* dir = std::getenv("DYNLIFT_FIGURES_DIR"); dir && *dir) {
     const std::string path = std::string(dir) + "/" + name + ".gp";
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw ToolError("DYNLIFT_FIGURES_DIR=" + std::string(dir) + ": cannot read " + path);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
+    // Read as a scenario is: a regular file only (a FIFO would block), size-capped.
+    try {
+      return readTextFile(path, kMaxScenarioBytes, "figure script");
+    } catch (const InputError& e) {
+      throw ToolError("DYNLIFT_FIGURES_DIR=" + std::string(dir) + ": " + e.what());
+    }
   }
   const auto& scripts = compiledFigureScripts();
   const auto it = scripts.find(name);
