@@ -201,8 +201,8 @@ std::string sampleInconsistency(const RobustnessSample& s) {
   std::size_t bytes = 0;
   for (const std::string& c : o.classes) {
     bytes += c.size() + 1;
-    if (c.empty() || c.find_first_not_of("abcdefghijklmnopqrstuvwxyz_") != std::string::npos)
-      return "outcome class '" + c.substr(0, 40) + "' is not a class name (a-z and _)";
+    if (c.empty() || c.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos)
+      return "outcome class '" + c.substr(0, 40) + "' is not a class name (a-z, 0-9 and _)";
   }
   if (bytes > kMaxClassesBytes) return "the outcome classes are longer than " + std::to_string(kMaxClassesBytes) + " bytes";
   // A world that could not run has no measures and is no success; it is the record's only class.

@@ -149,7 +149,7 @@ bool successOf(const std::vector<std::string>& classes);
 
 /// Whether a sample is a physical record: the one consistency rule for a checkpoint record
 /// (on resume) and for a sample as it is written. Every uncertain value finite; no measure
-/// infinite (NaN: the run gave none); at least one class, each a name of a-z and _;
+/// infinite (NaN: the run gave none); at least one class, each a name of a-z, 0-9 and _;
 /// kInvalidWorldClass and kSimulationFailedClass only alone and without measures; the success
 /// flag equal to successOf(classes), and a success with every measure.
 /// @param sample the sample.
