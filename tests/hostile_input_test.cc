@@ -384,7 +384,7 @@ TEST(Stdout, AFailedWriteExitsThreeWithOneLine) {
   const std::vector<std::string> commands = {
       "design --json", "keys", "keys --json", "verify", "design --help",
       "sweep --x object.mass=4:5:2 --threads 1 --out " + parent + "/sweep",
-      "simulate --out " + parent + "/simulate"};
+      "simulate --out " + parent + "/simulate", "serve --port 0"};
   for (const std::string& c : commands)
     for (const char* redirect : {" >/dev/full", " >&-"}) {
       SCOPED_TRACE(c + redirect);

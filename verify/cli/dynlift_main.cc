@@ -434,6 +434,7 @@ int runServe(const CommonOptions& o, const ServeCliOptions& so) {
               << std::flush;
   const bool v6 = so.host.find(':') != std::string::npos && so.host.front() != '[';
   std::cout << "http://" << (v6 ? "[" + so.host + "]" : so.host) << ":" << port << "/" << std::endl;
+  checkStdout();  // the URL is all a user gets: a stdout that cannot take it ends the server (exit 3)
   std::thread serving([&] {
     server.run();
     kill(getpid(), SIGTERM);  // the listener ended by itself: let the main thread return
