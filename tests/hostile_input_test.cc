@@ -594,6 +594,14 @@ TEST(CheckpointRecords, ARecordOfAnotherStudyOrAnUnphysicalRecordIsRefused) {
     EXPECT_NE(e.find("record at line 2 is not a physical record (" + why), std::string::npos) << e;
     EXPECT_EQ(e.find('\n'), std::string::npos);
   }
+  // A physical record whose values are not sample 0's draws (4.5 kg is the nominal, not a draw).
+  write(seven[0] + forgedRecord("0 1 lifted 4.5 -0.18" + study));
+  e = resumeErrorOf(7, dir);
+  EXPECT_NE(e.find("record at line 2: its uncertain values are not the draws of sample 0"), std::string::npos) << e;
+  // Sample 1's record relabelled as sample 0.
+  write(seven[0] + forgedRecord("0" + seven[2].substr(1, seven[2].find(" study=") - 1) + study));
+  e = resumeErrorOf(7, dir);
+  EXPECT_NE(e.find("are not the draws of sample 0"), std::string::npos) << e;
   // The falsifier: this study's own records resume, and a forged but physical one is merged.
   write(seven[0] + seven[1] + seven[2]);
   EXPECT_EQ(resumeErrorOf(7, dir), "");

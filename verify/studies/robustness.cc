@@ -440,6 +440,12 @@ RobustnessStudy runRobustness(const Scenario& nominal, const RobustnessSpec& spe
         const std::string why = sampleInconsistency(s);
         if (!why.empty())
           throw InputError(at + " is not a physical record (" + why + "): refused, not merged; remove the file to start anew");
+        // The values are sample i's draws of this study, a function of (seed, i) alone: any other
+        // values are not this study's sample i, whatever the record's checksum says.
+        if (s.values != drawSample(nominal, spec.seed, s.index))
+          throw InputError(at + ": its uncertain values are not the draws of sample " + std::to_string(s.index) +
+                           " of this study (seed " + std::to_string(spec.seed) +
+                           "): refused, not merged; remove the file to start anew");
         done[s.index] = 1;
         ++st.resumed;
         by_index[s.index] = std::move(s);

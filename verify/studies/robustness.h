@@ -20,7 +20,8 @@
 ///   prefix kept (and the file cut back to it before appending);
 /// - a complete line whose checksum, fields or index do not check is corruption, a header or a
 ///   record of another study is foreign, and a record that is not physical
-///   (sampleInconsistency()) is inconsistent: all are refused (InputError), never merged.
+///   (sampleInconsistency()) or whose values are not drawSample(seed, i) is inconsistent: all
+///   are refused (InputError), never merged.
 /// A study that ends by an error before its first record removes the checkpoint it created
 /// (and the folders made for it); the nominal lift runs before anything is created, so an
 /// input the lift refuses leaves nothing behind.
