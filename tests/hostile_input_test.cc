@@ -516,6 +516,7 @@ RobustnessSpec syntheticSpec(std::uint64_t seed, const std::string& dir) {
   sp.boundary_steps = 0;
   sp.binding_text = "synthetic";
   sp.measure_names = {"excess_mass"};
+  sp.success_of = [](const std::vector<std::string>& c) { return c.size() == 1 && c[0] == "lifted"; };
   sp.out_dir = dir;
   return sp;
 }
@@ -583,8 +584,10 @@ TEST(CheckpointRecords, ARecordOfAnotherStudyOrAnUnphysicalRecordIsRefused) {
       {"0 0 lifted 4.5 -0.1", "success = 0 next to the classes lifted"},
       {"0 0 foot_hopped 4.5 inf", "measure 1 = inf"},
       {"0 0 foot_hopped nan -0.1", "uncertain value 1 = nan is not finite"},
-      {"0 0 invalid_world,foot_hopped 4.5 nan", "invalid_world next to other classes"},
-      {"0 0 simulation_failed 4.5 0.3", "simulation_failed with a measure"},
+      {"0 1 " + std::string(kSimulationFailedClass) + " 4.5 -0.1",
+       "success = 1 next to the class " + std::string(kSimulationFailedClass)},
+      {"0 1 lifted," + std::string(kInvalidWorldClass) + " 4.5 -0.1",
+       "success = 1 next to the class " + std::string(kInvalidWorldClass)},
       {"0 0 Lifted! 4.5 0.3", "outcome class 'Lifted!' is not a class name"},
   };
   for (const auto& [payload, why] : forged) {

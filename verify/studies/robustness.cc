@@ -188,9 +188,11 @@ std::uint64_t fnv1a64(const std::string& text) {
   return h;
 }
 
-bool successOf(const std::vector<std::string>& classes) { return classes.size() == 1 && classes[0] == "lifted"; }
+bool successOf(const std::vector<std::string>& classes) {
+  return !classes.empty() && classes[0] == toString(LiftVerdictClass::succeeds);
+}
 
-std::string sampleInconsistency(const RobustnessSample& s) {
+std::string sampleInconsistency(const RobustnessSample& s, const SuccessRule& success_of) {
   const SampleOutcome& o = s.outcome;
   for (std::size_t j = 0; j < s.values.size(); ++j)
     if (!std::isfinite(s.values[j])) return "uncertain value " + std::to_string(j + 1) + " = " + num(s.values[j]) + " is not finite";
@@ -205,19 +207,16 @@ std::string sampleInconsistency(const RobustnessSample& s) {
       return "outcome class '" + c.substr(0, 40) + "' is not a class name (a-z, 0-9 and _)";
   }
   if (bytes > kMaxClassesBytes) return "the outcome classes are longer than " + std::to_string(kMaxClassesBytes) + " bytes";
-  // A world that could not run has no measures and is no success; it is the record's only class.
+  // A world that was not run, or a run that failed, is no success, whatever the study's rule.
   for (const char* c : {kInvalidWorldClass, kSimulationFailedClass})
-    if (std::find(o.classes.begin(), o.classes.end(), c) != o.classes.end()) {
-      if (o.classes.size() != 1) return std::string(c) + " next to other classes";
-      for (double m : o.measures)
-        if (!std::isnan(m)) return std::string(c) + " with a measure";
-    }
-  if (o.success != successOf(o.classes))
+    if (o.success && std::find(o.classes.begin(), o.classes.end(), c) != o.classes.end())
+      return std::string("success = 1 next to the class ") + c;
+  if (success_of && o.success != success_of(o.classes))
     return std::string("success = ") + (o.success ? "1" : "0") + " next to the classes " + [&] {
       std::string t;
       for (const std::string& c : o.classes) t += (t.empty() ? "" : ",") + c;
       return t;
-    }() + " (success is exactly {lifted})";
+    }() + " (the study's success rule says " + (o.success ? "0" : "1") + ")";
   if (o.success)
     for (std::size_t j = 0; j < o.measures.size(); ++j)
       if (std::isnan(o.measures[j])) return "a success without measure " + std::to_string(j + 1);
@@ -341,9 +340,12 @@ OutcomeFunction forwardOutcome(const Scenario& nominal, DesignMode mode, const F
       o.classes = {kSimulationFailedClass};
       return o;
     }
-    o.classes = classifyForward(r);
-    o.success = successOf(o.classes);
-    if (o.classes.empty()) o.classes = {kNoClass};
+    // The one criterion: the verdict's class first, then every other class that falls short.
+    o.classes = {toString(r.verdict.verdict)};
+    for (const LiftCheck& c : r.verdict.shortfalls)
+      if (std::find(o.classes.begin(), o.classes.end(), toString(c.cls)) == o.classes.end())
+        o.classes.push_back(toString(c.cls));
+    o.success = r.verdict.success;
     o.measures = {r.foot_lift_max,   r.foot_slip_max,    r.foot_rotation_max, r.foot_airborne_time, r.box_slide_max,
                   r.box_corner_lift_max, r.box_liftoff_time, r.box_rise,     r.box_final_height,   r.upper_com_x,
                   r.system_com_x,    r.final_angle,      r.max_tracking_error, r.max_torque};
@@ -437,7 +439,7 @@ RobustnessStudy runRobustness(const Scenario& nominal, const RobustnessSpec& spe
         if (!decodeSample(payload_r.substr(0, sp), K, M, N, s) || done[s.index])
           throw InputError(path + ": corrupted checkpoint record at line " + std::to_string(line_no) +
                            " (fields or a repeated index): refused, not merged; remove the file to start anew");
-        const std::string why = sampleInconsistency(s);
+        const std::string why = sampleInconsistency(s, spec.success_of);
         if (!why.empty())
           throw InputError(at + " is not a physical record (" + why + "): refused, not merged; remove the file to start anew");
         // The values are sample i's draws of this study, a function of (seed, i) alone: any other
@@ -510,7 +512,7 @@ RobustnessStudy runRobustness(const Scenario& nominal, const RobustnessSpec& spe
     if (!decodeSample(payload, K, M, N, s) || s.index != i || done[i])
       throw std::runtime_error("robustness: sample " + std::to_string(i) + " came back malformed");
     // The rule a resume holds the record to, held at writing too: what is written can be read back.
-    const std::string why = sampleInconsistency(s);
+    const std::string why = sampleInconsistency(s, spec.success_of);
     if (!why.empty()) throw std::runtime_error("robustness: sample " + std::to_string(i) + " is not a physical record: " + why);
     if (cp.fd >= 0) writeAll(cp.fd, withCheck(payload + study), path);
     fresh.disarm();  // a record is in: the checkpoint is worth keeping

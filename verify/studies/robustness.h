@@ -39,11 +39,9 @@
 namespace dynlift {
 
 /// The class of a sample whose perturbed world breaks a cross-key rule of the scenario (no run).
-inline constexpr const char* kInvalidWorldClass = "invalid_world";
-/// The class of a sample whose forward simulation stopped with a numerical failure.
-inline constexpr const char* kSimulationFailedClass = "simulation_failed";
-/// The class of a sample to which no outcome class of classifyForward() applies.
-inline constexpr const char* kNoClass = "none";
+inline constexpr const char* kInvalidWorldClass = "invalid";
+/// The class of a sample whose forward run failed numerically (the verdict's `invalid` too).
+inline constexpr const char* kSimulationFailedClass = "invalid";
 /// The file name of the checkpoint inside the output folder.
 inline constexpr const char* kCheckpointName = "robustness.checkpoint";
 
@@ -96,6 +94,9 @@ struct RobustnessSpec {
   int boundary_steps = 5;     ///< halvings per boundary (0: no boundaries)
   std::string binding_text;   ///< everything else the outcome depends on (scenario, mode, contact...), hashed into the checkpoint
   std::vector<std::string> measure_names;  ///< the names of SampleOutcome::measures
+  /// The success rule every record is held to (successOf for forwardOutcome()); empty: none
+  /// beyond sampleInconsistency()'s own.
+  std::function<bool(const std::vector<std::string>&)> success_of;
   std::string out_dir;        ///< the output folder holding the checkpoint; "" for none (tests)
   bool resume = false;        ///< continue the checkpoint in out_dir
   bool writer = true;         ///< this process reads and writes the checkpoint and the outputs (rank 0)
@@ -139,27 +140,35 @@ Scenario perturbedWorld(const Scenario& s, const std::vector<double>& values, do
 const std::vector<std::string>& forwardMeasureNames();
 /// @return what counts as success, in words (the summary states it).
 inline const char* successRule() {
-  return "the outcome classes are exactly {lifted}: the box lifted with no slip, hop, tumble, box slide or tip, fall "
-         "or tracking failure (the paper's 'without any slip, tumble and hop')";
+  return "the forward run's verdict is succeeds (the one criterion, docs/cli.md \"The verdict\"): upright, the box at "
+         "its designed rise, and no hop, slip, tumble, box slide or tip, fall or tracking loss (the paper's 'without "
+         "any slip, tumble and hop')";
 }
 
-/// The success rule of successRule(), on a sample's outcome classes.
+/// A study's success rule on a sample's outcome classes (RobustnessSpec::success_of).
+using SuccessRule = std::function<bool(const std::vector<std::string>& classes)>;
+
+/// The success rule of forwardOutcome() (successRule()), on its classes: the verdict's class
+/// comes first, and success is the verdict `succeeds`.
 /// @param classes the outcome classes.
-/// @return true when they are exactly {"lifted"}.
+/// @return true when the first class is "succeeds".
 bool successOf(const std::vector<std::string>& classes);
 
 /// Whether a sample is a physical record: the one consistency rule for a checkpoint record
 /// (on resume) and for a sample as it is written. Every uncertain value finite; no measure
 /// infinite (NaN: the run gave none); at least one class, each a name of a-z, 0-9 and _;
-/// kInvalidWorldClass and kSimulationFailedClass only alone and without measures; the success
-/// flag equal to successOf(classes), and a success with every measure.
+/// no success next to kInvalidWorldClass or kSimulationFailedClass;
+/// the success flag equal to success_of(classes) when a rule is given; a success with every
+/// measure.
 /// @param sample the sample.
+/// @param success_of the study's success rule (successOf for forwardOutcome()); empty: the flag
+///        is held to the rules above only.
 /// @return "" when it is consistent, else why not (one phrase, for the error line).
-std::string sampleInconsistency(const RobustnessSample& sample);
+std::string sampleInconsistency(const RobustnessSample& sample, const SuccessRule& success_of);
 
 /// The forward lift as an OutcomeFunction: a world that breaks a cross-key rule is
 /// kInvalidWorldClass, a run that throws NumericalError or std::runtime_error is
-/// kSimulationFailedClass; success is exactly {"lifted"}: the box lifted with no slip, hop,
+/// kSimulationFailedClass; success is the run's verdict `succeeds` (successRule()): no slip, hop,
 /// tumble or other failure class (the paper's claim).
 /// @param nominal the scenario the robot was designed for (with [uncertainty]).
 /// @param mode the design mode.
