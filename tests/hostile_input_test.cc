@@ -131,7 +131,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "--robustness: 99999999999999999999 is out of range"},
         Hostile{"serve_port_float", "serve --port 1e9", 2, "--port: 1e9 is not a whole number"},
         // A study that cannot start creates nothing: the nominal lift runs before the folder.
-        Hostile{"robustness_unreachable_box", "robustness --samples 2 --seed 1 --boundary-steps 0 --out {D} --set object.mass=30",
+        Hostile{"robustness_unreachable_box", "robustness --samples 2 --seed 1 --boundary-steps 0 --out {D} --set object.mass=45",
                 2, "out of reach"},
         Hostile{"robustness_unreachable_box_nested",
                 "robustness --samples 1 --seed 3 --boundary-steps 0 --out {D}/a/b --set object.mass=40", 2, "out of reach"},

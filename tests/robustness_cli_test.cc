@@ -160,7 +160,7 @@ TEST(RobustnessCli, ResumeRefusesAForeignOrUnphysicalRecord) {
 // error, not "holds the checkpoint of an unfinished study".
 TEST(RobustnessCli, ARefusedStudyLeavesNothingBehind) {
   const std::string base = testing::tempDir("robustness_refused");
-  for (const char* mass : {"30", "30", "45"}) {
+  for (const char* mass : {"45", "45", "60"}) {
     const testing::CommandResult r = testing::runDynliftTimed(
         std::string("robustness --samples 2 --seed 1 --boundary-steps 0 --set object.mass=") + mass + " --out " + base + "/x",
         kTimeout);
