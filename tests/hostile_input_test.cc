@@ -614,6 +614,54 @@ TEST(CheckpointRecords, ARecordOfAnotherStudyOrAnUnphysicalRecordIsRefused) {
   fs::remove_all(parent, ec);
 }
 
+// A bounded fuzz of the checkpoint reader: 400 seeded mutations (a byte changed, deleted or
+// inserted, the file cut) of a real checkpoint. Each resume either refuses (InputError, one
+// line) or gives exactly the uninterrupted study's samples: never a crash, never a merge of
+// something else.
+TEST(CheckpointRecords, RandomMutationsAreRefusedOrChangeNothing) {
+  const std::string parent = testing::tempDir("checkpoint_fuzz");
+  const std::string dir = parent + "/study", path = dir + "/" + kCheckpointName;
+  const auto samplesOf = [](const RobustnessStudy& st) {
+    std::string t;
+    for (const RobustnessSample& x : st.samples) t += encodeSample(x) + "\n";
+    return t;
+  };
+  RobustnessSpec plain = syntheticSpec(7, "");
+  const std::string reference = samplesOf(runRobustness(syntheticStudyScenario(), plain, syntheticOutcome, serialRunner()));
+  const std::string original = killedCheckpoint(7, dir, 3);
+  std::mt19937_64 rng(20261224);
+  int refused = 0, resumed = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    std::string text = original;
+    const int edits = 1 + static_cast<int>(rng() % 3);
+    for (int k = 0; k < edits && !text.empty(); ++k) {
+      const std::size_t at = rng() % text.size();
+      switch (rng() % 4) {
+        case 0: text[at] = static_cast<char>(rng() % 256); break;
+        case 1: text.erase(at, 1); break;
+        case 2: text.insert(at, 1, "0123456789 .,-enaif=\n"[rng() % 21]); break;
+        default: text.resize(at); break;
+      }
+    }
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
+    RobustnessSpec sp = syntheticSpec(7, dir);
+    sp.resume = true;
+    try {
+      const std::string got = samplesOf(runRobustness(syntheticStudyScenario(), sp, syntheticOutcome, serialRunner()));
+      EXPECT_EQ(got, reference) << "trial " << trial << " merged a changed checkpoint:\n" << text;
+      ++resumed;
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
+      ++refused;
+    }
+  }
+  // Both sides are exercised: cuts keep a valid prefix, changed bytes are refused.
+  EXPECT_GT(refused, 100);
+  EXPECT_GT(resumed, 20);
+  std::error_code ec;
+  fs::remove_all(parent, ec);
+}
+
 // A study that fails before its first record leaves no checkpoint and no folder behind.
 TEST(CheckpointRecords, AStudyThatFailsBeforeItsFirstRecordLeavesNothing) {
   const std::string parent = testing::tempDir("checkpoint_fresh");
