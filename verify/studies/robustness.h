@@ -13,11 +13,18 @@
 /// Checkpoint (`robustness.checkpoint` in the output folder): an append-only text file. Its
 /// first line binds it to one study (a hash of the nominal scenario with its uncertainty, the
 /// mode, contact, sample spacing, hold, seed and N); each further line is one finished sample
-/// with its own checksum, appended (and synced) as the sample finishes. Reading it back:
+/// carrying the hash of that header (`study=`) and its own checksum, appended (and synced) as
+/// the sample finishes. It is read as the scenario is (readTextFile(): a regular file only,
+/// never a FIFO or a device, and at most a size that N records can take). Reading it back:
 /// - a last line without its newline is a write cut short by a kill: it is dropped, the valid
 ///   prefix kept (and the file cut back to it before appending);
-/// - a complete line whose checksum, fields or index do not check is corruption, and a header
-///   of another study is foreign: both are refused (InputError), never merged.
+/// - a complete line whose checksum, fields or index do not check is corruption, a header or a
+///   record of another study is foreign, and a record that is not physical
+///   (sampleInconsistency()) or whose values are not drawSample(seed, i) is inconsistent: all
+///   are refused (InputError), never merged.
+/// A study that ends by an error before its first record removes the checkpoint it created
+/// (and the folders made for it); the nominal lift runs before anything is created, so an
+/// input the lift refuses leaves nothing behind.
 
 #include <cstdint>
 #include <functional>
@@ -87,6 +94,9 @@ struct RobustnessSpec {
   int boundary_steps = 5;     ///< halvings per boundary (0: no boundaries)
   std::string binding_text;   ///< everything else the outcome depends on (scenario, mode, contact...), hashed into the checkpoint
   std::vector<std::string> measure_names;  ///< the names of SampleOutcome::measures
+  /// The success rule every record is held to (successOf for forwardOutcome()); empty: none
+  /// beyond sampleInconsistency()'s own.
+  std::function<bool(const std::vector<std::string>&)> success_of;
   std::string out_dir;        ///< the output folder holding the checkpoint; "" for none (tests)
   bool resume = false;        ///< continue the checkpoint in out_dir
   bool writer = true;         ///< this process reads and writes the checkpoint and the outputs (rank 0)
@@ -134,6 +144,27 @@ inline const char* successRule() {
          "its designed rise, and no hop, slip, tumble, box slide or tip, fall or tracking loss (the paper's 'without "
          "any slip, tumble and hop')";
 }
+
+/// A study's success rule on a sample's outcome classes (RobustnessSpec::success_of).
+using SuccessRule = std::function<bool(const std::vector<std::string>& classes)>;
+
+/// The success rule of forwardOutcome() (successRule()), on its classes: the verdict's class
+/// comes first, and success is the verdict `succeeds`.
+/// @param classes the outcome classes.
+/// @return true when the first class is "succeeds".
+bool successOf(const std::vector<std::string>& classes);
+
+/// Whether a sample is a physical record: the one consistency rule for a checkpoint record
+/// (on resume) and for a sample as it is written. Every uncertain value finite; no measure
+/// infinite (NaN: the run gave none); at least one class, each a name of a-z, 0-9 and _;
+/// no success next to kInvalidWorldClass or kSimulationFailedClass;
+/// the success flag equal to success_of(classes) when a rule is given; a success with every
+/// measure.
+/// @param sample the sample.
+/// @param success_of the study's success rule (successOf for forwardOutcome()); empty: the flag
+///        is held to the rules above only.
+/// @return "" when it is consistent, else why not (one phrase, for the error line).
+std::string sampleInconsistency(const RobustnessSample& sample, const SuccessRule& success_of);
 
 /// The forward lift as an OutcomeFunction: a world that breaks a cross-key rule is
 /// kInvalidWorldClass, a run that throws NumericalError or std::runtime_error is
