@@ -93,6 +93,11 @@ target_link_libraries(distribute_bench PRIVATE dynlift_distribute)
 # `dynlift serve` over HTTP, in-process on a loopback port, against the binary's own output.
 dynlift_test(serve_test dynlift_serve PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
 add_dependencies(serve_test dynlift)
+# `dynlift serve` against hostile clients on loopback: slow senders, a full queue, decoded body
+# limits, Host spellings, SIGTERM with connections open, the forward compute limit.
+find_package(ZLIB REQUIRED)
+dynlift_test(serve_hostile_test dynlift_serve PkgConfig::HTTPLIB nlohmann_json::nlohmann_json ZLIB::ZLIB)
+add_dependencies(serve_hostile_test dynlift)
 # The forward route, 10,000 fuzzed bodies, load, load shedding and memory: seconds each in
 # Release, labelled slow for the sanitizer pass.
 add_executable(serve_load_test serve_load_test.cc)

@@ -6,12 +6,15 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <csignal>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -356,6 +359,9 @@ int runOptimize(const CommonOptions& o, const OptimizeCliOptions& oo) {
                    });
 }
 
+// How long `serve` waits, after SIGINT or SIGTERM, for the computations still running.
+constexpr std::chrono::milliseconds kServeStopGrace{1500};
+
 struct ServeCliOptions {
   std::string host = "127.0.0.1";
   int port = 8000;
@@ -385,19 +391,40 @@ int runServe(const CommonOptions& o, const ServeCliOptions& so) {
   options.port = so.port;
   dynlift::HttpServer server(api, options);
   const int port = server.bind();
-  if (!dynlift::isLoopbackHost(so.host))
-    std::cerr << "dynlift: warning: --host " << so.host
-              << " is not a loopback address: anyone who can reach it can use this server\n"
+  // Decided by the address bound: --host 127.1 is loopback, --host 0.0.0.0 is not.
+  if (!server.boundToLoopback())
+    std::cerr << "dynlift: warning: --host " << so.host << " (" << server.boundAddress()
+              << ") is not a loopback address: anyone who can reach it can use this server\n"
               << std::flush;
-  const bool v6 = so.host.find(':') != std::string::npos && so.host.front() != '[';
-  std::cout << "http://" << (v6 ? "[" + so.host + "]" : so.host) << ":" << port << "/" << std::endl;
+  const std::string& bound = server.boundAddress();
+  const bool v6 = bound.find(':') != std::string::npos;
+  std::cout << "http://" << (v6 ? "[" + bound + "]" : bound) << ":" << port << "/" << std::endl;
+  std::mutex done_mutex;
+  std::condition_variable done_cond;
+  bool done = false;
+  const pthread_t main_thread = pthread_self();
   std::thread serving([&] {
     server.run();
-    kill(getpid(), SIGTERM);  // the listener ended by itself: let the main thread return
+    {
+      std::lock_guard<std::mutex> lock(done_mutex);
+      done = true;
+    }
+    done_cond.notify_all();
+    // If the listener ended by itself, this lets the main thread return. Sent to the main thread
+    // alone: a signal to the process could reach a library's thread that does not block it.
+    pthread_kill(main_thread, SIGTERM);
   });
   int signal = 0;
   sigwait(&signals, &signal);
-  server.stop();
+  server.stop();  // requests being read end at once
+  // A computation cannot be interrupted (a forward run may take up to its 10 s limit): past the
+  // grace the process ends anyway, and its client sees the connection close.
+  std::unique_lock<std::mutex> lock(done_mutex);
+  if (!done_cond.wait_for(lock, kServeStopGrace, [&] { return done; })) {
+    std::cout << std::flush;
+    std::_Exit(0);
+  }
+  lock.unlock();
   serving.join();
   return 0;
 }
