@@ -393,8 +393,9 @@ int runServe(const CommonOptions& o, const ServeCliOptions& so) {
   const int port = server.bind();
   // Decided by the address bound: --host 127.1 is loopback, --host 0.0.0.0 is not.
   if (!server.boundToLoopback())
-    std::cerr << "dynlift: warning: --host " << so.host << " (" << server.boundAddress()
-              << ") is not a loopback address: anyone who can reach it can use this server\n"
+    std::cerr << "dynlift: warning: --host " << so.host
+              << (so.host == server.boundAddress() ? "" : " (" + server.boundAddress() + ")")
+              << " is not a loopback address: anyone who can reach it can use this server\n"
               << std::flush;
   const std::string& bound = server.boundAddress();
   const bool v6 = bound.find(':') != std::string::npos;
