@@ -42,6 +42,11 @@ double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>
 // 2-core machine (other suites run beside this one).
 constexpr double kMargin = 2.0;
 
+// How late past its compute limit a forward run may end: the limit is checked every 200
+// integrator steps, ~1.6 s of them at the slowest (tiny, stiff steps) on a loaded machine,
+// several times that under the sanitizers. An unbounded run never ends at all.
+constexpr double kLimitLateness = 10.0;
+
 // A forward body whose run is far beyond any compute limit (the Stribeck slope μN/v_t makes
 // the steps tiny): it ends only at the limit.
 const char* kEndlessForward = R"({"set": {"contact.transition_velocity": 1e-12}})";
@@ -675,7 +680,7 @@ TEST(ServeHostile, ForwardRunsEndAtTheComputeLimit) {
     } catch (const dynlift::NumericalError& e) {
       EXPECT_NE(std::string(e.what()).find("past the limit of 1 s of computation"), std::string::npos) << e.what();
     }
-    EXPECT_LT(secondsSince(t0), 1.0 + kMargin + 2.0) << body << ": the limit is checked between integrator steps";
+    EXPECT_LT(secondsSince(t0), 1.0 + kLimitLateness) << body << ": the limit is checked between integrator steps";
   }
 }
 
@@ -688,7 +693,7 @@ TEST(ServeHostile, ForwardOverTheLimitIs422WithOneLine) {
   const std::string line = errorOf(t.reply);
   EXPECT_EQ(line.rfind("dynlift: error: numerical failure: forward simulation: stopped at t = ", 0), 0u) << line;
   EXPECT_EQ(line.find('\n'), std::string::npos);
-  EXPECT_LT(t.seconds, 1.0 + kMargin + 2.0);
+  EXPECT_LT(t.seconds, 1.0 + kLimitLateness);
   EXPECT_EQ(dynlift::ServeBase{}.compute_limit, dynlift::kServeComputeLimit) << "the server's default";
 }
 
