@@ -459,6 +459,9 @@ TEST(ServeHostile, ADeclaredLengthPastTheLimitGets413BeforeTheBody) {
     EXPECT_EQ(statusOf(t.reply), 413) << length << ": " << t.reply;
     EXPECT_LT(t.seconds, 1.0 + kMargin) << length;
   }
+  // Leading zeros are the same length: 0000000000002 is 2.
+  const Timed zeros = exchange(s.port(), "POST /api/design HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Length: 0000000000002\r\n\r\n{}");
+  EXPECT_EQ(statusOf(zeros.reply), 200) << zeros.reply.substr(0, 300);
   const Timed bad = exchange(s.port(), "POST /api/design HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Length: -5\r\n\r\n{}");
   EXPECT_EQ(statusOf(bad.reply), 400) << bad.reply;
   // A coding other than chunked would be read to the connection's end: refused at once.

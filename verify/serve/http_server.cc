@@ -525,7 +525,8 @@ struct HttpServer::Impl {
         setError(res, 400, "Content-Length " + n.substr(0, 40) + ": not a decimal number of bytes");
         return httplib::Server::HandlerResponse::Handled;
       }
-      if (n.size() > 7 || std::stoull(n) > kMaxRequestBody) {
+      const std::string digits = n.substr(std::min(n.find_first_not_of('0'), n.size() - 1));  // "007" is 7
+      if (digits.size() > 7 || std::stoull(digits) > kMaxRequestBody) {
         setError(res, 413, statusText(413));
         return httplib::Server::HandlerResponse::Handled;
       }
