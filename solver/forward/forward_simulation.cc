@@ -51,9 +51,6 @@ constexpr double kRunaway = 0.3;
 // Before t = 0 the controller holds the initial pose while the contacts take up the load (the
 // state starts with the contacts touching, unloaded); the samples begin at t = 0.
 constexpr double kSettle = 0.2;
-// Integrator steps between two checks of ForwardOptions::compute_limit: a stiff step can take
-// ~10 ms, and an ordinary 1 ms sample takes fewer (CPODES reports reaching the count on stderr).
-constexpr int kStepsPerLimitCheck = 200;
 
 std::string fmt(double v) {
   char b[32];
@@ -185,7 +182,10 @@ ForwardResult simulateForward(const Scenario& s_in, const Scenario& world_in, De
     integ = std::make_unique<SimTK::CPodesIntegrator>(sys, SimTK::CPodes::BDF);
     integ->setAccuracy(world.contact.accuracy);
     integ->setAllowInterpolation(false);
-    // stepTo then returns this often, so that the compute limit is checked between samples too.
+    // With a compute limit, stepTo returns after this many steps, so that the limit is checked
+    // within a sample too: a stiff step can take ~10 ms, an ordinary 1 ms sample takes fewer
+    // steps (CPODES reports reaching the count on stderr).
+    constexpr int kStepsPerLimitCheck = 200;
     if (o.compute_limit > 0) integ->setInternalStepLimit(kStepsPerLimitCheck);
     integ->initialize(init);
   }
