@@ -42,10 +42,10 @@ double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>
 // 2-core machine (other suites run beside this one).
 constexpr double kMargin = 2.0;
 
-// How late past its compute limit a forward run may end: the limit is checked every 200
-// integrator steps, ~1.6 s of them at the slowest (tiny, stiff steps) on a loaded machine,
-// several times that under the sanitizers. An unbounded run never ends at all.
-constexpr double kLimitLateness = 10.0;
+// How late past its compute limit a forward run may end: the limit is checked between
+// integrator steps a few hundred apart, up to ~4 s of them at the slowest (tiny, stiff steps)
+// on a loaded machine, several times that under the sanitizers. An unbounded run never ends.
+constexpr double kLimitLateness = 20.0;
 
 // A forward body whose run is far beyond any compute limit (the Stribeck slope μN/v_t makes
 // the steps tiny): it ends only at the limit.
