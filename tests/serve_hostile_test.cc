@@ -540,6 +540,42 @@ TEST(ServeHostile, TheHostCheckFollowsTheBoundAddressNotItsSpelling) {
   EXPECT_EQ(s.server().boundAddress(), "127.0.0.1");
 }
 
+// IPv6 loopback, where the machine has it: ::1 and [::1] bind ::1 and check Host.
+TEST(ServeHostile, TheHostCheckHoldsOnIpv6Loopback) {
+  for (const char* host : {"::1", "[::1]"}) {
+    dynlift::ServeOptions o = options(2);
+    o.host = host;
+    std::unique_ptr<TestServer> s;
+    try {
+      s = std::make_unique<TestServer>(o);
+    } catch (const dynlift::InputError& e) {
+      GTEST_SKIP() << "no IPv6 loopback here: " << e.what();
+    }
+    EXPECT_TRUE(s->server().boundToLoopback()) << host;
+    EXPECT_EQ(s->server().boundAddress(), "::1");
+    const int fd = ::socket(AF_INET6, SOCK_STREAM | SOCK_CLOEXEC, 0);
+    sockaddr_in6 a{};
+    a.sin6_family = AF_INET6;
+    a.sin6_port = htons(static_cast<uint16_t>(s->port()));
+    a.sin6_addr = in6addr_loopback;
+    ASSERT_EQ(::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
+    const std::string request = "GET /api/keys HTTP/1.1\r\nHost: attacker.example\r\n\r\n";
+    ASSERT_EQ(::send(fd, request.data(), request.size(), MSG_NOSIGNAL), static_cast<ssize_t>(request.size()));
+    std::string reply;
+    char buf[4096];
+    const Clock::time_point t0 = Clock::now();
+    while (secondsSince(t0) < 10) {
+      pollfd p{fd, POLLIN, 0};
+      if (::poll(&p, 1, 50) <= 0) continue;
+      const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
+      if (n <= 0) break;
+      reply.append(buf, static_cast<std::size_t>(n));
+    }
+    ::close(fd);
+    EXPECT_EQ(statusOf(reply), 403) << host << ": " << reply.substr(0, 200);
+  }
+}
+
 TEST(ServeHostile, ASecondHostHeaderIsCheckedToo) {
   TestServer s(options(2));
   for (const char* hosts : {"Host: 127.0.0.1\r\nHost: attacker.example\r\n", "Host: attacker.example\r\nHost: localhost\r\n",
