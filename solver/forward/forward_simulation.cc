@@ -186,6 +186,11 @@ ForwardResult simulateForward(const Scenario& s_in, const Scenario& world_in, De
     integ = std::make_unique<SimTK::CPodesIntegrator>(sys, SimTK::CPodes::BDF);
     integ->setAccuracy(world.contact.accuracy);
     integ->setAllowInterpolation(false);
+    // With a compute limit, stepTo returns after this many steps, so that the limit is checked
+    // within a sample too: a stiff step can take ~10 ms, an ordinary 1 ms sample takes fewer
+    // steps (CPODES reports reaching the count on stderr).
+    constexpr int kStepsPerLimitCheck = 200;
+    if (o.compute_limit > 0) integ->setInternalStepLimit(kStepsPerLimitCheck);
     integ->initialize(init);
   }
   if (o.controller)
@@ -304,6 +309,9 @@ ForwardResult simulateForward(const Scenario& s_in, const Scenario& world_in, De
       while (integ->getAdvancedTime() < tn) {
         if (integ->stepTo(tn) == SimTK::Integrator::EndOfSimulation)
           throw std::runtime_error("forward simulation: the integrator stopped at t = " + fmt(integ->getAdvancedTime()) + " s");
+        if (o.compute_limit > 0 &&
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() > o.compute_limit)
+          break;  // reported below
       }
       f = compliantForces(integ->getState());
     }
