@@ -397,6 +397,15 @@ ForwardModel::LockImpact ForwardModel::applyUnilateralLockImpact(SimTK::State& s
   SimTK::Array_<SimTK::ImpulseSolver::ConstraintLtdFrictionRT> no_cons_ltd;
   SimTK::Array_<SimTK::ImpulseSolver::StateLtdFrictionRT> no_state_ltd;
   SimTK::Vector D(m, 0.0), pi_expand(m, 0.0), verr = verr0, no_applied, pi(m, 0.0);
+  // Simbody's PGS aborts the process on a NaN friction bound, which a NaN velocity makes.
+  bool finite = true;
+  for (int i = 0; i < m; ++i) finite = finite && std::isfinite(verr0[i]);
+  for (int i = 0; i < A.nrow(); ++i)
+    for (int j = 0; j < A.ncol(); ++j) finite = finite && std::isfinite(A(i, j));
+  for (const SimTK::ImpulseSolver::UniContactRT& rt : contacts) finite = finite && rt.m_effMu >= 0 && std::isfinite(rt.m_effMu);
+  if (!finite)
+    throw NumericalError("rigid forward simulation: the state before the lock impact is not finite at t = " +
+                         std::to_string(s.getTime()) + " s");
   const StdoutSilencer quiet;  // the solver's DBG lines (Simbody built without NDEBUG)
   out.solver_converged = pgs.solve(0, participating, A, D, SimTK::Array_<SimTK::MultiplierIndex>(), pi_expand, verr,
                                    no_applied, pi, unconditional, contacts, no_speed, no_bounded, no_cons_ltd, no_state_ltd);

@@ -23,9 +23,20 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // sample spacing is included (its position projection keeps resting contacts within ~1e-9 m).
 constexpr double kContactTol = 10 * kRigidProximity;
 
+std::string fmt(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", v);
+  return b;
+}
+
 // SemiExplicitEulerTimeStepper's PGS solver at kRigidPgsTol, counting the solves that stop at
 // the iteration limit before reaching it. Its rolling-to-sliding speed is the stepper's default
 // rule, twice the constraint tolerance.
+//
+// Simbody's PGS asserts (aborts the process, Simbody built without NDEBUG) when a friction bound
+// μ·|π_N| is not >= 0, which a NaN anywhere in its problem makes it: a non-finite applied force
+// turns the rows' right-hand side NaN, the first row update makes π NaN, and the bound after it
+// fails. The problem is checked before the solve, and a bad one stops the run (NumericalError).
 class CountingPgs : public SimTK::PGSImpulseSolver {
  public:
   CountingPgs() : SimTK::PGSImpulseSolver(2 * kRigidProximity) {
@@ -38,6 +49,7 @@ class CountingPgs : public SimTK::PGSImpulseSolver {
              SimTK::Array_<UniContactRT>& uniContact, SimTK::Array_<UniSpeedRT>& uniSpeed, SimTK::Array_<BoundedRT>& bounded,
              SimTK::Array_<ConstraintLtdFrictionRT>& consLtdFriction,
              SimTK::Array_<StateLtdFrictionRT>& stateLtdFriction) const override {
+    checkImpulseProblem(A, D, piExpand, verrStart, verrApplied, uniContact, stateLtdFriction);
     const bool converged =
         SimTK::PGSImpulseSolver::solve(phase, participating, A, D, expanding, piExpand, verrStart, verrApplied, pi, unconditional,
                                        uniContact, uniSpeed, bounded, consLtdFriction, stateLtdFriction);
@@ -45,18 +57,39 @@ class CountingPgs : public SimTK::PGSImpulseSolver {
     return converged;
   }
   mutable int failures = 0;
+  double t_step = 0;  // the time the step in progress ends [s], for the error line
+
+ private:
+  static bool finite(const SimTK::Vector& v) {
+    for (int i = 0; i < v.size(); ++i)
+      if (!std::isfinite(v[i])) return false;
+    return true;
+  }
+  void checkImpulseProblem(const SimTK::Matrix& A, const SimTK::Vector& D, const SimTK::Vector& piExpand,
+                           const SimTK::Vector& verrStart, const SimTK::Vector& verrApplied,
+                           const SimTK::Array_<UniContactRT>& uniContact,
+                           const SimTK::Array_<StateLtdFrictionRT>& stateLtdFriction) const {
+    const char* bad = nullptr;
+    for (int i = 0; i < A.nrow() && !bad; ++i)
+      for (int j = 0; j < A.ncol() && !bad; ++j)
+        if (!std::isfinite(A(i, j))) bad = "the contact mass matrix";
+    if (!bad && !finite(verrStart)) bad = "the contact velocities";
+    if (!bad && !finite(verrApplied)) bad = "the applied forces' velocity change (a joint torque or force)";
+    if (!bad && !(finite(D) && finite(piExpand))) bad = "the impulse solver's regularization";
+    for (const UniContactRT& rt : uniContact)
+      if (!bad && !(rt.m_effMu >= 0 && std::isfinite(rt.m_effMu))) bad = "a contact's friction coefficient (its slip speed)";
+    for (const StateLtdFrictionRT& rt : stateLtdFriction)
+      if (!bad && !(rt.m_effMu >= 0 && std::isfinite(rt.m_effMu) && std::isfinite(rt.m_knownN))) bad = "a friction bound";
+    if (bad)
+      throw NumericalError(std::string("rigid forward simulation: ") + bad + " is not finite in the step to t = " +
+                           fmt(t_step) + " s: the run diverged before the contact impulse solve");
+  }
 };
 // Beyond this the robot has left the floor or fallen: the run stops (and is classified).
 constexpr double kRunaway = 0.3;
 // Before t = 0 the controller holds the initial pose while the contacts take up the load (the
 // state starts with the contacts touching, unloaded); the samples begin at t = 0.
 constexpr double kSettle = 0.2;
-
-std::string fmt(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.4g", v);
-  return b;
-}
 
 std::array<double, kNumActuated> actuated(const std::array<double, 6>& x) { return {x[0], x[1], x[2], x[3], x[4]}; }
 
@@ -166,7 +199,7 @@ ForwardResult simulateForward(const Scenario& s_in, const Scenario& world_in, De
   const bool rigid = o.contact == ContactModel::rigid;
   std::unique_ptr<SimTK::Integrator> integ;
   std::unique_ptr<SimTK::SemiExplicitEulerTimeStepper> stepper;
-  const CountingPgs* pgs = nullptr;
+  CountingPgs* pgs = nullptr;
   // The rigid stepper prints ~300 DBG lines per step on stdout (Simbody built without NDEBUG).
   std::unique_ptr<StdoutSilencer> quiet;
   if (rigid) {
@@ -195,7 +228,13 @@ ForwardResult simulateForward(const Scenario& s_in, const Scenario& world_in, De
   }
   if (o.controller)
     model.setJointLaw([&ctl](double time, const std::array<double, kNumActuated>& q, const std::array<double, kNumActuated>& u) {
-      return ctl.calcTorques(time, q, u);
+      const std::array<double, kNumActuated> tau = ctl.calcTorques(time, q, u);
+      // A NaN torque would reach the integrator (or the rigid stepper's impulse solve) as a NaN
+      // state: it is the run's failure, named here.
+      for (double x : tau)
+        if (!std::isfinite(x))
+          throw NumericalError("forward simulation: the controller's joint torque is not finite at t = " + fmt(time) + " s");
+      return tau;
     });
   auto current = [&]() -> SimTK::State& { return rigid ? stepper->updState() : integ->updAdvancedState(); };
 
@@ -293,7 +332,8 @@ ForwardResult simulateForward(const Scenario& s_in, const Scenario& world_in, De
       const double h = !held ? o.rigid_step : was_down[kBoxNear] || was_down[kBoxFar] ? o.rigid_box_step : o.rigid_held_step;
       const int n = std::max(1, static_cast<int>(std::ceil((tn - t) / h - 1e-9)));
       for (int j = 1; j <= n; ++j) {
-        stepper->stepTo(t + (tn - t) * j / n);
+        pgs->t_step = t + (tn - t) * j / n;
+        stepper->stepTo(pgs->t_step);
         if (!held && o.rigid_step > r.rigid_step_bound) {  // every step: the divergence is that fast
           const SimTK::State& sj = stepper->getState();
           sys.realize(sj, SimTK::Stage::Position);

@@ -47,7 +47,10 @@ JointPlan::JointPlan(const WholeMotion& w, double C_x, double cop_target) : t_im
     q_.push_back(q);
     Vec2 f = m.f_hand;
     const double N = m.f_foot.y();
-    if (m.t < t_imp_ && m.foot_cop_x > cop_target) f.y() += N * (cop_target - m.foot_cop_x) / (C_x - cop_target);
+    // An unloaded foot (N <= 0: the plan pulls on the floor) has no CoP (the plan's is 0/0 or
+    // x/0 there) and nothing to shift: N times that CoP would be a NaN hand force.
+    if (m.t < t_imp_ && N > 0 && std::isfinite(m.foot_cop_x) && m.foot_cop_x > cop_target)
+      f.y() += N * (cop_target - m.foot_cop_x) / (C_x - cop_target);
     f_hand_.push_back(f);
   }
   while (first_after_ < t_.size() && t_[first_after_] < t_imp_) ++first_after_;

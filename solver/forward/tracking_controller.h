@@ -30,7 +30,8 @@ struct JointReference {
   /// downward push that moves the plan's foot CoP \f$x_p\f$ (on the toe: the plan's
   /// min-norm split sits on that boundary) to the target \f$x_t\f$ when it lies ahead of it,
   /// \f$\Delta f_z = N (x_t - x_p)/(C_x - x_t)\f$ with N the plan's foot load. Pushing
-  /// the box down only adds to its normal force and friction capacity.
+  /// the box down only adds to its normal force and friction capacity. None where the plan's
+  /// foot is unloaded (N <= 0), which has no CoP.
   Vec2 f_hand{0, 0};
   bool after_impact = false;  ///< t ≥ t_f/2: J5 and J6 are locked, the box is welded to the hand
 };
