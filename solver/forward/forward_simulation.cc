@@ -90,6 +90,22 @@ constexpr double kRunaway = 0.3;
 // Before t = 0 the controller holds the initial pose while the contacts take up the load (the
 // state starts with the contacts touching, unloaded); the samples begin at t = 0.
 constexpr double kSettle = 0.2;
+// A compliant stepTo returns after this many internal steps so that the limits are checked
+// within a sample too: a stiff step can take ~10 ms, an ordinary 1 ms sample takes fewer.
+constexpr int kInternalStepLimit = 200;
+
+// A library message on one line (Simbody's exceptions span several).
+std::string oneLine(const std::string& m) {
+  std::string out;
+  for (char c : m) {
+    if (c == '\n') {
+      if (!out.empty() && out.back() != ' ') out += ' ';
+      continue;
+    }
+    out += c;
+  }
+  return out;
+}
 
 std::array<double, kNumActuated> actuated(const std::array<double, 6>& x) { return {x[0], x[1], x[2], x[3], x[4]}; }
 
@@ -172,6 +188,7 @@ ForwardResult simulateForward(const Scenario& s_in, const Scenario& world_in, De
                      "lock time offset");
   if (!(o.compute_limit >= 0) || !std::isfinite(o.compute_limit))
     throw InputError("compute limit = " + fmt(o.compute_limit) + " s: must be finite and >= 0 (0: none)", "compute limit");
+  if (o.max_steps < 0) throw InputError("step limit = " + std::to_string(o.max_steps) + ": must be >= 0 (0: none)", "step limit");
   const double t_lock = r.t_impact + o.lock_time_offset;
   r.plan_final_angle = w.final_angle;
   r.plan_foot_impulse_x = w.impact.plan_impulse.x();
@@ -200,8 +217,10 @@ ForwardResult simulateForward(const Scenario& s_in, const Scenario& world_in, De
   std::unique_ptr<SimTK::Integrator> integ;
   std::unique_ptr<SimTK::SemiExplicitEulerTimeStepper> stepper;
   CountingPgs* pgs = nullptr;
-  // The rigid stepper prints ~300 DBG lines per step on stdout (Simbody built without NDEBUG).
+  // The rigid stepper prints ~300 DBG lines per step on stdout (Simbody built without NDEBUG);
+  // CPODES writes its warnings and errors to stderr. A failure reaches the caller as an exception.
   std::unique_ptr<StdoutSilencer> quiet;
+  std::unique_ptr<StderrSilencer> quiet_stderr = std::make_unique<StderrSilencer>();
   if (rigid) {
     quiet = std::make_unique<StdoutSilencer>();
     stepper = std::make_unique<SimTK::SemiExplicitEulerTimeStepper>(sys);
@@ -219,11 +238,9 @@ ForwardResult simulateForward(const Scenario& s_in, const Scenario& world_in, De
     integ = std::make_unique<SimTK::CPodesIntegrator>(sys, SimTK::CPodes::BDF);
     integ->setAccuracy(world.contact.accuracy);
     integ->setAllowInterpolation(false);
-    // With a compute limit, stepTo returns after this many steps, so that the limit is checked
-    // within a sample too: a stiff step can take ~10 ms, an ordinary 1 ms sample takes fewer
-    // steps (CPODES reports reaching the count on stderr).
-    constexpr int kStepsPerLimitCheck = 200;
-    if (o.compute_limit > 0) integ->setInternalStepLimit(kStepsPerLimitCheck);
+    // A stepTo returns after this many internal steps (ReachedStepLimit) so that the run's step
+    // and time limits are checked between them; the loop below steps on.
+    integ->setInternalStepLimit(kInternalStepLimit);
     integ->initialize(init);
   }
   if (o.controller)
@@ -302,6 +319,24 @@ ForwardResult simulateForward(const Scenario& s_in, const Scenario& world_in, De
                            "compliant contact");
   };
 
+  // The run's cost is bounded in wall-clock time and in steps, whatever the scenario asks. A
+  // compliant step that CPODES rejects (error test or Newton failure) costs as much as one it
+  // keeps: at contact.transition_velocity = 1e-12 a third of them are rejected.
+  auto attempted = [&]() -> long {
+    return static_cast<long>(integ->getNumStepsTaken()) + integ->getNumErrorTestFailures() + integ->getNumConvergenceTestFailures();
+  };
+  auto checkLimits = [&](double time, long steps) {
+    if (o.compute_limit > 0 &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() > o.compute_limit)
+      throw NumericalError("forward simulation: stopped at t = " + fmt(time) + " s simulated, past the limit of " +
+                           fmt(o.compute_limit) + " s of computation per run (contact.accuracy, contact.transition_velocity, " +
+                           "control.kp, control.kd and preliminary.finish_time set its cost)");
+    if (o.max_steps > 0 && steps > o.max_steps)
+      throw NumericalError("forward simulation: stopped at t = " + fmt(time) + " s simulated, past the limit of " +
+                           std::to_string(o.max_steps) + " integrator steps (attempted) per run (contact.accuracy, " +
+                           "contact.transition_velocity, control.kp and control.kd set the step)");
+  };
+
   bool locked = false;
   double t = -kSettle;
   for (const double tn : ticks) {
@@ -347,20 +382,24 @@ ForwardResult simulateForward(const Scenario& s_in, const Scenario& world_in, De
     } else {
       // After a reinitialize the first call only reports the start of a continuous interval.
       while (integ->getAdvancedTime() < tn) {
-        if (integ->stepTo(tn) == SimTK::Integrator::EndOfSimulation)
-          throw std::runtime_error("forward simulation: the integrator stopped at t = " + fmt(integ->getAdvancedTime()) + " s");
-        if (o.compute_limit > 0 &&
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() > o.compute_limit)
-          break;  // reported below
+        SimTK::Integrator::SuccessfulStepStatus status;
+        try {
+          status = integ->stepTo(tn);
+        } catch (const NumericalError&) {
+          throw;
+        } catch (const std::exception& e) {
+          throw NumericalError("forward simulation: the compliant integrator (CPODES) failed at t = " +
+                               fmt(integ->getAdvancedTime()) + " s with contact.accuracy = " + fmt(world.contact.accuracy) +
+                               ": " + oneLine(e.what()));
+        }
+        if (status == SimTK::Integrator::EndOfSimulation)
+          throw NumericalError("forward simulation: the integrator stopped at t = " + fmt(integ->getAdvancedTime()) + " s");
+        checkLimits(integ->getAdvancedTime(), attempted());
       }
       f = compliantForces(integ->getState());
     }
     t = tn;
-    if (o.compute_limit > 0 &&
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() > o.compute_limit)
-      throw NumericalError("forward simulation: stopped at t = " + fmt(t) + " s simulated, past the limit of " +
-                           fmt(o.compute_limit) + " s of computation per run (contact.accuracy, control.kp, " +
-                           "control.kd and preliminary.finish_time set its cost)");
+    checkLimits(t, rigid ? r.steps : attempted());
     if (t < -1e-12) continue;
     record(current(), locked ? ForwardPhase::after_impact : ForwardPhase::preliminary, f);
     const ForwardSample& m = r.samples.back();
@@ -369,6 +408,7 @@ ForwardResult simulateForward(const Scenario& s_in, const Scenario& world_in, De
   }
   if (!rigid) r.steps = integ->getNumStepsTaken();
   quiet.reset();
+  quiet_stderr.reset();
   r.t_end = t;
   r.step = rigid ? (t + kSettle) / r.steps : (r.steps > 0 ? t / r.steps : 0);
   if (rigid) r.impulse_solver_failures = pgs->failures;

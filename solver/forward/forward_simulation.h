@@ -55,6 +55,13 @@ constexpr int kRigidPgsIterations = 1000;
 /// (every joint's rate jumps, the box leaves the floor) restarts the wait.
 constexpr double kRigidHeldDwell = 0.01;
 
+/// The wall-clock limit of one forward run on the command line (`simulate --forward`, `report`)
+/// [s]: some 15 times the slowest rigid run of data/hrp2_box.toml measured (18 s). The library's
+/// default is none: a time limit makes a result depend on the machine.
+constexpr double kForwardComputeLimit = 300;
+/// ForwardOptions::max_steps by default.
+constexpr long kForwardMaxSteps = 200000;
+
 /// How simulateForward() runs the lift.
 struct ForwardOptions {
   ContactModel contact = ContactModel::compliant;  ///< floor contact and arm lock model
@@ -73,6 +80,11 @@ struct ForwardOptions {
   /// scenario sets (contact.accuracy, the control gains, the length of the plan) is otherwise
   /// bounded only by its ranges.
   double compute_limit = 0;
+  /// Steps the run may take (0: no limit): the rigid stepper's, or the compliant integrator's
+  /// attempted ones (kept or rejected); past it the run stops with a NumericalError. The default
+  /// is 13 times the compliant run of data/hrp2_box.toml (15,700 steps) and 36 times its rigid
+  /// run (5,500); a machine-independent bound, unlike compute_limit.
+  long max_steps = kForwardMaxSteps;
 };
 
 /// Runs the lift forward from t = 0 (after a settling of the contacts) to the end of the hold.
@@ -85,7 +97,8 @@ struct ForwardOptions {
 ///         or a rigid_held_step or rigid_box_step below it.
 /// @throws NumericalError (rigid) when the foot leaves the floor while rigid_step exceeds
 ///         ForwardResult::rigid_step_bound, when the lock impact's PGS solve does not converge,
-///         or when the run takes longer than options.compute_limit.
+///         or (either model) when the run takes longer than options.compute_limit or more
+///         than options.max_steps steps, or the compliant integrator fails.
 /// @throws std::runtime_error when the compliant integrator stops before the end.
 ForwardResult simulateForward(const Scenario& s, DesignMode mode, const ForwardOptions& options);
 

@@ -64,4 +64,45 @@ StdoutSilencer::~StdoutSilencer() {
   }
 }
 
+namespace {
+
+// What the first stderr silencer saved, for the last one to restore.
+struct SavedStderr {
+  std::mutex mutex;
+  int live = 0;
+  int fd = -1;
+};
+
+SavedStderr& savedStderr() {
+  static SavedStderr saved;
+  return saved;
+}
+
+}  // namespace
+
+StderrSilencer::StderrSilencer() {
+  SavedStderr& s = savedStderr();
+  const std::lock_guard<std::mutex> lock(s.mutex);
+  if (s.live++ > 0) return;
+  std::cerr.flush();
+  std::fflush(stderr);
+  s.fd = ::dup(2);
+  const int null_fd = ::open("/dev/null", O_WRONLY);
+  if (s.fd >= 0 && null_fd >= 0) ::dup2(null_fd, 2);
+  if (null_fd >= 0) ::close(null_fd);
+}
+
+StderrSilencer::~StderrSilencer() {
+  SavedStderr& s = savedStderr();
+  const std::lock_guard<std::mutex> lock(s.mutex);
+  if (--s.live > 0) return;
+  std::cerr.flush();
+  std::fflush(stderr);
+  if (s.fd >= 0) {
+    ::dup2(s.fd, 2);
+    ::close(s.fd);
+    s.fd = -1;
+  }
+}
+
 }  // namespace dynlift

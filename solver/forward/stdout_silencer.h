@@ -13,6 +13,13 @@
 /// writes to stdout meanwhile is lost, which is why dynlift writes its own output only after
 /// the lifts have finished.
 
+///
+/// StderrSilencer does the same for descriptor 2: Simbody's CPODES writes its warnings and errors
+/// ("[CPODES ERROR]  CPode ...", several lines each) to stderr from inside the library, where
+/// dynlift's contract is one error line or nothing. A failure of the integrator still reaches
+/// the error line, as the exception the integrator throws. Anything written to stderr while a
+/// silencer lives is lost: the tool writes its own error line only after the lifts have ended,
+/// and a progress line drawn meanwhile (robustness on a terminal) is redrawn by the next.
 namespace dynlift {
 
 /// Holds the process's stdout silent for its lifetime (RAII; see the file comment).
@@ -25,6 +32,22 @@ class StdoutSilencer {
   ~StdoutSilencer();
   StdoutSilencer(const StdoutSilencer&) = delete;
   StdoutSilencer& operator=(const StdoutSilencer&) = delete;
+};
+
+}  // namespace dynlift
+
+namespace dynlift {
+
+/// Holds the process's stderr (descriptor 2) silent for its lifetime (RAII; see the file comment).
+class StderrSilencer {
+ public:
+  /// The first live silencer flushes stderr, saves descriptor 2 and redirects it to /dev/null
+  /// (left as is when either fails); later ones only count.
+  StderrSilencer();
+  /// The last live silencer flushes stderr and restores the saved descriptor 2.
+  ~StderrSilencer();
+  StderrSilencer(const StderrSilencer&) = delete;
+  StderrSilencer& operator=(const StderrSilencer&) = delete;
 };
 
 }  // namespace dynlift

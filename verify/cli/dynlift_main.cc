@@ -190,18 +190,22 @@ struct SimulateOptions {
   bool static_lift = false;
   bool forward = false;
   std::string contact = "compliant";
+  double compute_limit = dynlift::kForwardComputeLimit;  // --forward: wall-clock seconds per run
+  long max_steps = dynlift::kForwardMaxSteps;            // --forward: integrator steps per run
 };
 
 int runSimulate(const CommonOptions& o, const SimulateOptions& so) {
   const dynlift::DesignMode mode = designMode(o);
   const dynlift::Scenario s = loadScenarioFor(o);
-  return withFlags({{"sample spacing dt", "--dt"}}, [&] {
+  return withFlags({{"sample spacing dt", "--dt"}, {"compute limit", "--compute-limit"}, {"step limit", "--max-steps"}}, [&] {
     dynlift::StagingFolder::checkTarget(so.out_dir, dynlift::StagingFolder::Commit::merge);
     // Everything is computed and checked before anything is written: a rejected input leaves no file.
     if (so.forward) {
       dynlift::ForwardOptions fo;
       fo.contact = so.contact == "rigid" ? dynlift::ContactModel::rigid : dynlift::ContactModel::compliant;
       fo.dt = so.dt;
+      fo.compute_limit = so.compute_limit;
+      fo.max_steps = so.max_steps;
       // The run asked for, first: a bad input fails here, before the other contact model runs.
       const dynlift::ForwardResult r = dynlift::simulateForward(s, mode, fo);
       const dynlift::DesignJudgement jd = dynlift::judgeDesign(s, mode, fo, dynlift::scenarioName(o.scenario_path), &r);
@@ -605,6 +609,10 @@ int runCommand(int argc, char** argv) {
   simulate->add_flag("--forward", sim.forward, "the lift in forward dynamics (free foot and box on the floor)");
   simulate->add_option("--contact", sim.contact, "forward contact model: compliant (default) or rigid")
       ->check(CLI::IsMember({"compliant", "rigid"}));
+  simulate->add_option("--compute-limit", sim.compute_limit,
+                       "with --forward: wall-clock seconds the run may take, then exit 4 (default 300; 0: none)");
+  simulate->add_option("--max-steps", sim.max_steps,
+                       "with --forward: integrator steps the run may take, then exit 4 (default 200000; 0: none)");
   CommonOptions figures_opts;
   OutputOptions figures_out{"out/figures"};
   CLI::App* figures = app.add_subcommand("figures", "every figure as SVG and PNG with its CSV, drawn by gnuplot");

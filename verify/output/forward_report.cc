@@ -17,8 +17,6 @@ std::string num(double v) {
   return b;
 }
 
-nlohmann::json orNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
 const char* kJoint[6] = {"J1", "J2", "J3", "J5", "J6", "grasp"};
 const char* kContact[4] = {"heel", "toe", "box_near", "box_far"};
 
@@ -59,7 +57,7 @@ nlohmann::json summarize(const ForwardResult& r) {
   nlohmann::json impulse = nlohmann::json::object();
   for (int i = 0; i < kNumContacts; ++i)
     impulse[kContact[i]] = {{"normal", r.impact_impulse[i].normal}, {"friction", r.impact_impulse[i].friction}};
-  return {
+  nlohmann::json j = {
       {"verdict", toJson(r.verdict, forwardLabel(r.contact))},
       {"events", r.outcomes},
       {"contact", toString(r.contact)},
@@ -71,7 +69,6 @@ nlohmann::json summarize(const ForwardResult& r) {
       {"foot_airborne_time", r.foot_airborne_time},
       {"box_slide_max", r.box_slide_max},
       {"box_corner_lift_max", r.box_corner_lift_max},
-      {"box_liftoff_time", r.box_liftoff_time < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.box_liftoff_time)},
       {"box_final_height", r.box_final_height},
       {"box_rise", r.box_rise},
       {"upper_com_x", r.upper_com_x},
@@ -82,16 +79,12 @@ nlohmann::json summarize(const ForwardResult& r) {
       {"at_rest", r.at_rest},
       {"energy_start", r.energy_start},
       {"energy_end", r.energy_end},
-      {"zmp_range", {orNull(r.zmp_min), orNull(r.zmp_max)}},
-      {"foot_zmp_range", {orNull(r.foot_zmp_min), orNull(r.foot_zmp_max)}},
       {"t_impact", r.t_impact},
       {"t_end", r.t_end},
       {"dt", r.dt},
       {"steps", r.steps},
       {"held_steps", r.held_steps},
       {"impulse_solver_failures", r.impulse_solver_failures},
-      {"rigid_step_bound", r.rigid_step_bound},
-      {"mean_step", r.step},
       {"box_inertia", r.box_inertia},
       {"impact", {{"floor_impulse", impulse}, {"friction_cone_holds", r.impact_friction_cone_holds},
                   {"residual", r.impact_residual}}},
@@ -99,6 +92,14 @@ nlohmann::json summarize(const ForwardResult& r) {
                       {"foot_impulse", {r.plan_foot_impulse_x, r.plan_foot_impulse_z}},
                       {"final_angle_difference", r.final_angle - r.plan_final_angle}}},
   };
+  // A quantity that does not apply to this run is left out: the box never left the floor, no
+  // contact carried a load (no ZMP), the controller has no step bound (control.kd = 0).
+  if (r.box_liftoff_time >= 0) j["box_liftoff_time"] = r.box_liftoff_time;
+  if (std::isfinite(r.zmp_min) && std::isfinite(r.zmp_max)) j["zmp_range"] = {r.zmp_min, r.zmp_max};
+  if (std::isfinite(r.foot_zmp_min) && std::isfinite(r.foot_zmp_max)) j["foot_zmp_range"] = {r.foot_zmp_min, r.foot_zmp_max};
+  if (std::isfinite(r.rigid_step_bound)) j["rigid_step_bound"] = r.rigid_step_bound;
+  if (std::isfinite(r.step)) j["mean_step"] = r.step;
+  return j;
 }
 
 std::string formatForwardSummary(const ForwardResult& r, const DesignVerdict* design) {

@@ -1190,6 +1190,7 @@ Study runStudy(const Scenario& scenario, DesignMode mode,
         ForwardOptions o;
         o.contact = c;
         o.dt = st.dt;
+        o.compute_limit = kForwardComputeLimit;
         // A run that cannot finish is a finding of this mode, not a failure of the report.
         try {
           f.result = simulateForward(scenario, r.mode, o);
