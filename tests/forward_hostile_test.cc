@@ -5,7 +5,11 @@
 // Simbody's rigid impulse solver into its assertion (SIGABRT) is a result or one error line.
 // Every command runs under a kill timeout, so a hang fails the test instead of holding it.
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <iostream>
+#include <memory>
+#include <thread>
 #include <limits>
 #include <string>
 
@@ -14,6 +18,7 @@
 
 #include "model/scenario.h"
 #include "solver/forward/forward_simulation.h"
+#include "solver/forward/stdout_silencer.h"
 #include "solver/forward/tracking_controller.h"
 #include "solver/motion/whole_motion.h"
 #include "tests/run_command.h"
@@ -89,6 +94,44 @@ TEST(ForwardHostile, StiffLockTextOutputHasEmptyStderrToo) {
   EXPECT_EQ(r.err, "");
   EXPECT_NE(r.out.find("dynlift simulate --forward"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("CPODES"), std::string::npos) << r.out;
+}
+
+// CPODES writes with fprintf(stderr): while a silencer lives nothing reaches descriptor 2, and
+// the last one to end hands it back (several runs overlap on a robustness study's threads).
+TEST(StderrSilencer, SwallowsLibraryDiagnosticsAndRestores) {
+  ::testing::internal::CaptureStderr();
+  {
+    StderrSilencer quiet;
+    std::fprintf(stderr, "[CPODES ERROR]  CPode\n  At t = 0, hidden\n");
+  }
+  std::fprintf(stderr, "shown\n");
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "shown\n");
+}
+
+TEST(StderrSilencer, OverlappingLifetimesStaySilentUntilTheLastEnds) {
+  ::testing::internal::CaptureStderr();
+  auto first = std::make_unique<StderrSilencer>();
+  auto second = std::make_unique<StderrSilencer>();
+  first.reset();  // not the last: still silent
+  std::fprintf(stderr, "[CPODES WARNING] hidden\n");
+  std::cerr << "hidden too\n";
+  second.reset();
+  std::fprintf(stderr, "shown\n");
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "shown\n");
+}
+
+TEST(StderrSilencer, TwoThreadsSilencingInTurnLeakNothing) {
+  ::testing::internal::CaptureStderr();
+  auto runs = [] {
+    for (int i = 0; i < 2000; ++i) {
+      const StderrSilencer quiet;
+      std::fprintf(stderr, "[CPODES WARNING] %d\n", i);
+    }
+  };
+  std::thread a(runs), b(runs);
+  a.join();
+  b.join();
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
 }
 
 // --- Quantities that do not apply ---------------------------------------------------------------
