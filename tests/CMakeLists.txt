@@ -67,7 +67,7 @@ dynlift_test(hostile_input_test dynlift_studies dynlift_output dynlift_io nlohma
 add_dependencies(hostile_input_test dynlift)
 # The forward integration's error contract through the real binary: integrator diagnostics,
 # non-applicable measures, time and step limits, the rigid impulse solver's assertion.
-dynlift_test(forward_hostile_test dynlift_forward dynlift_output nlohmann_json::nlohmann_json)
+dynlift_test(forward_hostile_test dynlift_forward dynlift_output dynlift_serve nlohmann_json::nlohmann_json)
 add_dependencies(forward_hostile_test dynlift)
 # Files and folders through the real binary: hostile scenario files, --out rules, a full disk,
 # a read-only folder, a report target that appears meanwhile, stale staging folders, and the

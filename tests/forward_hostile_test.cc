@@ -24,6 +24,7 @@
 #include "tests/run_command.h"
 #include "verify/output/forward_report.h"
 #include "verify/output/json_output.h"
+#include "verify/serve/serve_api.h"
 
 namespace dynlift {
 namespace {
@@ -181,6 +182,14 @@ TEST(ForwardHostile, SummaryLeavesOutEveryNonApplicableMeasure) {
   EXPECT_DOUBLE_EQ(k.at("rigid_step_bound").get<double>(), 2.5e-5);
   EXPECT_EQ(k.at("zmp_range").size(), 2u);
   EXPECT_EQ(k.at("foot_zmp_range").size(), 2u);
+}
+
+TEST(ForwardHostile, ServerAnswersABoxThatNeverLeavesTheFloor) {
+  // /api/forward answered 422 for the same body: the summary is the command line's.
+  const ServeApi api{ServeBase{}};
+  const nlohmann::json j = nlohmann::json::parse(api.forward(R"({"set": {"control.torque_limit": 5}})"));
+  EXPECT_FALSE(j.at("summary").contains("box_liftoff_time"));
+  EXPECT_NO_THROW(checkFiniteJson(j.at("summary"), "summary"));
 }
 
 // --- Bounded integration --------------------------------------------------------------------------
