@@ -121,6 +121,17 @@ TEST(StderrSilencer, OverlappingLifetimesStaySilentUntilTheLastEnds) {
   EXPECT_EQ(::testing::internal::GetCapturedStderr(), "shown\n");
 }
 
+TEST(StderrSilencer, TheToolsOwnLinesPassThrough) {
+  ::testing::internal::CaptureStderr();
+  {
+    StderrSilencer quiet;
+    std::fprintf(stderr, "[CPODES WARNING] hidden\n");
+    writeStderr("progress 1/2\n");
+  }
+  writeStderr("progress 2/2\n");
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "progress 1/2\nprogress 2/2\n");
+}
+
 TEST(StderrSilencer, TwoThreadsSilencingInTurnLeakNothing) {
   ::testing::internal::CaptureStderr();
   auto runs = [] {

@@ -92,6 +92,18 @@ StderrSilencer::StderrSilencer() {
   if (null_fd >= 0) ::close(null_fd);
 }
 
+void writeStderr(const std::string& text) {
+  SavedStderr& s = savedStderr();
+  const std::lock_guard<std::mutex> lock(s.mutex);
+  std::fflush(stderr);
+  const int fd = s.live > 0 && s.fd >= 0 ? s.fd : 2;
+  for (std::size_t done = 0; done < text.size();) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n <= 0) return;  // a closed or full stderr: progress is not worth failing for
+    done += static_cast<std::size_t>(n);
+  }
+}
+
 StderrSilencer::~StderrSilencer() {
   SavedStderr& s = savedStderr();
   const std::lock_guard<std::mutex> lock(s.mutex);

@@ -18,8 +18,9 @@
 /// ("[CPODES ERROR]  CPode ...", several lines each) to stderr from inside the library, where
 /// dynlift's contract is one error line or nothing. A failure of the integrator still reaches
 /// the error line, as the exception the integrator throws. Anything written to stderr while a
-/// silencer lives is lost: the tool writes its own error line only after the lifts have ended,
-/// and a progress line drawn meanwhile (robustness on a terminal) is redrawn by the next.
+/// silencer lives is lost, except through writeStderr(): the tool writes its error line only
+/// after the lifts have ended, and its progress lines (robustness on a terminal, while lifts run
+/// on other threads) through writeStderr().
 namespace dynlift {
 
 /// Holds the process's stdout silent for its lifetime (RAII; see the file comment).
@@ -36,6 +37,8 @@ class StdoutSilencer {
 
 }  // namespace dynlift
 
+#include <string>
+
 namespace dynlift {
 
 /// Holds the process's stderr (descriptor 2) silent for its lifetime (RAII; see the file comment).
@@ -49,5 +52,9 @@ class StderrSilencer {
   StderrSilencer(const StderrSilencer&) = delete;
   StderrSilencer& operator=(const StderrSilencer&) = delete;
 };
+
+/// Writes `text` to the process's stderr as it was before any live StderrSilencer (the tool's
+/// own progress lines while lifts run on other threads).
+void writeStderr(const std::string& text);
 
 }  // namespace dynlift

@@ -34,6 +34,7 @@
 #include "model/scenario.h"
 #include "model/text_file.h"
 #include "solver/forward/forward_simulation.h"
+#include "solver/forward/stdout_silencer.h"
 #include "verify/studies/design_judge.h"
 #include "verify/output/design_report.h"
 #include "verify/output/forward_report.h"
@@ -530,8 +531,12 @@ int runRobustnessCommand(const CommonOptions& o, const RobustnessCliOptions& ro)
   spec.binding_text = dynlift::formatScenarioToml(s, "") + opts;
   const bool tty = isatty(2);
   spec.progress = [tty](std::uint64_t done, std::uint64_t total) {
-    if (tty) std::fprintf(stderr, "\rdynlift robustness: %llu/%llu samples%s", static_cast<unsigned long long>(done),
-                          static_cast<unsigned long long>(total), done == total ? "\n" : "");
+    if (!tty) return;
+    // Lifts on other threads hold stderr silent (their integrator's diagnostics): past that.
+    char line[96];
+    std::snprintf(line, sizeof line, "\rdynlift robustness: %llu/%llu samples%s", static_cast<unsigned long long>(done),
+                  static_cast<unsigned long long>(total), done == total ? "\n" : "");
+    dynlift::writeStderr(line);
   };
   return withFlags({{"samples", "--samples"}, {"boundary steps", "--boundary-steps"}, {"checkpoint exists", "--resume"}}, [&] {
     dynlift::checkOnRoot([&] { dynlift::StagingFolder::checkTarget(ro.out_dir, dynlift::StagingFolder::Commit::merge); });
