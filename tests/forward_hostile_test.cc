@@ -212,6 +212,11 @@ TEST(ForwardHostile, SlowIntegrationStopsAtTheTimeLimit) {
                      "limit of 2 s of computation");
 }
 
+TEST(ForwardHostile, RigidRunStopsAtTheTimeLimitToo) {
+  // A rigid lift takes seconds of wall-clock time; a 0.3 s limit stops it, one line.
+  expectOneErrorLine("simulate --forward --contact rigid --compute-limit 0.3", 4, "limit of 0.3 s of computation");
+}
+
 TEST(ForwardHostile, StepLimitStopsTheRun) {
   expectOneErrorLine("simulate --forward --max-steps 1000", 4, "limit of 1000 integrator steps");
   expectOneErrorLine("simulate --forward --contact rigid --max-steps 50", 4, "limit of 50 integrator steps");
@@ -220,6 +225,7 @@ TEST(ForwardHostile, StepLimitStopsTheRun) {
 TEST(ForwardHostile, BadLimitsAreBadInput) {
   expectOneErrorLine("simulate --forward --compute-limit -1", 2, "--compute-limit");
   expectOneErrorLine("simulate --forward --compute-limit inf", 2, "--compute-limit");
+  expectOneErrorLine("simulate --forward --compute-limit nan", 2, "--compute-limit");
   expectOneErrorLine("simulate --forward --max-steps -5", 2, "--max-steps");
 }
 
