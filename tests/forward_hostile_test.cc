@@ -82,7 +82,7 @@ TEST(ForwardHostile, StiffLockSucceedsWithEmptyStderr) {
   // The lock's stiffness makes CPODES hit its internal step limit (a warning it printed four
   // lines of), and the run still ends: a result, with nothing on stderr.
   const nlohmann::json j = expectCleanSuccess("simulate --forward --set contact.lock_stiffness=1e9");
-  EXPECT_TRUE(j.contains("outcomes"));
+  EXPECT_TRUE(j.contains("events"));
 }
 
 TEST(ForwardHostile, StiffLockTextOutputHasEmptyStderrToo) {
@@ -154,7 +154,7 @@ TEST(ForwardHostile, BoxThatNeverLeavesTheFloorIsAResult) {
   EXPECT_FALSE(j.contains("box_liftoff_time")) << j.dump();
   // The falsifier: the box did leave the floor (both corners above the clearance at the end).
   EXPECT_LE(j.value("box_final_height", 1.0), OutcomeThresholds::kClear);
-  for (const auto& c : j.value("outcomes", nlohmann::json::array())) EXPECT_NE(c.get<std::string>(), "lifted");
+  for (const auto& c : j.value("events", nlohmann::json::array())) EXPECT_NE(c.get<std::string>(), "followed_plan");
 }
 
 TEST(ForwardHostile, RigidWithoutDampingOmitsTheInfiniteStepBound) {
@@ -271,21 +271,21 @@ TEST(ForwardHostile, RigidExactHeavyBoxIsNoAbort) {
 TEST(ForwardHostile, CompliantExactHeavyBoxIsAResult) {
   // The same NaN torque used to fail the compliant run with CPODES text on stderr.
   const nlohmann::json j = expectCleanSuccess("simulate --forward --mode exact --set object.mass=30");
-  EXPECT_FALSE(j.value("outcomes", nlohmann::json::array()).empty());
+  EXPECT_FALSE(j.value("events", nlohmann::json::array()).empty());
 }
 
-TEST(ForwardHostile, ReportWithTheHeavyBoxEndsWithOneLine) {
+TEST(ForwardHostile, ReportWithTheHeavyBoxIsAReport) {
   // The report runs every mode forward with both contact models; it aborted in the rigid exact
-  // run. The paper mode's plan is out of reach at this mass, so the report refuses the input.
+  // run. Each run that cannot finish is now a finding of its mode, and the report is written.
   const std::string parent = testing::tempDir("fwd_hostile");
   const CommandResult r = runDynlift("report --jobs 1 --set object.mass=30 --out " + parent + "/out", kTimeoutSeconds);
+  const bool page = fs::exists(parent + "/out/report.html");
   std::error_code ec;
   fs::remove_all(parent, ec);
   EXPECT_FALSE(r.timed_out);
-  EXPECT_GE(r.exit_code, 0) << "killed by a signal";
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_EQ(r.errLines(), 1) << r.err;
-  EXPECT_EQ(r.err.rfind("dynlift: error: ", 0), 0u) << r.err;
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");  // not a terminal: no progress lines, and nothing from the integrators
+  EXPECT_TRUE(page);
 }
 
 }  // namespace
