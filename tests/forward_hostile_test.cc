@@ -212,6 +212,19 @@ TEST(ForwardHostile, SlowIntegrationStopsAtTheTimeLimit) {
                      "limit of 2 s of computation");
 }
 
+TEST(ForwardHostile, PlainSimulatesJudgingRunsAreBoundedToo) {
+  // simulate without --forward judges the design in forward dynamics: the crawling compliant
+  // run stops at the limit and counts as not run, the command still answers.
+  const nlohmann::json j = expectCleanSuccess("simulate --set contact.transition_velocity=1e-12 --compute-limit 2");
+  bool compliant_judged = false;
+  for (const auto& judge : j.at("verdict").at("judges"))
+    if (judge.value("model", "") == "forward (compliant)") {
+      compliant_judged = true;
+      EXPECT_EQ(judge.value("class", ""), "invalid") << judge.dump();
+    }
+  EXPECT_TRUE(compliant_judged) << j.at("verdict").dump();
+}
+
 TEST(ForwardHostile, RigidRunStopsAtTheTimeLimitToo) {
   // A rigid lift takes seconds of wall-clock time; a 0.3 s limit stops it, one line.
   expectOneErrorLine("simulate --forward --contact rigid --compute-limit 0.3", 4, "limit of 0.3 s of computation");

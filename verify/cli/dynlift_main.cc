@@ -246,6 +246,8 @@ int runSimulate(const CommonOptions& o, const SimulateOptions& so) {
     // Forward dynamics judges the design; it samples at most every 10 ms.
     dynlift::ForwardOptions fo;
     fo.dt = std::min(so.dt, 0.01);
+    fo.compute_limit = so.compute_limit;
+    fo.max_steps = so.max_steps;
     const dynlift::DesignJudgement jd = dynlift::judgeDesign(s, mode, fo, dynlift::scenarioName(o.scenario_path));
     nlohmann::json summary_json = dynlift::summarize(w);
     dynlift::addDesignVerdict(summary_json, jd.verdict);
@@ -615,9 +617,9 @@ int runCommand(int argc, char** argv) {
   simulate->add_option("--contact", sim.contact, "forward contact model: compliant (default) or rigid")
       ->check(CLI::IsMember({"compliant", "rigid"}));
   simulate->add_option("--compute-limit", sim.compute_limit,
-                       "with --forward: wall-clock seconds the run may take, then exit 4 (default 300; 0: none)");
+                       "wall-clock seconds a forward run may take, then it fails (default 300; 0: none)");
   simulate->add_option("--max-steps", sim.max_steps,
-                       "with --forward: integrator steps the run may take, then exit 4 (default 200000; 0: none)");
+                       "integrator steps a forward run may take, then it fails (default 200000; 0: none)");
   CommonOptions figures_opts;
   OutputOptions figures_out{"out/figures"};
   CLI::App* figures = app.add_subcommand("figures", "every figure as SVG and PNG with its CSV, drawn by gnuplot");
