@@ -225,6 +225,19 @@ TEST(ForwardHostile, PlainSimulatesJudgingRunsAreBoundedToo) {
   EXPECT_TRUE(compliant_judged) << j.at("verdict").dump();
 }
 
+TEST(ForwardHostile, ServersCrawlingForwardRunStopsAtItsLimit) {
+  // /api/forward gave no reply in 120 s: one sample's integration held the check of the limit.
+  ServeBase base;
+  base.compute_limit = 1;
+  const ServeApi api(base);
+  try {
+    (void)api.forward(R"({"set": {"contact.transition_velocity": 1e-12}})");
+    ADD_FAILURE() << "the crawling run finished";
+  } catch (const NumericalError& e) {
+    EXPECT_NE(std::string(e.what()).find("past the limit of 1 s of computation"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ForwardHostile, RigidRunStopsAtTheTimeLimitToo) {
   // A rigid lift takes seconds of wall-clock time; a 0.3 s limit stops it, one line.
   expectOneErrorLine("simulate --forward --contact rigid --compute-limit 0.3", 4, "limit of 0.3 s of computation");
