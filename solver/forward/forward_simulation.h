@@ -76,9 +76,11 @@ struct ForwardOptions {
   /// error of the impact instant, which the controller does not know of.
   double lock_time_offset = 0;
   /// Wall-clock time the run may take [s] (0: no limit): past it the run stops with a
-  /// NumericalError, checked after every sample. A server's per-request limit; the cost a
-  /// scenario sets (contact.accuracy, the control gains, the length of the plan) is otherwise
-  /// bounded only by its ranges.
+  /// NumericalError, checked after every sample and (compliant) every 500 internal steps of
+  /// the integrator, so that one crawling sample cannot hold it. A server's per-request limit
+  /// and the command line's kForwardComputeLimit; the cost a scenario sets (contact.accuracy,
+  /// contact.transition_velocity, the control gains, the length of the plan) is otherwise
+  /// bounded only by max_steps.
   double compute_limit = 0;
   /// Steps the run may take (0: no limit): the rigid stepper's, or the compliant integrator's
   /// attempted ones (kept or rejected); past it the run stops with a NumericalError. The default
