@@ -76,7 +76,7 @@ struct ForwardOptions {
   /// error of the impact instant, which the controller does not know of.
   double lock_time_offset = 0;
   /// Wall-clock time the run may take [s] (0: no limit): past it the run stops with a
-  /// NumericalError, checked after every sample and (compliant) every 500 internal steps of
+  /// NumericalError, checked after every sample and (compliant) every 200 internal steps of
   /// the integrator, so that one crawling sample cannot hold it. A server's per-request limit
   /// and the command line's kForwardComputeLimit; the cost a scenario sets (contact.accuracy,
   /// contact.transition_velocity, the control gains, the length of the plan) is otherwise
