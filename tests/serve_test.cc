@@ -419,8 +419,9 @@ TEST(ServeApi, TheServersSetIsTheBaseAndARequestsSetComesAfter) {
   base.mode = "exact";
   const dynlift::ServeApi api(base);
   EXPECT_EQ(api.design("{}"), runDynlift("design --json --mode exact --set object.mass=6").out);
+  // The request's value replaces the server's (the command line refuses one key twice).
   EXPECT_EQ(api.design(R"({"mode": "paper", "set": {"object.mass": 5}})"),
-            runDynlift("design --json --set object.mass=6 --set object.mass=5").out);
+            runDynlift("design --json --set object.mass=5").out);
   dynlift::ServeBase bad;
   bad.overrides = {"object.mass=-1"};
   EXPECT_THROW(dynlift::ServeApi{bad}, dynlift::InputError);

@@ -60,9 +60,10 @@ struct MotionSample {
   Vec2 f_hand;        ///< force of the hand on the box [N]
   ConstraintMargins margins;  ///< (15)–(18) are NaN once the box is off the floor
   bool support_feasible;      ///< the sharing policy met every constraint
-  /// θ_A of the rigid upper body about B and its rate [rad, rad/s], after the impact only (NaN
-  /// before it): the pendulum's own state, which the phase portrait draws.
+  /// θ_A of the rigid upper body about B [rad], after the impact only (NaN before it): the
+  /// pendulum's own state, which the phase portrait draws.
   double theta_A = std::numeric_limits<double>::quiet_NaN();
+  /// dθ_A/dt [rad/s], after the impact only (NaN before it).
   double theta_A_rate = std::numeric_limits<double>::quiet_NaN();
 };
 
