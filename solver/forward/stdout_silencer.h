@@ -55,6 +55,7 @@ class StderrSilencer {
 
 /// Writes `text` to the process's stderr as it was before any live StderrSilencer (the tool's
 /// own progress lines while lifts run on other threads).
+/// @param text what to write, as it is.
 void writeStderr(const std::string& text);
 
 }  // namespace dynlift
