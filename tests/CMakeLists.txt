@@ -92,9 +92,12 @@ target_link_libraries(mpi_test PRIVATE dynlift_distribute MPI::MPI_C nlohmann_js
 target_include_directories(mpi_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(mpi_test PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX
   DYNLIFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DYNLIFT_BINARY="$<TARGET_FILE:dynlift>"
-  DYNLIFT_MPIEXEC="${MPIEXEC_EXECUTABLE}")
-add_dependencies(mpi_test dynlift)
+  DYNLIFT_PHASES="$<TARGET_FILE:distribute_phases>" DYNLIFT_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+add_dependencies(mpi_test dynlift distribute_phases)
 gtest_discover_tests(mpi_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS mpi)
+# Successive distributed calls (a study's phases) for any rank count: run by mpi_test.
+add_executable(distribute_phases distribute_phases.cc)
+target_link_libraries(distribute_phases PRIVATE dynlift_distribute)
 # The layer's own overhead under mpirun, run by hand: mpirun -n 2 build/tests/distribute_bench
 add_executable(distribute_bench distribute_bench.cc)
 target_link_libraries(distribute_bench PRIVATE dynlift_distribute)

@@ -23,10 +23,21 @@ namespace dynlift {
 
 namespace {
 
-// Tags of the work protocol on MPI_COMM_WORLD.
-constexpr int kTagAsk = 7101;   // rank r → 0: results of its last chunk and a request for more
-constexpr int kTagWork = 7102;  // 0 → rank r: a chunk, "no more", or a failure
+// Tags of the work protocol on MPI_COMM_WORLD. Ask and work tags carry the parity of the
+// runDistributed() call (its phase): a worker told "no more" starts the next call and asks
+// again while rank 0 still serves the other ranks in the current one, and that ask must wait
+// for the next call instead of being answered with this call's chunks or a second "no more".
+// Two tags suffice: a worker leaves call k only on rank 0's word from call k, and rank 0 leaves
+// call k only when every worker has, so no two ranks are more than one call apart.
+constexpr int kTagAsk[2] = {7101, 7111};   // rank r → 0: results of its last chunk and a request for more
+constexpr int kTagWork[2] = {7102, 7112};  // 0 → rank r: a chunk, "no more", or a failure
 constexpr int kTagCheck = 7103;  // 0 → every rank: the outcome of checkOnRoot()
+
+// The phase of the next distributed call on this rank; every rank makes the same calls.
+std::uint64_t& nextPhase() {
+  static std::uint64_t phase = 0;
+  return phase;
+}
 
 enum class AskKind : std::uint8_t { results, failure };
 enum class WorkKind : std::uint8_t { chunk, done, failure };
@@ -184,8 +195,9 @@ class ChunkQueue {
 };
 
 bool runRoot(const std::vector<std::size_t>& todo, const WorkFunction& work, const ResultFunction& on_result,
-             int threads, std::size_t max_chunk) {
+             int threads, std::size_t max_chunk, int parity) {
   const int size = worldSize();
+  const int tag_ask = kTagAsk[parity], tag_work = kTagWork[parity];
   ChunkQueue queue(todo, static_cast<std::size_t>(size) * threads, max_chunk);
   std::optional<Failure> failure;
   std::mutex local_m;
@@ -239,10 +251,10 @@ bool runRoot(const std::vector<std::size_t>& todo, const WorkFunction& work, con
 
     int flag = 0;
     MPI_Status st;
-    if (serving > 0) MPI_Iprobe(MPI_ANY_SOURCE, kTagAsk, MPI_COMM_WORLD, &flag, &st);
+    if (serving > 0) MPI_Iprobe(MPI_ANY_SOURCE, tag_ask, MPI_COMM_WORLD, &flag, &st);
     if (flag) {
       busy = true;
-      const std::string msg = recvBytes(st.MPI_SOURCE, kTagAsk, st);
+      const std::string msg = recvBytes(st.MPI_SOURCE, tag_ask, st);
       ByteReader r(msg);
       const auto kind = static_cast<AskKind>(r.get<std::uint8_t>());
       if (kind == AskKind::failure) {
@@ -257,16 +269,16 @@ bool runRoot(const std::vector<std::size_t>& todo, const WorkFunction& work, con
         std::vector<std::size_t> chunk = queue.take();
         ByteWriter w;
         if (failure) {
-          sendBytes(encodeFailure(static_cast<std::uint8_t>(WorkKind::failure), *failure), st.MPI_SOURCE, kTagWork);
+          sendBytes(encodeFailure(static_cast<std::uint8_t>(WorkKind::failure), *failure), st.MPI_SOURCE, tag_work);
           --serving;
         } else if (chunk.empty()) {
           w.put(static_cast<std::uint8_t>(WorkKind::done));
-          sendBytes(w.bytes(), st.MPI_SOURCE, kTagWork);
+          sendBytes(w.bytes(), st.MPI_SOURCE, tag_work);
           --serving;
         } else {
           w.put(static_cast<std::uint8_t>(WorkKind::chunk)).put<std::uint64_t>(chunk.size());
           for (std::size_t i : chunk) w.put<std::uint64_t>(i);
-          sendBytes(w.bytes(), st.MPI_SOURCE, kTagWork);
+          sendBytes(w.bytes(), st.MPI_SOURCE, tag_work);
         }
       }
     }
@@ -287,14 +299,15 @@ bool runRoot(const std::vector<std::size_t>& todo, const WorkFunction& work, con
   return true;
 }
 
-bool runWorker(const WorkFunction& work, int threads) {
+bool runWorker(const WorkFunction& work, int threads, int parity) {
+  const int tag_ask = kTagAsk[parity], tag_work = kTagWork[parity];
   tbb::task_arena arena(threads);
   ByteWriter results;
   results.put(static_cast<std::uint8_t>(AskKind::results)).put<std::uint64_t>(0);
   while (true) {
-    sendBytes(results.bytes(), 0, kTagAsk);
+    sendBytes(results.bytes(), 0, tag_ask);
     MPI_Status st;
-    const std::string msg = recvBytes(0, kTagWork, st);
+    const std::string msg = recvBytes(0, tag_work, st);
     ByteReader r(msg);
     const auto kind = static_cast<WorkKind>(r.get<std::uint8_t>());
     if (kind == WorkKind::done) return false;
@@ -311,7 +324,7 @@ bool runWorker(const WorkFunction& work, int threads) {
     } catch (...) {
       const Failure f = classify(std::current_exception());
       // Rank 0 counts this rank as finished: it sends nothing more to it.
-      sendBytes(encodeFailure(static_cast<std::uint8_t>(AskKind::failure), f), 0, kTagAsk);
+      sendBytes(encodeFailure(static_cast<std::uint8_t>(AskKind::failure), f), 0, tag_ask);
       throw DistributedFailure(f.code, f.line, f.rank);
     }
     results = ByteWriter();
@@ -340,7 +353,9 @@ bool runDistributed(const std::vector<std::size_t>& todo, const WorkFunction& wo
                     const WorkOptions& options) {
   const int threads = workThreads(options);
   if (!distributing()) return runThreads(todo, work, on_result, threads);
-  return worldRank() == 0 ? runRoot(todo, work, on_result, threads, options.max_chunk) : runWorker(work, threads);
+  const int parity = static_cast<int>(nextPhase()++ % 2);
+  return worldRank() == 0 ? runRoot(todo, work, on_result, threads, options.max_chunk, parity)
+                          : runWorker(work, threads, parity);
 }
 
 void checkOnRoot(const std::function<void()>& check) {

@@ -16,6 +16,12 @@
 /// order. The work itself must not depend on which rank or thread evaluates it (per-item seeds,
 /// no shared mutable state).
 ///
+/// Successive calls (a study's phases) may follow one another at once: every rank makes the
+/// same calls in the same order, and a rank that finishes one call early may already ask for
+/// work of the next while rank 0 still serves the others; the protocol keeps the two calls'
+/// messages apart. Any number of ranks works, also more ranks than items (the idle ranks are
+/// told "no more" at their first request).
+///
 /// Failure: an exception in work(i) on any rank ends runDistributed() on every rank, after the
 /// chunks in flight, with the same DistributedFailure (exit status and one error line from the
 /// classifier set by setFailureClassifier()). Without MPI, or with one rank, the original
