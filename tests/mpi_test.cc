@@ -1,6 +1,7 @@
 // The dynlift binary under Open MPI's mpirun: outputs byte-identical to a plain run for 1, 2 and 3
 // ranks (3 oversubscribe this 2-core machine), only rank 0 writing, and a failure on any rank
-// ending every rank with one status and one stderr line, in bounded time.
+// ending every rank with one status and one stderr line, in bounded time; and the layer's
+// successive calls under 1 to 7 ranks (distribute_phases).
 //
 // Open MPI refuses to run as root unless told; the variables are set on each mpirun's command
 // line here, never in this process or globally. `mpirun -q` keeps mpirun's own banner about a
@@ -201,6 +202,21 @@ TEST(Mpi, AFailureWhileRankZeroWritesEndsEveryRankWithItsStatus) {
   EXPECT_NE(r.err.find("gnuplot failed on sweep_heatmap"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir + "/o"));
   fs::remove_all(dir);
+}
+
+// A study's phases are successive runDistributed() calls, and a rank done with one call asks for
+// the next one's work while rank 0 still serves the others. distribute_phases makes 26 calls of
+// 0 to 30 items (fewer items than ranks among them, chunks of one and automatic) and checks that
+// every index of every call arrives once with its own call's result. Before the calls' messages
+// were kept apart, 3 and 4 ranks failed it; 1 and 2 ranks passed, as the studies did.
+TEST(Mpi, SuccessiveCallsDeliverEveryIndexOnceForAnyRankCount) {
+  for (int ranks : {1, 2, 3, 4, 7}) {
+    const testing::CommandResult r =
+        testing::runShellTimed(mpirun(ranks) + " " + DYNLIFT_PHASES, kTimeout);
+    EXPECT_EQ(r.exit_code, 0) << ranks << " ranks: " << r.out << r.err;
+    EXPECT_EQ(r.out, "ok\n") << ranks << " ranks";
+    EXPECT_EQ(r.err, "") << ranks << " ranks";
+  }
 }
 
 // A command that does not distribute runs on rank 0 alone: one result on stdout, the plain one.

@@ -1,7 +1,8 @@
-// `dynlift robustness` on real forward lifts (a few samples, without boundary searches): the
-// outputs, a process killed by SIGKILL and resumed ending with the same bytes, and the same
-// bytes under mpirun -n 1, 2 and 3 (3 oversubscribe this 2-core machine). Open MPI refuses to
-// run as root unless told: the variables are set on each mpirun's command line, never globally.
+// `dynlift robustness` on real forward lifts (a few samples): the outputs, a process killed by
+// SIGKILL and resumed ending with the same bytes, and the same bytes under mpirun -n 1, 2 and 3
+// (3 oversubscribe this 2-core machine), and with boundary searches under 3, 4 and 7 ranks.
+// Open MPI refuses to run as root unless told: the variables are set on each mpirun's command
+// line, never globally.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -75,6 +76,49 @@ TEST(RobustnessCli, ResumeAfterSigkillAndMpiRanksGiveThePlainRunsBytes) {
   fs::remove_all(base);
 }
 
+// The boundary searches under more ranks than work items: a study of one uncertain key has two
+// boundary searches and here three samples, fewer than the worker ranks of 4 and 7 ranks, and
+// ranks that finish the samples early ask for boundary work while others still lift. Every rank
+// count gives the plain run's bytes, with 0, 1 and 2 halvings, in bounded time (a hang fails).
+TEST(RobustnessCli, BoundarySearchesUnderMoreRanksThanItemsGiveThePlainRunsBytes) {
+  const std::string base = testing::tempDir("robustness_ranks");
+  // The built-in scenario with an uncertainty table of one key (the table is the file's last).
+  std::string toml = testing::readFile(std::string(DYNLIFT_SOURCE_DIR) + "/data/hrp2_box.toml");
+  const std::size_t table = toml.find("\n[uncertainty]\n");
+  ASSERT_NE(table, std::string::npos);
+  toml = toml.substr(0, table) + "\n[uncertainty]\nobject.mass = \"uniform 10%\"\n";
+  const std::string scenario = base + "/one_key.toml";
+  { std::ofstream(scenario, std::ios::binary) << toml; }
+  const auto mpirun = [&](int ranks, const std::string& args) {
+    return testing::runShellTimed(std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ") +
+                                      DYNLIFT_MPIEXEC + " -q --oversubscribe -n " + std::to_string(ranks) + " " +
+                                      DYNLIFT_BINARY + " " + args,
+                                  kTimeout);
+  };
+  // A few lifts each: 3 samples, and with K halvings at most 2 x (K + 1) + 1 boundary lifts.
+  const std::vector<std::pair<int, std::vector<int>>> cases = {{0, {4}}, {1, {3, 4, 7}}, {2, {3}}};
+  for (const auto& [steps, rank_counts] : cases) {
+    const std::string study = "robustness --scenario " + scenario + " --samples 3 --seed 9173 --mode exact " +
+                              "--boundary-steps " + std::to_string(steps);
+    const std::string plain_dir = base + "/plain" + std::to_string(steps);
+    const testing::CommandResult plain = testing::runDynliftTimed(study + " --out " + plain_dir, kTimeout);
+    ASSERT_EQ(plain.exit_code, 0) << plain.err;
+    const std::string reference = outputs(plain_dir);
+    const nlohmann::json j = nlohmann::json::parse(testing::readFile(plain_dir + "/robustness_summary.json"));
+    // Not vacuous: with halvings both directions of the key were searched, without them none.
+    ASSERT_TRUE(j.contains("boundaries"));
+    EXPECT_EQ(j["boundaries"].size(), steps > 0 ? 2u : 0u) << steps << " halvings";
+    for (int ranks : rank_counts) {
+      const std::string out = base + "/s" + std::to_string(steps) + "n" + std::to_string(ranks);
+      const testing::CommandResult r = mpirun(ranks, study + " --out " + out);
+      ASSERT_EQ(r.exit_code, 0) << ranks << " ranks, " << steps << " halvings: " << r.err;
+      EXPECT_FALSE(r.timed_out) << ranks << " ranks, " << steps << " halvings";
+      EXPECT_EQ(r.err, "") << ranks << " ranks, " << steps << " halvings";
+      EXPECT_EQ(outputs(out), reference) << ranks << " ranks, " << steps << " halvings";
+    }
+  }
+  fs::remove_all(base);
+}
 
 // FNV-1a 64, written out here: the checkpoint's checksum and study hash, computed independently.
 std::string fnvHex(const std::string& text) {
