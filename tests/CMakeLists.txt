@@ -34,11 +34,15 @@ add_dependencies(verify_test dynlift)
 # The fuzz targets' seeds and regression inputs under their contract (tests/fuzz/).
 dynlift_test(fuzz_regression_test dynlift_verify)
 
-# Timings of the hot paths (Google Benchmark), built by default but run by hand, not by ctest:
+# Timings of the hot paths (Google Benchmark), built by default but run by hand, not by ctest
+# (but for the check of its output format below):
 #   build/tests/dynlift_benchmarks --benchmark_min_time=0.5
 find_package(benchmark REQUIRED)
 add_executable(dynlift_benchmarks benchmarks.cc)
 target_link_libraries(dynlift_benchmarks PRIVATE dynlift_serve dynlift_report dynlift_studies benchmark::benchmark)
+# Its --benchmark_format flag is obeyed: json prints JSON (two design timings, under a second).
+add_test(NAME BenchmarksSpeakJson COMMAND ${CMAKE_COMMAND} -DBENCHMARKS=$<TARGET_FILE:dynlift_benchmarks>
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/benchmark_json.cmake)
 dynlift_test(whole_motion_test dynlift_motion dynlift_verify)
 add_dependencies(whole_motion_test dynlift)
 dynlift_test(optimize_test dynlift_studies)

@@ -310,8 +310,11 @@ class ReleaseConsoleReporter : public benchmark::ConsoleReporter {
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  ReleaseConsoleReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
+  // The reporter --benchmark_format asks for (owned by the library); the console one without
+  // the DEBUG line replaces only the console format, so that json and csv print as documented.
+  benchmark::BenchmarkReporter* requested = benchmark::CreateDefaultDisplayReporter();
+  ReleaseConsoleReporter console;
+  benchmark::RunSpecifiedBenchmarks(dynamic_cast<benchmark::ConsoleReporter*>(requested) ? &console : requested);
   benchmark::Shutdown();
   return 0;
 }
