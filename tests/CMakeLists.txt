@@ -34,11 +34,15 @@ add_dependencies(verify_test dynlift)
 # The fuzz targets' seeds and regression inputs under their contract (tests/fuzz/).
 dynlift_test(fuzz_regression_test dynlift_verify)
 
-# Timings of the hot paths (Google Benchmark), built by default but run by hand, not by ctest:
+# Timings of the hot paths (Google Benchmark), built by default but run by hand, not by ctest
+# (but for the check of its output format below):
 #   build/tests/dynlift_benchmarks --benchmark_min_time=0.5
 find_package(benchmark REQUIRED)
 add_executable(dynlift_benchmarks benchmarks.cc)
 target_link_libraries(dynlift_benchmarks PRIVATE dynlift_serve dynlift_report dynlift_studies benchmark::benchmark)
+# Its --benchmark_format flag is obeyed: json prints JSON (two design timings, under a second).
+add_test(NAME BenchmarksSpeakJson COMMAND ${CMAKE_COMMAND} -DBENCHMARKS=$<TARGET_FILE:dynlift_benchmarks>
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/benchmark_json.cmake)
 dynlift_test(whole_motion_test dynlift_motion dynlift_verify)
 add_dependencies(whole_motion_test dynlift)
 dynlift_test(optimize_test dynlift_studies)
@@ -92,9 +96,12 @@ target_link_libraries(mpi_test PRIVATE dynlift_distribute MPI::MPI_C nlohmann_js
 target_include_directories(mpi_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(mpi_test PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX
   DYNLIFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DYNLIFT_BINARY="$<TARGET_FILE:dynlift>"
-  DYNLIFT_MPIEXEC="${MPIEXEC_EXECUTABLE}")
-add_dependencies(mpi_test dynlift)
+  DYNLIFT_PHASES="$<TARGET_FILE:distribute_phases>" DYNLIFT_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+add_dependencies(mpi_test dynlift distribute_phases)
 gtest_discover_tests(mpi_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS mpi)
+# Successive distributed calls (a study's phases) for any rank count: run by mpi_test.
+add_executable(distribute_phases distribute_phases.cc)
+target_link_libraries(distribute_phases PRIVATE dynlift_distribute)
 # The layer's own overhead under mpirun, run by hand: mpirun -n 2 build/tests/distribute_bench
 add_executable(distribute_bench distribute_bench.cc)
 target_link_libraries(distribute_bench PRIVATE dynlift_distribute)
